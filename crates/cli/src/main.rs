@@ -1,0 +1,37 @@
+//! `movegrasp`: the command-line entry point. It parses arguments and wires the pipeline crates;
+//! every error is reported once, here, with its context, and exits non-zero.
+
+mod robot_cmd;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(name = "movegrasp", version, about = "Plan mobile-manipulator pick-ups on the move")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Inspect the robot model: joints, limits, forward kinematics and Jacobian.
+    Robot(robot_cmd::RobotArgs),
+}
+
+fn main() {
+    tracing_subscriber::fmt()
+        .with_env_filter(
+            tracing_subscriber::EnvFilter::try_from_env("MOVEGRASP_LOG")
+                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("warn")),
+        )
+        .with_writer(std::io::stderr)
+        .init();
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Robot(args) => robot_cmd::run(args),
+    };
+    if let Err(err) = result {
+        eprintln!("error: {err:#}");
+        std::process::exit(1);
+    }
+}
