@@ -16,6 +16,7 @@ mod model;
 
 pub use error::RobotError;
 pub use frame::Frame;
+pub use ik::{IkError, IkSettings};
 
 pub use kinematics::KinematicsData;
 pub use model::{JointInfo, JointKind, LinkInfo, RobotModel};
