@@ -14,6 +14,9 @@ mod ik;
 mod kinematics;
 mod model;
 
+pub use collision::{
+    validate_obstacles, BoxObstacle, CollisionModel, CollisionSphere, SignedDistance,
+};
 pub use error::RobotError;
 pub use frame::Frame;
 pub use ik::{IkError, IkSettings};

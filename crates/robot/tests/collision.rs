@@ -1,0 +1,170 @@
+//! Sphere signed distances against analytic cases and finite differences.
+
+use nalgebra::Vector3;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use robot::{BoxObstacle, CollisionModel, JointVector, RobotError, RobotModel, DOF};
+
+fn table() -> BoxObstacle {
+    BoxObstacle {
+        name: "table".into(),
+        center_m: [1.0, 0.2, 0.375],
+        yaw_rad: 0.4,
+        half_extents_m: [0.3, 0.4, 0.375],
+    }
+}
+
+/// The UR "ready" pose: upper arm up, forearm forward, gripper pointing down.
+fn ready(x: f64, y: f64, yaw: f64) -> JointVector<f64> {
+    JointVector::from_column_slice(&[x, y, yaw, 0.0, -1.57, 1.57, -1.57, -1.57, 0.0])
+}
+
+#[test]
+fn box_signed_distance_matches_analytic_values() {
+    let b = BoxObstacle {
+        name: "b".into(),
+        center_m: [0.0, 0.0, 0.0],
+        yaw_rad: std::f64::consts::FRAC_PI_2,
+        half_extents_m: [2.0, 1.0, 0.5],
+    };
+    // Rotated 90 deg: the 2 m half extent lies along world y.
+    let (d, n) = b.signed_distance(&Vector3::new(1.5, 0.0, 0.0));
+    assert!((d - 0.5).abs() < 1e-12 && (n - Vector3::x()).norm() < 1e-12);
+    let (d, n) = b.signed_distance(&Vector3::new(0.0, -2.25, 0.0));
+    assert!((d - 0.25).abs() < 1e-12 && (n + Vector3::y()).norm() < 1e-12);
+    // Corner region: Euclidean distance to the corner.
+    let (d, _) = b.signed_distance(&Vector3::new(2.0, 3.0, 1.5));
+    assert!((d - (1.0f64 + 1.0 + 1.0).sqrt()).abs() < 1e-12);
+    // Inside: minus the distance to the nearest face.
+    let (d, n) = b.signed_distance(&Vector3::new(0.0, 0.0, 0.4));
+    assert!((d + 0.1).abs() < 1e-12 && (n - Vector3::z()).norm() < 1e-12);
+}
+
+#[test]
+fn base_sphere_to_wall_distance_is_analytic() {
+    let model = RobotModel::builtin();
+    let spheres = CollisionModel::builtin(&model);
+    let wall = BoxObstacle {
+        name: "wall".into(),
+        center_m: [3.0, 0.0, 1.0],
+        yaw_rad: 0.0,
+        half_extents_m: [0.5, 5.0, 1.0],
+    };
+    let mut data = model.data();
+    let mut out = Vec::new();
+    let q = ready(1.0, 0.0, 0.0);
+    spheres.obstacle_distances(&model, &q, std::slice::from_ref(&wall), &mut data, &mut out);
+    let base_min = out
+        .iter()
+        .filter(|d| spheres.spheres()[d.sphere].link == "base_link")
+        .map(|d| d.value_m)
+        .fold(f64::INFINITY, f64::min);
+    // Front column of base spheres at x = 1.0 + 0.3, radius 0.181; the wall face at x = 2.5.
+    assert!((base_min - (2.5 - 1.3 - 0.181)).abs() < 1e-12, "{base_min}");
+    // Moving the base toward the wall shrinks that distance one for one: gradient -1 in x.
+    let nearest = out
+        .iter()
+        .filter(|d| spheres.spheres()[d.sphere].link == "base_link")
+        .min_by(|a, b| a.value_m.total_cmp(&b.value_m))
+        .unwrap();
+    assert!((nearest.gradient[0] + 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn base_spheres_bound_the_footprint_box() {
+    let model = RobotModel::builtin();
+    let spheres = CollisionModel::builtin(&model);
+    let mut data = model.data();
+    model.forward_kinematics(&ready(0.0, 0.0, 0.0), &mut data);
+    // Every corner and face centre of the 0.80 x 0.60 x 0.45 m box lies in some base sphere.
+    for x in [-0.4, 0.0, 0.4] {
+        for y in [-0.3, 0.0, 0.3] {
+            for z in [0.0, 0.225, 0.45] {
+                let p = Vector3::new(x, y, z);
+                let covered = (0..spheres.spheres().len()).any(|i| {
+                    let s = &spheres.spheres()[i];
+                    s.link == "base_link"
+                        && (spheres.sphere_center(&data, i) - p).norm() <= s.radius_m + 1e-9
+                });
+                assert!(covered, "{p:?} not covered");
+            }
+        }
+    }
+}
+
+#[test]
+fn distance_gradients_match_finite_differences() {
+    let model = RobotModel::builtin();
+    let spheres = CollisionModel::builtin(&model);
+    let obstacles = [table()];
+    let mut data = model.data();
+    let mut rng = ChaCha8Rng::seed_from_u64(21);
+    let h = 1e-6;
+    for _ in 0..10 {
+        let q = JointVector::from_fn(|i, _| match i {
+            0 | 1 => rng.gen_range(-0.5..0.5),
+            _ => rng.gen_range(-3.0..3.0),
+        });
+        let eval = |q: &JointVector<f64>, data: &mut robot::KinematicsData<f64>| {
+            let mut out = Vec::new();
+            spheres.obstacle_distances(&model, q, &obstacles, data, &mut out);
+            spheres.self_distances(&model, q, data, &mut out);
+            out
+        };
+        let base = eval(&q, &mut data);
+        for i in 0..DOF {
+            let (mut qp, mut qm) = (q, q);
+            qp[i] += h;
+            qm[i] -= h;
+            let (p, m) = (eval(&qp, &mut data), eval(&qm, &mut data));
+            for ((d, dp), dm) in base.iter().zip(&p).zip(&m) {
+                let fd = (dp.value_m - dm.value_m) / (2.0 * h);
+                // Skip the few rows whose nearest box feature switches inside the stencil.
+                if (dp.gradient - dm.gradient).norm() > 1e-3 {
+                    continue;
+                }
+                assert!(
+                    (fd - d.gradient[i]).abs() < 1e-6,
+                    "joint {i}: fd {fd} vs {}",
+                    d.gradient[i]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn ready_pose_is_free_and_folding_the_arm_into_the_base_is_not() {
+    let model = RobotModel::builtin();
+    let spheres = CollisionModel::builtin(&model);
+    let mut data = model.data();
+    let mut out = Vec::new();
+    spheres.self_distances(&model, &ready(0.0, 0.0, 0.0), &mut data, &mut out);
+    let min = out.iter().map(|d| d.value_m).fold(f64::INFINITY, f64::min);
+    assert!(min > 0.0, "ready pose self distance {min}");
+    // Shoulder lift pushed down so the upper arm lies on the base deck (it points back over the
+    // base at q1 = pi, since the DH arm extends along -x).
+    let mut folded = ready(0.0, 0.0, 0.0);
+    folded[3] = 0.0;
+    folded[4] = 0.3;
+    out.clear();
+    spheres.self_distances(&model, &folded, &mut data, &mut out);
+    let min = out.iter().map(|d| d.value_m).fold(f64::INFINITY, f64::min);
+    assert!(min < 0.0, "folded arm self distance {min}");
+}
+
+#[test]
+fn bad_collision_files_name_the_problem() {
+    let model = RobotModel::builtin();
+    let unknown =
+        "version = 1\n[[spheres]]\nlink = \"nope\"\ncenter_m = [0, 0, 0]\nradius_m = 0.1\n";
+    let e = CollisionModel::from_toml_str(unknown, "f.toml", &model).unwrap_err();
+    assert!(matches!(e, RobotError::CollisionFile { .. }) && e.to_string().contains("`nope`"));
+    let version = "version = 7\nspheres = []\n";
+    let e = CollisionModel::from_toml_str(version, "f.toml", &model).unwrap_err();
+    assert!(e.to_string().contains("version = 7"), "{e}");
+    let radius =
+        "version = 1\n[[spheres]]\nlink = \"base_link\"\ncenter_m = [0, 0, 0]\nradius_m = -1\n";
+    let e = CollisionModel::from_toml_str(radius, "f.toml", &model).unwrap_err();
+    assert!(e.to_string().contains("radius_m = -1"), "{e}");
+}
