@@ -47,16 +47,19 @@ pub enum IkError {
 }
 
 /// Arm starts tried after the seed (rad): the UR5's eight IK branches, roughly.
-const RESTARTS: [[f64; ARM_DOF]; 8] = [
-    [0.0, -1.2, 1.6, -0.4, 1.57, 0.0],
-    [0.0, -1.9, -1.6, 0.4, 1.57, 0.0],
-    [3.14, -1.2, 1.6, -0.4, 1.57, 0.0],
-    [3.14, -1.9, -1.6, 0.4, 1.57, 0.0],
-    [0.0, -1.2, 1.6, -0.4, -1.57, 3.14],
-    [0.0, -1.9, -1.6, 0.4, -1.57, 3.14],
-    [1.57, -1.5, 1.0, -1.0, 1.57, 0.0],
-    [-1.57, -1.5, 1.0, -1.0, 1.57, 0.0],
-];
+const RESTARTS: [[f64; ARM_DOF]; 8] = {
+    use std::f64::consts::{FRAC_PI_2 as H, PI};
+    [
+        [0.0, -1.2, 1.6, -0.4, H, 0.0],
+        [0.0, -1.9, -1.6, 0.4, H, 0.0],
+        [PI, -1.2, 1.6, -0.4, H, 0.0],
+        [PI, -1.9, -1.6, 0.4, H, 0.0],
+        [0.0, -1.2, 1.6, -0.4, -H, PI],
+        [0.0, -1.9, -1.6, 0.4, -H, PI],
+        [H, -1.5, 1.0, -1.0, H, 0.0],
+        [-H, -1.5, 1.0, -1.0, H, 0.0],
+    ]
+};
 
 /// Pose error (position; orientation as a world rotation vector) from `current` to `target`.
 fn pose_error(current: &Frame<f64>, target: &Frame<f64>) -> Vector6<f64> {
@@ -243,7 +246,15 @@ mod tests {
     #[test]
     fn rotation_log_is_exact_from_tiny_to_large_angles() {
         let axis = nalgebra::Unit::new_normalize(Vector3::new(0.3, -0.5, 0.8));
-        for angle in [1e-14, 1e-9, 1e-4, 0.1, 1.0, 3.0, 3.14159] {
+        for angle in [
+            1e-14,
+            1e-9,
+            1e-4,
+            0.1,
+            1.0,
+            3.0,
+            std::f64::consts::PI - 2.7e-6,
+        ] {
             let r = *nalgebra::Rotation3::from_axis_angle(&axis, angle).matrix();
             let v = rotation_log(&r);
             assert!(

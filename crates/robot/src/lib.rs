@@ -19,6 +19,7 @@ pub use collision::{
 };
 pub use error::RobotError;
 pub use frame::Frame;
+pub use grasping_area::{AreaRow, GraspingArea, GraspingAreaError, GraspingAreaSettings};
 pub use ik::{IkError, IkSettings};
 
 pub use kinematics::KinematicsData;
