@@ -11,6 +11,7 @@ use crate::{JointVector, PointJacobian, TcpJacobian, DOF};
 #[derive(Clone, Debug)]
 pub struct KinematicsData<T: RealField + Copy> {
     origins: [Frame<T>; DOF],
+    origin_kinds: [OriginKind; DOF],
     axes: [Option<Vector3<T>>; DOF],
     tcp_offset: Frame<T>,
     link_offsets: Vec<(Option<usize>, Frame<T>)>,
@@ -31,6 +32,17 @@ pub struct KinematicsData<T: RealField + Copy> {
 impl<T: RealField + Copy> KinematicsData<T> {
     pub(crate) fn new(model: &RobotModel) -> Self {
         let origins = std::array::from_fn(|i| Frame::from_f64(&model.chain[i].origin));
+        let origin_kinds = std::array::from_fn(|i| {
+            let o = &model.chain[i].origin;
+            match (
+                o.rotation == Matrix3::identity(),
+                o.translation == Vector3::zeros(),
+            ) {
+                (true, true) => OriginKind::Identity,
+                (true, false) => OriginKind::Translation,
+                _ => OriginKind::General,
+            }
+        });
         let axes = std::array::from_fn(|i| match model.chain[i].axis {
             JointAxis::Z => None,
             JointAxis::General(a) => Some(a.map(nalgebra::convert)),
@@ -42,6 +54,7 @@ impl<T: RealField + Copy> KinematicsData<T> {
             .collect::<Vec<_>>();
         Self {
             origins,
+            origin_kinds,
             axes,
             tcp_offset: Frame::from_f64(&model.tcp_offset),
             link_frames: vec![Frame::identity(); link_offsets.len()],
@@ -52,6 +65,15 @@ impl<T: RealField + Copy> KinematicsData<T> {
             jacobian: TcpJacobian::zeros(),
         }
     }
+}
+
+/// Most joint origins of a DH chain are pure translations (or nothing): skipping the 3x3
+/// products for them is a third of the cost of a call.
+#[derive(Clone, Copy, Debug)]
+enum OriginKind {
+    Identity,
+    Translation,
+    General,
 }
 
 /// Rotation by `angle` about unit `axis` (Rodrigues).
@@ -67,7 +89,14 @@ impl RobotModel {
     fn chain_frames<T: RealField + Copy>(&self, q: &JointVector<T>, data: &mut KinematicsData<T>) {
         let mut parent = Frame::<T>::identity();
         for i in 0..DOF {
-            let pre = parent.compose(&data.origins[i]);
+            let pre = match data.origin_kinds[i] {
+                OriginKind::Identity => parent,
+                OriginKind::Translation => Frame {
+                    rotation: parent.rotation,
+                    translation: parent.rotation * data.origins[i].translation + parent.translation,
+                },
+                OriginKind::General => parent.compose(&data.origins[i]),
+            };
             let prismatic = self.chain[i].prismatic;
             let frame = match (&data.axes[i], prismatic) {
                 (None, false) => {

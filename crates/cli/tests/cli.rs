@@ -1,0 +1,83 @@
+//! The binary as a user runs it: outputs, and clear errors with a non-zero exit.
+
+use std::process::{Command, Output};
+
+fn movegrasp(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_movegrasp"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn stdout_json(out: &Output) -> serde_json::Value {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("valid JSON")
+}
+
+#[test]
+fn robot_info_lists_nine_joints() {
+    let v = stdout_json(&movegrasp(&["robot", "info", "--json"]));
+    assert_eq!(v["dof"], 9);
+    assert_eq!(v["joints"][3]["name"], "shoulder_pan_joint");
+    assert_eq!(v["joints"][3]["velocity_limit"], std::f64::consts::PI);
+}
+
+#[test]
+fn robot_fk_prints_pose_and_jacobian() {
+    let v = stdout_json(&movegrasp(&[
+        "robot",
+        "fk",
+        "--q",
+        "1,-2,0,0,0,0,0,0,0",
+        "--json",
+    ]));
+    let p: Vec<f64> = serde_json::from_value(v["position_m"].clone()).unwrap();
+    // Mount (0.25, 0, 0.45) + DH flange at zero (-0.81725, -0.19145, -0.005491) + 0.15 m tool
+    // along -y, shifted by the base position (1, -2).
+    let expected = [
+        1.0 + 0.25 - 0.81725,
+        -2.0 - 0.19145 - 0.150,
+        0.45 - 0.005491,
+    ];
+    for (a, b) in p.iter().zip(expected) {
+        assert!((a - b).abs() < 1e-9, "{p:?}");
+    }
+    let jac: Vec<Vec<f64>> = serde_json::from_value(v["jacobian"].clone()).unwrap();
+    assert_eq!((jac.len(), jac[0].len()), (6, 9));
+    // Base x moves the TCP along world x one for one.
+    assert_eq!(jac[0][0], 1.0);
+    let q: Vec<f64> = serde_json::from_value(v["quaternion_wxyz"].clone()).unwrap();
+    assert!((q.iter().map(|c| c * c).sum::<f64>() - 1.0).abs() < 1e-12);
+}
+
+fn assert_fails_with(args: &[&str], needle: &str) {
+    let out = movegrasp(args);
+    assert!(!out.status.success(), "{args:?} should fail");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains(needle), "stderr for {args:?}: {err}");
+}
+
+#[test]
+fn bad_q_is_a_clear_error() {
+    assert_fails_with(
+        &["robot", "fk", "--q", "1,2,3"],
+        "needs 9 comma-separated values",
+    );
+    assert_fails_with(&["robot", "fk", "--q", "0,0,0,0,x,0,0,0,0"], "`x`");
+    assert_fails_with(
+        &["robot", "fk", "--q", "0,0,0,0,NaN,0,0,0,0"],
+        "must be finite",
+    );
+    assert_fails_with(
+        &["robot", "fk", "--q", "0,0,0,0,0,0,0,0,7"],
+        "outside the joint limits",
+    );
+    assert_fails_with(
+        &["robot", "info", "--urdf", "/nonexistent.urdf"],
+        "/nonexistent.urdf",
+    );
+}
