@@ -96,7 +96,8 @@ impl BoxObstacle {
         (dist, grad)
     }
 
-    fn validate(&self) -> Result<(), String> {
+    /// Checks a user-given obstacle (scenario files) with an error naming it.
+    pub fn validate(&self) -> Result<(), String> {
         let finite = self
             .center_m
             .iter()
@@ -263,6 +264,54 @@ impl CollisionModel {
                 other: j,
             });
         }
+    }
+}
+
+/// Clearance summary of one configuration: the smallest signed distances and the summed
+/// shortfall below a margin, which sampling-based optimisers (STOMP) use as a cost.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Clearance {
+    pub min_obstacle_m: f64,
+    pub min_self_m: f64,
+    /// Sum over sphere-obstacle rows of max(0, margin - distance) (m).
+    pub obstacle_shortfall_m: f64,
+    /// Sum over self-collision pairs of max(0, margin - distance) (m).
+    pub self_shortfall_m: f64,
+}
+
+impl CollisionModel {
+    /// Distances only (no gradients) at `q`: cheaper than the row functions.
+    pub fn clearance(
+        &self,
+        model: &RobotModel,
+        q: &JointVector<f64>,
+        obstacles: &[BoxObstacle],
+        margin_m: f64,
+        data: &mut KinematicsData<f64>,
+    ) -> Clearance {
+        model.forward_kinematics(q, data);
+        let mut out = Clearance {
+            min_obstacle_m: f64::INFINITY,
+            min_self_m: f64::INFINITY,
+            obstacle_shortfall_m: 0.0,
+            self_shortfall_m: 0.0,
+        };
+        for (i, s) in self.spheres.iter().enumerate() {
+            let c = self.sphere_center(data, i);
+            for obstacle in obstacles {
+                let d = obstacle.signed_distance(&c).0 - s.radius_m;
+                out.min_obstacle_m = out.min_obstacle_m.min(d);
+                out.obstacle_shortfall_m += (margin_m - d).max(0.0);
+            }
+        }
+        for &(i, j) in &self.self_pairs {
+            let d = (self.sphere_center(data, i) - self.sphere_center(data, j)).norm()
+                - self.spheres[i].radius_m
+                - self.spheres[j].radius_m;
+            out.min_self_m = out.min_self_m.min(d);
+            out.self_shortfall_m += (margin_m - d).max(0.0);
+        }
+        out
     }
 }
 

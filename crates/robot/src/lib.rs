@@ -15,7 +15,7 @@ mod kinematics;
 mod model;
 
 pub use collision::{
-    validate_obstacles, BoxObstacle, CollisionModel, CollisionSphere, SignedDistance,
+    validate_obstacles, BoxObstacle, Clearance, CollisionModel, CollisionSphere, SignedDistance,
 };
 pub use error::RobotError;
 pub use frame::Frame;

@@ -168,3 +168,32 @@ fn bad_collision_files_name_the_problem() {
     let e = CollisionModel::from_toml_str(radius, "f.toml", &model).unwrap_err();
     assert!(e.to_string().contains("radius_m = -1"), "{e}");
 }
+
+#[test]
+fn clearance_agrees_with_the_row_functions() {
+    let model = RobotModel::builtin();
+    let spheres = CollisionModel::builtin(&model);
+    let obstacles = [table()];
+    let mut data = model.data();
+    let mut rng = ChaCha8Rng::seed_from_u64(22);
+    let margin = 0.05;
+    for _ in 0..20 {
+        let q = JointVector::from_fn(|i, _| match i {
+            0 | 1 => rng.gen_range(-0.5..0.5),
+            _ => rng.gen_range(-3.0..3.0),
+        });
+        let (mut obs, mut own) = (Vec::new(), Vec::new());
+        spheres.obstacle_distances(&model, &q, &obstacles, &mut data, &mut obs);
+        spheres.self_distances(&model, &q, &mut data, &mut own);
+        let c = spheres.clearance(&model, &q, &obstacles, margin, &mut data);
+        let min =
+            |v: &[robot::SignedDistance]| v.iter().map(|d| d.value_m).fold(f64::INFINITY, f64::min);
+        let shortfall = |v: &[robot::SignedDistance]| {
+            v.iter().map(|d| (margin - d.value_m).max(0.0)).sum::<f64>()
+        };
+        assert_eq!(c.min_obstacle_m, min(&obs));
+        assert_eq!(c.min_self_m, min(&own));
+        assert!((c.obstacle_shortfall_m - shortfall(&obs)).abs() < 1e-12);
+        assert!((c.self_shortfall_m - shortfall(&own)).abs() < 1e-12);
+    }
+}
