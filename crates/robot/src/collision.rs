@@ -67,6 +67,18 @@ pub struct SignedDistance {
 pub struct CollisionModel {
     spheres: Vec<CollisionSphere>,
     self_pairs: Vec<(usize, usize)>,
+    /// Self pairs grouped by body, for pruning: (first body, spheres of the second body).
+    body_pairs: Vec<(usize, Vec<usize>)>,
+    bodies: Vec<Body>,
+}
+
+/// The spheres of one link and their bounding box in the frame of the joint that carries them.
+#[derive(Clone, Debug)]
+struct Body {
+    joint: usize,
+    spheres: Vec<usize>,
+    box_min: Vector3<f64>,
+    box_max: Vector3<f64>,
 }
 
 impl BoxObstacle {
@@ -193,9 +205,28 @@ impl CollisionModel {
                 }
             }
         }
+        // The same rule per body: (body, every sphere of a later body it is checked against).
+        let bodies = group_bodies(&spheres);
+        let mut body_pairs: Vec<(usize, Vec<usize>)> = Vec::new();
+        for (a, body_a) in bodies.iter().enumerate() {
+            let link_a = &spheres[body_a.spheres[0]].link;
+            let others: Vec<usize> = bodies[a + 1..]
+                .iter()
+                .filter(|b| {
+                    b.joint.abs_diff(body_a.joint) > 1
+                        && !ignored(link_a, &spheres[b.spheres[0]].link)
+                })
+                .flat_map(|b| b.spheres.iter().copied())
+                .collect();
+            if !others.is_empty() {
+                body_pairs.push((a, others));
+            }
+        }
         Ok(Self {
             spheres,
             self_pairs,
+            body_pairs,
+            bodies,
         })
     }
 
@@ -268,25 +299,70 @@ impl CollisionModel {
 }
 
 /// Clearance summary of one configuration: the smallest signed distances and the summed
-/// shortfall below a margin, which sampling-based optimisers (STOMP) use as a cost.
+/// shortfall below margins, which sampling-based optimisers (STOMP) use as a cost.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Clearance {
     pub min_obstacle_m: f64,
     pub min_self_m: f64,
-    /// Sum over sphere-obstacle rows of max(0, margin - distance) (m).
+    /// Sum over sphere-obstacle rows of max(0, obstacle margin - distance) (m).
     pub obstacle_shortfall_m: f64,
-    /// Sum over self-collision pairs of max(0, margin - distance) (m).
+    /// Sum over self-collision pairs of max(0, self margin - distance) (m).
     pub self_shortfall_m: f64,
 }
 
 impl CollisionModel {
+    /// Summed shortfalls below the margins only (the cost a sampling optimiser needs), skipping
+    /// sphere pairs that a bounding box proves farther apart than the margin. Equal to the
+    /// shortfall fields of [`Self::clearance`].
+    pub fn shortfall(
+        &self,
+        model: &RobotModel,
+        q: &JointVector<f64>,
+        obstacles: &[BoxObstacle],
+        obstacle_margin_m: f64,
+        self_margin_m: f64,
+        data: &mut KinematicsData<f64>,
+    ) -> (f64, f64) {
+        model.forward_kinematics(q, data);
+        let mut obstacle = 0.0;
+        for (i, s) in self.spheres.iter().enumerate() {
+            let c = self.sphere_center(data, i);
+            for o in obstacles {
+                obstacle += (obstacle_margin_m - (o.signed_distance(&c).0 - s.radius_m)).max(0.0);
+            }
+        }
+        let mut own = 0.0;
+        for (a, others) in &self.body_pairs {
+            let body = &self.bodies[*a];
+            let frame = &data.joint_frames[body.joint];
+            for &j in others {
+                let c = self.sphere_center(data, j);
+                let local = frame.rotation.transpose() * (c - frame.translation);
+                let outside = (body.box_min - local)
+                    .sup(&(local - body.box_max))
+                    .sup(&Vector3::zeros());
+                if outside.norm() - self.spheres[j].radius_m > self_margin_m {
+                    continue;
+                }
+                for &i in &body.spheres {
+                    let d = (self.sphere_center(data, i) - c).norm()
+                        - self.spheres[i].radius_m
+                        - self.spheres[j].radius_m;
+                    own += (self_margin_m - d).max(0.0);
+                }
+            }
+        }
+        (obstacle, own)
+    }
+
     /// Distances only (no gradients) at `q`: cheaper than the row functions.
     pub fn clearance(
         &self,
         model: &RobotModel,
         q: &JointVector<f64>,
         obstacles: &[BoxObstacle],
-        margin_m: f64,
+        obstacle_margin_m: f64,
+        self_margin_m: f64,
         data: &mut KinematicsData<f64>,
     ) -> Clearance {
         model.forward_kinematics(q, data);
@@ -301,7 +377,7 @@ impl CollisionModel {
             for obstacle in obstacles {
                 let d = obstacle.signed_distance(&c).0 - s.radius_m;
                 out.min_obstacle_m = out.min_obstacle_m.min(d);
-                out.obstacle_shortfall_m += (margin_m - d).max(0.0);
+                out.obstacle_shortfall_m += (obstacle_margin_m - d).max(0.0);
             }
         }
         for &(i, j) in &self.self_pairs {
@@ -309,10 +385,36 @@ impl CollisionModel {
                 - self.spheres[i].radius_m
                 - self.spheres[j].radius_m;
             out.min_self_m = out.min_self_m.min(d);
-            out.self_shortfall_m += (margin_m - d).max(0.0);
+            out.self_shortfall_m += (self_margin_m - d).max(0.0);
         }
         out
     }
+}
+
+/// Groups spheres by link and bounds each group by a box in its joint frame.
+fn group_bodies(spheres: &[CollisionSphere]) -> Vec<Body> {
+    let mut bodies: Vec<(String, Body)> = Vec::new();
+    for (i, s) in spheres.iter().enumerate() {
+        let lo = s.center_in_joint_frame.add_scalar(-s.radius_m);
+        let hi = s.center_in_joint_frame.add_scalar(s.radius_m);
+        match bodies.iter_mut().find(|(link, _)| *link == s.link) {
+            Some((_, b)) => {
+                b.spheres.push(i);
+                b.box_min = b.box_min.inf(&lo);
+                b.box_max = b.box_max.sup(&hi);
+            }
+            None => bodies.push((
+                s.link.clone(),
+                Body {
+                    joint: s.joint,
+                    spheres: vec![i],
+                    box_min: lo,
+                    box_max: hi,
+                },
+            )),
+        }
+    }
+    bodies.into_iter().map(|(_, b)| b).collect()
 }
 
 /// Checks obstacles given by a user (scenario files) with an error naming the obstacle.

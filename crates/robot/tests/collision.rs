@@ -177,7 +177,7 @@ fn clearance_agrees_with_the_row_functions() {
     let mut data = model.data();
     let mut rng = ChaCha8Rng::seed_from_u64(22);
     let margin = 0.05;
-    for _ in 0..20 {
+    for _ in 0..200 {
         let q = JointVector::from_fn(|i, _| match i {
             0 | 1 => rng.gen_range(-0.5..0.5),
             _ => rng.gen_range(-3.0..3.0),
@@ -185,7 +185,7 @@ fn clearance_agrees_with_the_row_functions() {
         let (mut obs, mut own) = (Vec::new(), Vec::new());
         spheres.obstacle_distances(&model, &q, &obstacles, &mut data, &mut obs);
         spheres.self_distances(&model, &q, &mut data, &mut own);
-        let c = spheres.clearance(&model, &q, &obstacles, margin, &mut data);
+        let c = spheres.clearance(&model, &q, &obstacles, margin, margin, &mut data);
         let min =
             |v: &[robot::SignedDistance]| v.iter().map(|d| d.value_m).fold(f64::INFINITY, f64::min);
         let shortfall = |v: &[robot::SignedDistance]| {
@@ -195,5 +195,13 @@ fn clearance_agrees_with_the_row_functions() {
         assert_eq!(c.min_self_m, min(&own));
         assert!((c.obstacle_shortfall_m - shortfall(&obs)).abs() < 1e-12);
         assert!((c.self_shortfall_m - shortfall(&own)).abs() < 1e-12);
+        let (fast_obstacle, fast_self) =
+            spheres.shortfall(&model, &q, &obstacles, margin, margin, &mut data);
+        assert!((fast_obstacle - c.obstacle_shortfall_m).abs() < 1e-12);
+        assert!(
+            (fast_self - c.self_shortfall_m).abs() < 1e-12,
+            "{fast_self} vs {}",
+            c.self_shortfall_m
+        );
     }
 }
