@@ -1,0 +1,267 @@
+//! Parts: the three built-in ones of SPEC section 5 and parts loaded from STL or OBJ meshes.
+//!
+//! A part is described in its own frame P: origin at the centre of its footprint at the height of
+//! the surface it rests on, z up. The collider may be offset inside P (a block's centre sits at
+//! half its height).
+
+use std::path::{Path, PathBuf};
+
+use rapier3d::math::{Pose, Rotation, Vector};
+use rapier3d::parry::shape::SharedShape;
+use serde::{Deserialize, Serialize};
+
+use crate::error::{check_range, SimError};
+use crate::strategy::GraspStrategy;
+
+/// The parts of the paper's experiments (SPEC section 5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum BuiltinPart {
+    /// Upright block 40 x 40 x 80 mm, 0.2 kg, friction 0.8; side grasp at half height.
+    P1,
+    /// Upright cylinder, 50 mm diameter, 100 mm tall, 0.25 kg, friction 0.8; side grasp.
+    P2,
+    /// Flat plate 120 x 80 x 8 mm, 0.15 kg, friction 0.8, on a 50 x 50 x 100 mm fixture; grasped
+    /// across its thickness at its -x edge.
+    P3,
+}
+
+impl BuiltinPart {
+    /// All built-in parts, in order.
+    pub const ALL: [BuiltinPart; 3] = [BuiltinPart::P1, BuiltinPart::P2, BuiltinPart::P3];
+
+    /// Parses "P1", "P2", "P3" (case-insensitive).
+    pub fn parse(name: &str) -> Result<Self, SimError> {
+        match name.to_ascii_uppercase().as_str() {
+            "P1" => Ok(Self::P1),
+            "P2" => Ok(Self::P2),
+            "P3" => Ok(Self::P3),
+            _ => Err(SimError::UnknownPart {
+                name: name.to_string(),
+            }),
+        }
+    }
+
+    /// "P1", "P2" or "P3".
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::P1 => "P1",
+            Self::P2 => "P2",
+            Self::P3 => "P3",
+        }
+    }
+}
+
+/// A part ready to be simulated: collision shape, mass, friction and what the closing timing needs.
+#[derive(Clone)]
+pub struct PartModel {
+    pub(crate) name: String,
+    pub(crate) shape: SharedShape,
+    /// Pose of the collider in P.
+    pub(crate) shape_pose_p: Pose,
+    pub(crate) mass_kg: f64,
+    pub(crate) friction: f64,
+    pub(crate) width_at_grasp_m: f64,
+    /// Half extents of a fixed block under the part (top face at P z = 0, centred on P's origin),
+    /// which moves with the part's offset. The table top is at its bottom.
+    pub(crate) fixture_half_extents_m: Option<[f64; 3]>,
+}
+
+impl std::fmt::Debug for PartModel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("PartModel")
+            .field("name", &self.name)
+            .field("mass_kg", &self.mass_kg)
+            .field("friction", &self.friction)
+            .field("width_at_grasp_m", &self.width_at_grasp_m)
+            .finish_non_exhaustive()
+    }
+}
+
+impl PartModel {
+    /// The built-in part with its documented geometry, mass and friction.
+    pub fn builtin(part: BuiltinPart) -> Self {
+        let quarter_turn_x = Rotation::from_rotation_x(std::f32::consts::FRAC_PI_2);
+        let (shape, pose, mass, width, fixture) = match part {
+            BuiltinPart::P1 => (
+                SharedShape::cuboid(0.020, 0.020, 0.040),
+                Pose::translation(0.0, 0.0, 0.040),
+                0.20,
+                0.040,
+                None,
+            ),
+            // parry's cylinders stand along y: turn it upright.
+            BuiltinPart::P2 => (
+                SharedShape::cylinder(0.050, 0.025),
+                Pose::from_parts(Vector::new(0.0, 0.0, 0.050), quarter_turn_x),
+                0.25,
+                0.050,
+                None,
+            ),
+            BuiltinPart::P3 => (
+                SharedShape::cuboid(0.060, 0.040, 0.004),
+                Pose::translation(0.0, 0.0, 0.004),
+                0.15,
+                0.008,
+                Some([0.025, 0.025, 0.050]),
+            ),
+        };
+        Self {
+            name: part.name().to_string(),
+            shape,
+            shape_pose_p: pose,
+            mass_kg: mass,
+            friction: 0.8,
+            width_at_grasp_m: width,
+            fixture_half_extents_m: fixture,
+        }
+    }
+
+    /// A part from a triangle mesh (STL or OBJ, by extension), with vertices in P in metres and the
+    /// lowest vertex on the resting surface (z = 0). The collider is the mesh's convex hull or a
+    /// VHACD convex decomposition.
+    pub fn from_mesh_file(path: &Path, spec: &MeshPartSpec) -> Result<Self, SimError> {
+        spec.validate()?;
+        let (vertices, triangles) = crate::mesh::read_mesh(path)?;
+        let min_z = vertices.iter().map(|v| v.z).fold(f32::INFINITY, f32::min);
+        if min_z.abs() > 1e-3 {
+            return Err(SimError::Invalid {
+                field: "mesh",
+                reason: format!(
+                    "{}: lowest vertex at z = {min_z} m; the part frame's origin must be on the \
+                     resting surface (lowest vertex at z = 0)",
+                    path.display()
+                ),
+            });
+        }
+        let shape = match spec.decomposition {
+            Decomposition::ConvexHull => {
+                SharedShape::convex_hull(&vertices).ok_or_else(|| SimError::Invalid {
+                    field: "mesh",
+                    reason: format!("{}: degenerate mesh, no convex hull", path.display()),
+                })?
+            }
+            Decomposition::Vhacd => SharedShape::convex_decomposition(&vertices, &triangles),
+        };
+        Ok(Self {
+            name: path
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "mesh".into()),
+            shape,
+            shape_pose_p: Pose::IDENTITY,
+            mass_kg: spec.mass_kg,
+            friction: spec.friction,
+            width_at_grasp_m: spec.width_at_grasp_m,
+            fixture_half_extents_m: None,
+        })
+    }
+
+    /// The part's name (P1, or the mesh file's stem).
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Width of the part between the pads at the grasp (m), which times the closing.
+    pub fn width_at_grasp_m(&self) -> f64 {
+        self.width_at_grasp_m
+    }
+
+    /// Height of the part's resting surface above the table top (m): the fixture's height or 0.
+    pub(crate) fn support_height_m(&self) -> f64 {
+        self.fixture_half_extents_m.map_or(0.0, |h| 2.0 * h[2])
+    }
+
+    /// The eight corners of the part's bounding box, in P: the part-fixed points whose motion
+    /// relative to the gripper measures slip.
+    pub(crate) fn bounding_corners_p(&self) -> [Vector; 8] {
+        let aabb = self.shape.compute_aabb(&self.shape_pose_p);
+        let (lo, hi) = (aabb.mins, aabb.maxs);
+        std::array::from_fn(|i| {
+            Vector::new(
+                if i & 1 == 0 { lo.x } else { hi.x },
+                if i & 2 == 0 { lo.y } else { hi.y },
+                if i & 4 == 0 { lo.z } else { hi.z },
+            )
+        })
+    }
+}
+
+/// How a mesh becomes a collider.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Decomposition {
+    /// The convex hull: exact for convex parts and the cheapest to simulate.
+    ConvexHull,
+    /// VHACD approximate convex decomposition (parry's defaults), for concave parts.
+    Vhacd,
+}
+
+/// Physical properties a mesh does not carry, given by the user.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MeshPartSpec {
+    /// Mass (kg), 0.001 to 50.
+    pub mass_kg: f64,
+    /// Friction coefficient, 0 to 2.
+    pub friction: f64,
+    /// Width of the part between the pads at the grasp (m), 0.001 to the 85 mm stroke.
+    pub width_at_grasp_m: f64,
+    /// Convex hull or VHACD decomposition.
+    pub decomposition: Decomposition,
+}
+
+impl MeshPartSpec {
+    fn validate(&self) -> Result<(), SimError> {
+        check_range("mass_kg", self.mass_kg, 1e-3, 50.0, "0.001 to 50 kg")?;
+        check_range("friction", self.friction, 0.0, 2.0, "0 to 2")?;
+        check_range(
+            "width_at_grasp_m",
+            self.width_at_grasp_m,
+            1e-3,
+            crate::gripper::STROKE_M - 1e-3,
+            "0.001 to 0.084 m (the stroke is 85 mm)",
+        )
+    }
+}
+
+/// A user part file (JSON): the mesh, its physical properties and its grasp strategy.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PartFile {
+    /// Format version, 1.
+    pub version: u32,
+    /// The STL or OBJ file, relative to the part file.
+    pub mesh: PathBuf,
+    /// Mass, friction, width at the grasp, decomposition.
+    #[serde(flatten)]
+    pub spec: MeshPartSpec,
+    /// Approach vector and grasp pose.
+    pub strategy: GraspStrategy,
+}
+
+impl PartFile {
+    /// Reads a part file and loads its mesh.
+    pub fn load(path: &Path) -> Result<(PartModel, GraspStrategy), SimError> {
+        let text = std::fs::read_to_string(path).map_err(|e| SimError::File {
+            path: path.to_path_buf(),
+            reason: e.to_string(),
+        })?;
+        let file: PartFile = serde_json::from_str(&text).map_err(|e| SimError::File {
+            path: path.to_path_buf(),
+            reason: e.to_string(),
+        })?;
+        if file.version != 1 {
+            return Err(SimError::OutOfRange {
+                field: "version",
+                value: f64::from(file.version),
+                allowed: "1",
+            });
+        }
+        file.strategy.validate()?;
+        let mesh_path = path.parent().unwrap_or(Path::new(".")).join(&file.mesh);
+        Ok((
+            PartModel::from_mesh_file(&mesh_path, &file.spec)?,
+            file.strategy,
+        ))
+    }
+}
