@@ -1,12 +1,18 @@
 //! `movegrasp`: the command-line entry point. It parses arguments and wires the pipeline crates;
 //! every error is reported once, here, with its context, and exits non-zero.
 
+mod bench_cmd;
 mod robot_cmd;
+mod simulate_cmd;
 
 use clap::{Parser, Subcommand};
 
 #[derive(Parser)]
-#[command(name = "movegrasp", version, about = "Plan mobile-manipulator pick-ups on the move")]
+#[command(
+    name = "movegrasp",
+    version,
+    about = "Plan mobile-manipulator pick-ups on the move"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -16,6 +22,10 @@ struct Cli {
 enum Command {
     /// Inspect the robot model: joints, limits, forward kinematics and Jacobian.
     Robot(robot_cmd::RobotArgs),
+    /// Simulate grasp rollouts: one offset, a grid of offsets, or offsets from a CSV.
+    Simulate(simulate_cmd::SimulateArgs),
+    /// Benchmarks printing JSON-able figures.
+    Bench(bench_cmd::BenchArgs),
 }
 
 fn main() {
@@ -29,6 +39,8 @@ fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Robot(args) => robot_cmd::run(args),
+        Command::Simulate(args) => simulate_cmd::run(args),
+        Command::Bench(args) => bench_cmd::run(args),
     };
     if let Err(err) = result {
         eprintln!("error: {err:#}");

@@ -14,6 +14,7 @@
 //! # Ok::<(), sim::SimError>(())
 //! ```
 
+pub mod cases;
 mod error;
 pub mod gripper;
 mod mesh;

@@ -32,7 +32,8 @@ pub enum OutcomeKind {
     /// Held between the pads, lifted, and moved less than the slip threshold relative to the
     /// gripper after the grasp.
     Success,
-    /// Not grasped, and the gripper pushed or tipped the part (moved or tilted past the knock
+    /// The gripper struck the table or the fixture (a crash, whatever became of the part), or the
+    /// part was not grasped and the gripper pushed or tipped it (moved or tilted past the knock
     /// thresholds by the grasp time).
     Knocked,
     /// Not grasped, and the part stayed where it was: the pads closed beside it or on nothing.
@@ -59,6 +60,8 @@ pub struct RolloutOutcome {
     pub offset: PartOffset,
     /// Both pads pressed on the part at the grasp time (T2 + settle).
     pub grasped: bool,
+    /// A pad pushed on the table or fixture, or the palm overlapped one.
+    pub struck_support: bool,
     /// How far the part's origin had moved from where it lay, at the grasp time (m).
     pub part_displacement_m: f64,
     /// How far the part had tilted from upright, at the grasp time (rad).
@@ -82,7 +85,8 @@ pub struct RolloutOutcome {
     pub end_s: f64,
     /// Physics steps simulated.
     pub steps: u32,
-    /// The rollout stopped at the grasp time because the part was not grasped.
+    /// The rollout stopped before the end of the hold because its label was decided: the gripper
+    /// struck a support, or the part was not grasped at the grasp time.
     pub stopped_early: bool,
 }
 

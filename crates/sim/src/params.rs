@@ -40,7 +40,7 @@ pub struct SimParams {
     /// slip is measured from then on. Default 0.05.
     pub grasp_settle_s: f64,
     /// After T2 the approach speed ramps down to zero over this time (s), while the gripper
-    /// lifts. Default 0.05.
+    /// lifts. Default 0.03.
     pub stop_time_s: f64,
     /// Vertical speed of the lift, from T2 on (m/s). Default 0.12.
     pub lift_speed_mps: f64,
@@ -77,7 +77,7 @@ impl Default for SimParams {
             pad_friction: 1.0,
             start_clearance_m: 0.01,
             grasp_settle_s: 0.05,
-            stop_time_s: 0.05,
+            stop_time_s: 0.03,
             lift_speed_mps: 0.12,
             lift_duration_s: 0.25,
             slip_threshold_m: 0.005,

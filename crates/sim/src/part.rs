@@ -6,7 +6,7 @@
 
 use std::path::{Path, PathBuf};
 
-use rapier3d::math::{Pose, Rotation, Vector};
+use rapier3d::math::{Pose, Vector};
 use rapier3d::parry::shape::SharedShape;
 use serde::{Deserialize, Serialize};
 
@@ -18,7 +18,8 @@ use crate::strategy::GraspStrategy;
 pub enum BuiltinPart {
     /// Upright block 40 x 40 x 80 mm, 0.2 kg, friction 0.8; side grasp at half height.
     P1,
-    /// Upright cylinder, 50 mm diameter, 100 mm tall, 0.25 kg, friction 0.8; side grasp.
+    /// Upright cylinder, 50 mm diameter, 100 mm tall, 0.25 kg, friction 0.8; side grasp. Simulated
+    /// as a 32-sided prism (vertices on the 25 mm radius).
     P2,
     /// Flat plate 120 x 80 x 8 mm, 0.15 kg, friction 0.8, on a 50 x 50 x 100 mm fixture; grasped
     /// across its thickness at its -x edge.
@@ -51,6 +52,24 @@ impl BuiltinPart {
     }
 }
 
+/// Sides of the prism standing in for P2's cylinder. parry's cylinder touches a flat pad at a
+/// single point, so the pads could not stop it tipping about the line between them; a prism
+/// touches along a line, as the real pads do.
+const CYLINDER_SIDES: usize = 32;
+
+/// Convex prism with `sides` vertical faces, vertices on a circle of `radius_m`, from z = 0 up to
+/// `height_m`.
+fn upright_prism(sides: usize, radius_m: f32, height_m: f32) -> SharedShape {
+    let mut points = Vec::with_capacity(2 * sides);
+    for i in 0..sides {
+        let a = std::f32::consts::TAU * i as f32 / sides as f32;
+        let (y, x) = a.sin_cos();
+        points.push(Vector::new(radius_m * x, radius_m * y, 0.0));
+        points.push(Vector::new(radius_m * x, radius_m * y, height_m));
+    }
+    SharedShape::convex_hull(&points).expect("a prism with >= 3 sides has a hull")
+}
+
 /// A part ready to be simulated: collision shape, mass, friction and what the closing timing needs.
 #[derive(Clone)]
 pub struct PartModel {
@@ -80,7 +99,6 @@ impl std::fmt::Debug for PartModel {
 impl PartModel {
     /// The built-in part with its documented geometry, mass and friction.
     pub fn builtin(part: BuiltinPart) -> Self {
-        let quarter_turn_x = Rotation::from_rotation_x(std::f32::consts::FRAC_PI_2);
         let (shape, pose, mass, width, fixture) = match part {
             BuiltinPart::P1 => (
                 SharedShape::cuboid(0.020, 0.020, 0.040),
@@ -89,10 +107,9 @@ impl PartModel {
                 0.040,
                 None,
             ),
-            // parry's cylinders stand along y: turn it upright.
             BuiltinPart::P2 => (
-                SharedShape::cylinder(0.050, 0.025),
-                Pose::from_parts(Vector::new(0.0, 0.0, 0.050), quarter_turn_x),
+                upright_prism(CYLINDER_SIDES, 0.025, 0.100),
+                Pose::IDENTITY,
                 0.25,
                 0.050,
                 None,

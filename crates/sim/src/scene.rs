@@ -24,6 +24,7 @@ pub(crate) struct Scene {
     pub part_collider: ColliderHandle,
     pub supports: Vec<ColliderHandle>,
     pub palm: RigidBodyHandle,
+    pub palm_collider: ColliderHandle,
     /// +y finger first.
     pub fingers: [RigidBodyHandle; 2],
     pub pads: [ColliderHandle; 2],
@@ -101,6 +102,7 @@ pub(crate) fn part_world(part: &PartModel, part_pose: Pose, params: &SimParams) 
         part_collider,
         supports,
         palm: RigidBodyHandle::invalid(),
+        palm_collider: ColliderHandle::invalid(),
         fingers: [RigidBodyHandle::invalid(); 2],
         pads: [ColliderHandle::invalid(); 2],
         joints: [ImpulseJointHandle::invalid(); 2],
@@ -159,7 +161,7 @@ pub(crate) fn add_gripper(
             .linvel(tcp_velocity),
     );
     let (palm_cuboid, palm_pose) = palm_shape();
-    world.insert_collider(
+    let palm_collider = world.insert_collider(
         ColliderBuilder::new(SharedShape::new(palm_cuboid))
             .position(palm_pose)
             .collision_groups(groups),
@@ -200,6 +202,7 @@ pub(crate) fn add_gripper(
         fingers[i] = finger;
     }
     scene.palm = palm;
+    scene.palm_collider = palm_collider;
     scene.fingers = fingers;
     scene.pads = pads;
     scene.joints = joints;

@@ -1,6 +1,7 @@
 //! `GraspSimulator`: runs rollouts of one part and grasp strategy at given speeds and offsets.
 
 use rapier3d::math::{Pose, Rotation, Vector};
+use rapier3d::parry::query;
 use rapier3d::prelude::*;
 use rayon::prelude::*;
 
@@ -223,6 +224,7 @@ impl GraspSimulator {
         let mut steps = 0u32;
         let mut t = start_s;
         let mut stopped_early = false;
+        let mut struck = false;
         let mut last_rate = closing.opening_rate_mps(start_s);
         loop {
             let t_next = start_s + f64::from(steps + 1) * dt;
@@ -243,9 +245,16 @@ impl GraspSimulator {
             scene.world.step();
             steps += 1;
             t = t_next;
-            let probe = Probe::read(&scene, dt);
+            let probe = Probe::read(&scene, dt, p.min_contact_force_n);
             if let Some(frames) = trace.as_deref_mut() {
                 frames.push(probe.frame(&scene, t));
+            }
+            if probe.struck_support && !struck {
+                struck = true;
+                if p.early_stop {
+                    stopped_early = true;
+                    break;
+                }
             }
             match &grasp_state {
                 None if t >= grasp_time_s - 1e-9 => {
@@ -256,10 +265,7 @@ impl GraspSimulator {
                             .all(|f| *f > p.min_contact_force_n),
                         displacement_m: (probe.part_pose.translation - start_pose.translation)
                             .length(),
-                        tilt_rad: (probe.part_pose.rotation * Vector::Z)
-                            .dot(Vector::Z)
-                            .clamp(-1.0, 1.0)
-                            .acos(),
+                        tilt_rad: tilt(&probe.part_pose),
                         corners_in_palm: corners
                             .map(|c| probe.palm_pose.inverse() * (probe.part_pose * c)),
                     };
@@ -283,13 +289,21 @@ impl GraspSimulator {
             }
         }
 
-        let last = Probe::read(&scene, dt);
-        let state = grasp_state.expect("the loop runs past the grasp time before it ends");
+        let last = Probe::read(&scene, dt, p.min_contact_force_n);
+        // A strike before the grasp time leaves no grasp state: judge the part where it is now.
+        let state = grasp_state.unwrap_or_else(|| GraspState {
+            grasped: false,
+            displacement_m: (last.part_pose.translation - start_pose.translation).length(),
+            tilt_rad: tilt(&last.part_pose),
+            corners_in_palm: [Vector::ZERO; 8],
+        });
         let held = last.pad_forces_n.iter().all(|f| *f > p.min_contact_force_n);
         let lift = f64::from(last.part_pose.translation.z - start_pose.translation.z);
         let lifted = lift >= p.min_lift_m && last.support_force_n <= p.min_contact_force_n;
         let slip_m = f64::from(slip);
-        let outcome = if held && lifted && !stopped_early {
+        let outcome = if struck {
+            OutcomeKind::Knocked
+        } else if held && lifted && !stopped_early {
             if slip_m <= p.slip_threshold_m {
                 OutcomeKind::Success
             } else {
@@ -311,6 +325,7 @@ impl GraspSimulator {
             sc_mps,
             offset,
             grasped: state.grasped,
+            struck_support: struck,
             part_displacement_m: f64::from(state.displacement_m),
             part_tilt_rad: f64::from(state.tilt_rad),
             slip_m,
@@ -325,6 +340,13 @@ impl GraspSimulator {
             stopped_early,
         })
     }
+}
+
+fn tilt(pose: &Pose) -> f32 {
+    (pose.rotation * Vector::Z)
+        .dot(Vector::Z)
+        .clamp(-1.0, 1.0)
+        .acos()
 }
 
 /// The part's state when the grasp is judged (T2 + settle).
@@ -342,10 +364,12 @@ struct Probe {
     opening_m: f32,
     pad_forces_n: [f64; 2],
     support_force_n: f64,
+    /// A pad pushes on the table or fixture, or the palm overlaps one.
+    struck_support: bool,
 }
 
 impl Probe {
-    fn read(scene: &Scene, dt: f64) -> Self {
+    fn read(scene: &Scene, dt: f64, min_force_n: f64) -> Self {
         let np = &scene.world.narrow_phase;
         // Speculative contacts exist well before touching; only an impulse means a push.
         let force = |a: ColliderHandle, b: ColliderHandle| {
@@ -353,7 +377,21 @@ impl Probe {
                 .map_or(0.0, |pair| f64::from(pair.total_impulse_magnitude()) / dt)
         };
         let bodies = &scene.world.bodies;
+        let colliders = &scene.world.colliders;
         let palm_pose = *bodies[scene.palm].position();
+        // A kinematic palm gets no contacts with fixed bodies: test its overlap directly.
+        let palm = &colliders[scene.palm_collider];
+        let struck_support = scene.supports.iter().any(|s| {
+            let support = &colliders[*s];
+            scene.pads.iter().any(|pad| force(*pad, *s) > min_force_n)
+                || query::intersection_test(
+                    palm.position(),
+                    palm.shape(),
+                    support.position(),
+                    support.shape(),
+                )
+                .is_ok_and(|i| i.intersecting)
+        });
         let inv = palm_pose.inverse();
         let y = |h: RigidBodyHandle| (inv * bodies[h].position().translation).y;
         Self {
@@ -366,6 +404,7 @@ impl Probe {
                 .iter()
                 .map(|s| force(*s, scene.part_collider))
                 .sum(),
+            struck_support,
         }
     }
 
