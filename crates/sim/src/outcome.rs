@@ -29,8 +29,9 @@ impl PartOffset {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum OutcomeKind {
-    /// Held between the pads, lifted, and moved less than the slip threshold relative to the
-    /// gripper after the grasp.
+    /// Grasped at the grasp time (both pads pressing on it at T2 + settle), still held and lifted
+    /// at the end of the hold, and moved less than the slip threshold relative to the gripper in
+    /// between.
     Success,
     /// The gripper struck the table or the fixture (a crash, whatever became of the part), or the
     /// part was not grasped and the gripper pushed or tipped it (moved or tilted past the knock
@@ -38,8 +39,8 @@ pub enum OutcomeKind {
     Knocked,
     /// Not grasped, and the part stayed where it was: the pads closed beside it or on nothing.
     Missed,
-    /// Held and lifted at the end, but it moved more than the slip threshold relative to the
-    /// gripper after the grasp.
+    /// Grasped, held and lifted at the end, but it moved more than the slip threshold relative to
+    /// the gripper after the grasp.
     Slipped,
     /// Grasped at the grasp time but no longer held and lifted at the end of the hold.
     Dropped,

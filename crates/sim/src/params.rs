@@ -59,8 +59,9 @@ pub struct SimParams {
     pub knock_distance_m: f64,
     /// ... or if it tilted more than this (rad). Default 0.1.
     pub knock_tilt_rad: f64,
-    /// Stop a rollout at the grasp time when neither an ungrasped part can still count as a
-    /// success. Default true; false runs every rollout to the end of the hold.
+    /// Stop a rollout as soon as its label is decided: when the gripper strikes the table or
+    /// fixture, or when the part is not grasped at the grasp time (success requires both). The
+    /// labels are the same either way; false runs every rollout to the end of the hold.
     pub early_stop: bool,
 }
 

@@ -19,7 +19,7 @@ pub enum BuiltinPart {
     /// Upright block 40 x 40 x 80 mm, 0.2 kg, friction 0.8; side grasp at half height.
     P1,
     /// Upright cylinder, 50 mm diameter, 100 mm tall, 0.25 kg, friction 0.8; side grasp. Simulated
-    /// as a 32-sided prism (vertices on the 25 mm radius).
+    /// as a 32-sided prism 50 mm across its faces (50.1 mm across its vertical edges).
     P2,
     /// Flat plate 120 x 80 x 8 mm, 0.15 kg, friction 0.8, on a 50 x 50 x 100 mm fixture; grasped
     /// across its thickness at its -x edge.
@@ -57,17 +57,31 @@ impl BuiltinPart {
 /// touches along a line, as the real pads do.
 const CYLINDER_SIDES: usize = 32;
 
-/// Convex prism with `sides` vertical faces, vertices on a circle of `radius_m`, from z = 0 up to
-/// `height_m`.
+/// Convex prism with `sides` vertical faces (a multiple of 4) at distance `radius_m` from the
+/// axis, two of them facing +-y so the pads meet faces at zero yaw, up to `height_m`, standing on
+/// a square foot. A many-sided polygon resting on a face creeps on
+/// rapier's contacts (millimetres per second at 32 sides); the 1 mm square foot inside its
+/// footprint gives the resting contact a plain four-point patch, while the pads touch the sides.
 fn upright_prism(sides: usize, radius_m: f32, height_m: f32) -> SharedShape {
+    const FOOT_M: f32 = 0.001;
+    let half_facet = std::f32::consts::PI / sides as f32;
+    let vertex_radius = radius_m / half_facet.cos();
     let mut points = Vec::with_capacity(2 * sides);
     for i in 0..sides {
-        let a = std::f32::consts::TAU * i as f32 / sides as f32;
+        let a = (2 * i + 1) as f32 * half_facet;
         let (y, x) = a.sin_cos();
-        points.push(Vector::new(radius_m * x, radius_m * y, 0.0));
-        points.push(Vector::new(radius_m * x, radius_m * y, height_m));
+        points.push(Vector::new(vertex_radius * x, vertex_radius * y, FOOT_M));
+        points.push(Vector::new(vertex_radius * x, vertex_radius * y, height_m));
     }
-    SharedShape::convex_hull(&points).expect("a prism with >= 3 sides has a hull")
+    let prism = SharedShape::convex_hull(&points).expect("a prism with >= 3 sides has a hull");
+    let half_side = 0.7 * radius_m;
+    // From the table up into the prism's bottom by 0.1 mm.
+    let foot_half_height = (FOOT_M + 1e-4) / 2.0;
+    let foot = SharedShape::cuboid(half_side, half_side, foot_half_height);
+    SharedShape::compound(vec![
+        (Pose::IDENTITY, prism),
+        (Pose::translation(0.0, 0.0, foot_half_height), foot),
+    ])
 }
 
 /// A part ready to be simulated: collision shape, mass, friction and what the closing timing needs.

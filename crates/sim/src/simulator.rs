@@ -303,7 +303,7 @@ impl GraspSimulator {
         let slip_m = f64::from(slip);
         let outcome = if struck {
             OutcomeKind::Knocked
-        } else if held && lifted && !stopped_early {
+        } else if state.grasped && held && lifted && !stopped_early {
             if slip_m <= p.slip_threshold_m {
                 OutcomeKind::Success
             } else {
