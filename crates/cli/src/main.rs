@@ -23,7 +23,7 @@ enum Command {
     /// Inspect the robot model: joints, limits, forward kinematics and Jacobian.
     Robot(robot_cmd::RobotArgs),
     /// Simulate grasp rollouts: one offset, a grid of offsets, or offsets from a CSV.
-    Simulate(simulate_cmd::SimulateArgs),
+    Simulate(Box<simulate_cmd::SimulateArgs>),
     /// Benchmarks printing JSON-able figures.
     Bench(bench_cmd::BenchArgs),
 }
@@ -39,7 +39,7 @@ fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Robot(args) => robot_cmd::run(args),
-        Command::Simulate(args) => simulate_cmd::run(args),
+        Command::Simulate(args) => simulate_cmd::run(*args),
         Command::Bench(args) => bench_cmd::run(args),
     };
     if let Err(err) = result {
