@@ -15,10 +15,10 @@ pub struct SimulateArgs {
     #[arg(long)]
     part: String,
     /// Gripper speed along the approach vector S_g (m/s).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     sg: f64,
     /// Closing speed S_c (m/s), 0.02-0.15.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     sc: f64,
     /// Offset along the approach vector (mm).
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
