@@ -44,7 +44,9 @@ pub struct SimParams {
     pub stop_time_s: f64,
     /// Vertical speed of the lift, from T2 on (m/s). Default 0.12.
     pub lift_speed_mps: f64,
-    /// Duration of the lift, which is the hold period (s). Default 0.25 (30 mm).
+    /// Duration of the lift, which is the hold period (s). Default 0.15 (18 mm): holding 0.5 s
+    /// instead changed none of the 918 labels of the bench mix and the agreement grid, 0.1 s
+    /// changed one.
     pub lift_duration_s: f64,
     /// A part-fixed point (worst corner of the part's bounding box) may move at most this much
     /// relative to the gripper between the grasp and the end of the hold (m). Default 0.005.
@@ -80,7 +82,7 @@ impl Default for SimParams {
             grasp_settle_s: 0.05,
             stop_time_s: 0.03,
             lift_speed_mps: 0.12,
-            lift_duration_s: 0.25,
+            lift_duration_s: 0.15,
             slip_threshold_m: 0.005,
             min_lift_m: 0.01,
             min_contact_force_n: 1.0,

@@ -248,5 +248,6 @@ fn the_trace_follows_the_rollout_step_by_step() {
     let closing = (a.opening_m - b.opening_m) / (b.t_s - a.t_s);
     assert!((closing - 0.1).abs() < 2e-3, "closing speed {closing}");
     let last = trace.frames.last().unwrap();
-    assert!((last.part.position_m[2] - 0.030).abs() < 3e-3);
+    let lift = sim.params().lift_speed_mps * sim.params().lift_duration_s;
+    assert!((f64::from(last.part.position_m[2]) - lift).abs() < 3e-3);
 }

@@ -44,8 +44,10 @@ fn zero_offset_succeeds_for_every_part_at_moderate_speeds() {
                 (o.final_gap_m - width).abs() < 1.5e-3,
                 "{part:?}: gap {o:?}"
             );
-            // It rose with the gripper (30 mm lift) and did not move in the pads.
-            assert!((o.lift_m - 0.030).abs() < 3e-3, "{part:?}: lift {o:?}");
+            // It rose with the gripper and did not move in the pads.
+            let p = sim.params();
+            let lift = p.lift_speed_mps * p.lift_duration_s;
+            assert!((o.lift_m - lift).abs() < 3e-3, "{part:?}: lift {o:?}");
             assert!(o.slip_m < 5e-3);
             // T2 - T1 follows SPEC section 1, not the full-closure time.
             assert!((-o.t1_s - (0.085 - width) / sc).abs() < 1e-12);
