@@ -211,3 +211,9 @@ fn labels_agree_with_a_four_times_finer_timestep_on_the_full_grid() {
         "{agreeing} of {cells} cells agree"
     );
 }
+
+#[test]
+fn a_simulator_can_be_shared_across_threads() {
+    fn shareable<T: Send + Sync>(_: &T) {}
+    shareable(&simulator(BuiltinPart::P2));
+}
