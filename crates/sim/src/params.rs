@@ -11,8 +11,8 @@ use crate::error::{check_range, SimError};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct SimParams {
-    /// Physics timestep (s). Default 1/240 s: labels agree with a 4x finer step on the agreement
-    /// grid (README). Allowed 1/5000 to 1/60 s.
+    /// Physics timestep (s). Default 1/240 s: its labels agree with a 4x finer step on 98% of the
+    /// agreement grid, as finer steps do (README); 1/180 s does worse. Allowed 1/5000 to 1/60 s.
     pub dt_s: f64,
     /// Solver iterations per step (rapier's `num_solver_iterations`). Default 8: with 4 a plate held at
     /// its edge pivots in the pads.
@@ -34,7 +34,9 @@ pub struct SimParams {
     /// part's own friction. Default 1.0.
     pub pad_friction: f64,
     /// The simulation starts when some gripper collider comes within this distance of the part or
-    /// its fixture (m); before that nothing can touch, so nothing is lost. Default 0.01.
+    /// its fixture (m). The start-time search guarantees at least half of it before the start,
+    /// and it must be at least twice rapier's contact prediction distance (0.02 length units), so
+    /// no contact, not even a speculative one, exists before the simulation starts. Default 0.005.
     pub start_clearance_m: f64,
     /// The grasp is judged this long after T2 (s): both pads must press on the part then, and
     /// slip is measured from then on. Default 0.05.
@@ -78,7 +80,7 @@ impl Default for SimParams {
             grip_force_n: 50.0,
             finger_mass_kg: 0.2,
             pad_friction: 1.0,
-            start_clearance_m: 0.01,
+            start_clearance_m: 0.005,
             grasp_settle_s: 0.05,
             stop_time_s: 0.03,
             lift_speed_mps: 0.12,
@@ -198,6 +200,19 @@ impl SimParams {
             3.2,
             "0 to pi rad",
         )?;
+        let prediction_m = f64::from(
+            rapier3d::prelude::IntegrationParameters::default().normalized_prediction_distance,
+        ) * self.length_unit_m;
+        if self.start_clearance_m < 2.0 * prediction_m {
+            return Err(SimError::Invalid {
+                field: "start_clearance_m",
+                reason: format!(
+                    "{} m must be at least twice the contact prediction distance ({} m at \
+                     length_unit_m = {})",
+                    self.start_clearance_m, prediction_m, self.length_unit_m
+                ),
+            });
+        }
         if self.grasp_settle_s >= self.lift_duration_s {
             return Err(SimError::Invalid {
                 field: "grasp_settle_s",
