@@ -26,7 +26,13 @@ mod scene;
 mod simulator;
 mod strategy;
 
+/// The rigid-motion types of the API (rapier3d 0.36's glam-based `Pose`, `Rotation`, `Vector`).
+pub mod math {
+    pub use rapier3d::math::{Pose, Rotation, Vector};
+}
+
 pub use error::SimError;
+pub use gripper::ClosingProfile;
 pub use motion::PalmMotion;
 pub use outcome::{OutcomeKind, PartOffset, PoseRecord, RolloutOutcome, Trace, TraceFrame};
 pub use params::SimParams;

@@ -120,6 +120,12 @@ pub(crate) fn palm_shape() -> (Cuboid, Pose) {
     )
 }
 
+/// Distance from the TCP to the farthest point of the gripper (m): the palm's far corner.
+pub(crate) fn gripper_reach_m() -> f32 {
+    let (palm, pose) = palm_shape();
+    (pose.translation.abs() + palm.half_extents).length()
+}
+
 /// Pad collider shape and its pose in its finger's frame (origin at the inner face centre).
 pub(crate) fn pad_shape(side: f32) -> (Cuboid, Pose) {
     let half = Vector::new(

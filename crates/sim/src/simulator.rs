@@ -70,7 +70,8 @@ impl GraspSimulator {
         sc_mps: f64,
         offset: PartOffset,
     ) -> Result<RolloutOutcome, SimError> {
-        self.run(sg_mps, sc_mps, offset, None)
+        let (motion, closing) = self.constant_approach(sg_mps, sc_mps)?;
+        self.run(&motion, &closing, offset, None)
     }
 
     /// One rollout with its per-step trace.
@@ -80,8 +81,9 @@ impl GraspSimulator {
         sc_mps: f64,
         offset: PartOffset,
     ) -> Result<Trace, SimError> {
+        let (motion, closing) = self.constant_approach(sg_mps, sc_mps)?;
         let mut frames = Vec::new();
-        let outcome = self.run(sg_mps, sc_mps, offset, Some(&mut frames))?;
+        let outcome = self.run(&motion, &closing, offset, Some(&mut frames))?;
         Ok(Trace {
             version: 1,
             part: self.part.name.clone(),
@@ -89,6 +91,38 @@ impl GraspSimulator {
             frames,
             outcome,
         })
+    }
+
+    /// One rollout of any palm motion and closing profile (times relative to T2), e.g. a planned
+    /// gripper motion replayed against an offset part. The grasp is judged at T2 + settle and
+    /// the rollout ends at the motion's end; `sg_mps` in the outcome is the TCP's speed arriving
+    /// at T2.
+    pub fn rollout_motion(
+        &self,
+        motion: &PalmMotion,
+        closing: &ClosingProfile,
+        offset: PartOffset,
+    ) -> Result<RolloutOutcome, SimError> {
+        let (lo, hi) = CLOSING_SPEED_RANGE_MPS;
+        check_range(
+            "closing_speed_mps",
+            closing.closing_speed_mps,
+            lo,
+            hi,
+            "0.02 to 0.15 m/s (Robotiq 2F-85)",
+        )?;
+        check_range("t1_s", closing.t1_s, -100.0, 100.0, "-100 to 100 s")?;
+        if motion.end_s() < self.params.grasp_settle_s + self.params.dt_s {
+            return Err(SimError::Invalid {
+                field: "times_s",
+                reason: format!(
+                    "the motion must run past the grasp time (T2 + {} s); it ends at {} s",
+                    self.params.grasp_settle_s,
+                    motion.end_s()
+                ),
+            });
+        }
+        self.run(motion, closing, offset, None)
     }
 
     /// Rollouts of many offsets at one speed pair, in parallel (one world each), in input order.
@@ -122,11 +156,30 @@ impl GraspSimulator {
         Ok(f64::from(drift))
     }
 
-    fn check_inputs(&self, sg_mps: f64, sc_mps: f64, offset: PartOffset) -> Result<(), SimError> {
+    /// The SPEC section 1 motion and closing profile for a speed pair.
+    fn constant_approach(
+        &self,
+        sg_mps: f64,
+        sc_mps: f64,
+    ) -> Result<(PalmMotion, ClosingProfile), SimError> {
         let (lo, hi) = APPROACH_SPEED_RANGE_MPS;
         check_range("sg_mps", sg_mps, lo, hi, "0.001 to 2 m/s")?;
         let (lo, hi) = CLOSING_SPEED_RANGE_MPS;
         check_range("sc_mps", sc_mps, lo, hi, "0.02 to 0.15 m/s (Robotiq 2F-85)")?;
+        let p = &self.params;
+        let motion = PalmMotion::ConstantApproach {
+            grasp_pose: self.strategy.tcp_pose_p(),
+            approach: self.strategy.approach(),
+            speed_mps: sg_mps as f32,
+            stop_time_s: p.stop_time_s as f32,
+            lift_speed_mps: p.lift_speed_mps as f32,
+            lift_duration_s: p.lift_duration_s as f32,
+        };
+        let closing = ClosingProfile::timed_for_contact_at(0.0, self.part.width_at_grasp_m, sc_mps);
+        Ok((motion, closing))
+    }
+
+    fn check_offset(&self, offset: PartOffset) -> Result<(), SimError> {
         check_range(
             "dx_m",
             offset.dx_m,
@@ -160,10 +213,13 @@ impl GraspSimulator {
     /// than c/2. Nothing touches the part before the returned time.
     fn start_time(&self, motion: &PalmMotion, closing: &ClosingProfile, part_pose: Pose) -> f64 {
         let clearance = self.params.start_clearance_m as f32;
-        let v_max = motion.approach_speed_bound_mps() + closing.closing_speed_mps as f32 / 2.0;
-        // 2 m back: farther than any part (1 m) plus the gripper can reach.
-        let mut t = -2.0 / f64::from(motion.approach_speed_bound_mps());
-        t = t.min(closing.t1_s - 0.1);
+        let v_max = motion.speed_bound_mps(scene::gripper_reach_m())
+            + closing.closing_speed_mps as f32 / 2.0;
+        // The constant approach starts 2 m back: farther than any part (1 m) plus the gripper.
+        let mut t = motion.search_from_s();
+        if matches!(motion, PalmMotion::ConstantApproach { .. }) {
+            t = t.min(closing.t1_s - 0.1);
+        }
         while t < 0.0 {
             let d = scene::gripper_part_distance(
                 &self.part,
@@ -181,25 +237,17 @@ impl GraspSimulator {
 
     fn run(
         &self,
-        sg_mps: f64,
-        sc_mps: f64,
+        motion: &PalmMotion,
+        closing: &ClosingProfile,
         offset: PartOffset,
         mut trace: Option<&mut Vec<TraceFrame>>,
     ) -> Result<RolloutOutcome, SimError> {
-        self.check_inputs(sg_mps, sc_mps, offset)?;
+        self.check_offset(offset)?;
         let p = &self.params;
         let dt = p.dt_s;
-        let closing = ClosingProfile::timed_for_contact_at(0.0, self.part.width_at_grasp_m, sc_mps);
-        let motion = PalmMotion::ConstantApproach {
-            grasp_pose: self.strategy.tcp_pose_p(),
-            approach: self.strategy.approach(),
-            speed_mps: sg_mps as f32,
-            stop_time_s: p.stop_time_s as f32,
-            lift_speed_mps: p.lift_speed_mps as f32,
-            lift_duration_s: p.lift_duration_s as f32,
-        };
+        let sc_mps = closing.closing_speed_mps;
         let part_pose = self.part_pose(offset);
-        let start_s = self.start_time(&motion, &closing, part_pose);
+        let start_s = self.start_time(motion, closing, part_pose);
 
         let mut scene = scene::part_world(&self.part, part_pose, p);
         let tcp0 = motion.tcp_pose(start_s);
@@ -216,7 +264,7 @@ impl GraspSimulator {
         );
 
         let grasp_time_s = p.grasp_settle_s;
-        let end_s = p.lift_duration_s;
+        let end_s = motion.end_s();
         let corners = self.part.bounding_corners_p();
         let start_pose = part_pose;
         let mut grasp_state: Option<GraspState> = None;
@@ -321,7 +369,7 @@ impl GraspSimulator {
         Ok(RolloutOutcome {
             success: outcome == OutcomeKind::Success,
             outcome,
-            sg_mps,
+            sg_mps: motion.speed_at_t2_mps(),
             sc_mps,
             offset,
             grasped: state.grasped,

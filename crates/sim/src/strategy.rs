@@ -86,8 +86,8 @@ impl GraspStrategy {
         Ok(())
     }
 
-    /// The TCP pose at the grasp, in P.
-    pub(crate) fn tcp_pose_p(&self) -> Pose {
+    /// The TCP pose at the grasp, in P (call `validate` first).
+    pub fn tcp_pose_p(&self) -> Pose {
         let z = vec3(self.tcp_z_axis_p).normalize();
         let y = (vec3(self.tcp_y_axis_p) - z * vec3(self.tcp_y_axis_p).dot(z)).normalize();
         let x = y.cross(z);
@@ -96,7 +96,7 @@ impl GraspStrategy {
     }
 
     /// Unit approach vector.
-    pub(crate) fn approach(&self) -> Vector {
+    pub fn approach(&self) -> Vector {
         vec3(self.approach_b).normalize()
     }
 }
