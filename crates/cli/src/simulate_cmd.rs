@@ -325,3 +325,82 @@ fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
     std::fs::rename(&tmp, path).with_context(|| format!("cannot write {}", path.display()))?;
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+
+    #[derive(Parser)]
+    struct Cli {
+        #[command(flatten)]
+        args: SimulateArgs,
+    }
+
+    fn parse(line: &[&str]) -> SimulateArgs {
+        Cli::try_parse_from(std::iter::once("simulate").chain(line.iter().copied()))
+            .expect("valid arguments")
+            .args
+    }
+
+    #[test]
+    fn ranges_parse_and_bad_ranges_name_the_flag() {
+        assert_eq!(
+            parse_range("grid-dy-mm", "-2:2:5").unwrap(),
+            [-2.0, -1.0, 0.0, 1.0, 2.0]
+        );
+        assert_eq!(parse_range("grid-dy-mm", "3:3:1").unwrap(), [3.0]);
+        for bad in ["2:-2:5", "0:1", "a:1:2", "0:1:0", "0:1:5000"] {
+            let err = parse_range("grid-dy-mm", bad).unwrap_err().to_string();
+            assert!(err.starts_with("--grid-dy-mm"), "{bad}: {err}");
+        }
+    }
+
+    #[test]
+    fn a_grid_batch_writes_one_row_per_offset() {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("p1.csv");
+        let out_text = out.to_str().unwrap();
+        run(parse(&[
+            "--part",
+            "P1",
+            "--sg",
+            "0.1",
+            "--sc",
+            "0.1",
+            "--grid-dy-mm=-30:30:3",
+            "--out",
+            out_text,
+        ]))
+        .unwrap();
+        let mut reader = csv::Reader::from_path(&out).unwrap();
+        let rows: Vec<csv::StringRecord> = reader.records().map(|r| r.unwrap()).collect();
+        assert_eq!(rows.len(), 3);
+        // dy = -30 and +30 mm miss the block, the centred one is grasped.
+        let success: Vec<&str> = rows.iter().map(|r| &r[5]).collect();
+        assert_eq!(success, ["false", "true", "false"]);
+        assert!(!dir.path().join(".p1.csv.tmp").exists());
+    }
+
+    #[test]
+    fn batches_need_an_output_and_single_runs_refuse_one() {
+        let err = run(parse(&[
+            "--part",
+            "P1",
+            "--sg",
+            "0.1",
+            "--sc",
+            "0.1",
+            "--grid-dy-mm=0:1:2",
+        ]))
+        .unwrap_err();
+        assert!(err.to_string().contains("--out"), "{err}");
+        let err = run(parse(&[
+            "--part", "P1", "--sg", "0.1", "--sc", "0.1", "--out", "x.csv",
+        ]))
+        .unwrap_err();
+        assert!(err.to_string().contains("--out is for batches"), "{err}");
+        let err = run(parse(&["--part", "P7", "--sg", "0.1", "--sc", "0.1"])).unwrap_err();
+        assert!(err.to_string().contains("unknown part"), "{err}");
+    }
+}
