@@ -6,7 +6,7 @@
 
 use std::path::Path;
 
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::{JointVector, KinematicsData, RobotError, RobotModel};
@@ -22,6 +22,8 @@ struct CollisionFile {
     #[serde(default)]
     ignore_pairs: Vec<[String; 2]>,
     spheres: Vec<SphereEntry>,
+    #[serde(default)]
+    boxes: Vec<BoxEntry>,
 }
 
 #[derive(Debug, Deserialize, Serialize)]
@@ -30,6 +32,23 @@ struct SphereEntry {
     link: String,
     center_m: [f64; 3],
     radius_m: f64,
+    /// Whether the sphere takes part in self-collision (bodies with a box use the box instead).
+    #[serde(default = "default_true")]
+    self_collision: bool,
+}
+
+fn default_true() -> bool {
+    true
+}
+
+/// A box fixed to a link (axes along the link frame's), used for self-collision against the
+/// spheres of other bodies: exact where the body really is a box, like the base.
+#[derive(Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+struct BoxEntry {
+    link: String,
+    center_m: [f64; 3],
+    half_extents_m: [f64; 3],
 }
 
 /// A sphere fixed to a link, stored in the frame of the movable joint that carries the link.
@@ -39,6 +58,28 @@ pub struct CollisionSphere {
     pub joint: usize,
     pub center_in_joint_frame: Vector3<f64>,
     pub radius_m: f64,
+    pub self_collision: bool,
+}
+
+/// A box fixed to a link, stored in the frame of the movable joint that carries the link.
+#[derive(Clone, Debug)]
+pub struct CollisionBox {
+    pub link: String,
+    pub joint: usize,
+    pub rotation_in_joint_frame: Matrix3<f64>,
+    pub center_in_joint_frame: Vector3<f64>,
+    pub half_extents_m: Vector3<f64>,
+}
+
+/// What a robot sphere's distance is measured to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Partner {
+    /// `other` indexes the obstacles.
+    Obstacle,
+    /// `other` indexes [`CollisionModel::spheres`].
+    Sphere,
+    /// `other` indexes [`CollisionModel::boxes`].
+    Box,
 }
 
 /// A box obstacle with vertical z, e.g. a table: centre, heading and half extents.
@@ -59,14 +100,18 @@ pub struct SignedDistance {
     pub gradient: JointVector<f64>,
     /// Index of the robot sphere.
     pub sphere: usize,
-    /// Index of the obstacle, or of the second sphere for self-collision.
+    /// Index of the obstacle, second sphere or box, as `partner` says.
     pub other: usize,
+    pub partner: Partner,
 }
 
 #[derive(Clone, Debug)]
 pub struct CollisionModel {
     spheres: Vec<CollisionSphere>,
+    boxes: Vec<CollisionBox>,
     self_pairs: Vec<(usize, usize)>,
+    /// (box, sphere) pairs checked for self-collision.
+    box_pairs: Vec<(usize, usize)>,
     /// Self pairs grouped by body, for pruning: (first body, spheres of the second body).
     body_pairs: Vec<(usize, Vec<usize>)>,
     bodies: Vec<Body>,
@@ -81,6 +126,22 @@ struct Body {
     box_max: Vector3<f64>,
 }
 
+/// Signed distance from a point to an axis-aligned box centred at the origin, and its unit
+/// gradient, both in the box frame.
+fn box_distance_local(local: &Vector3<f64>, half: &Vector3<f64>) -> (f64, Vector3<f64>) {
+    let q = local.abs() - half;
+    let outside = q.map(|v| v.max(0.0));
+    if outside.norm() > 0.0 {
+        let n = outside.norm();
+        (n, outside.component_mul(&local.map(f64::signum)) / n)
+    } else {
+        let k = (0..3).max_by(|&i, &j| q[i].total_cmp(&q[j])).unwrap_or(0);
+        let mut g = Vector3::zeros();
+        g[k] = local[k].signum();
+        (q[k], g)
+    }
+}
+
 impl BoxObstacle {
     /// Signed distance from a world point to the box and its unit gradient (world frame).
     pub fn signed_distance(&self, p: &Vector3<f64>) -> (f64, Vector3<f64>) {
@@ -88,18 +149,7 @@ impl BoxObstacle {
         let d = p - Vector3::from(self.center_m);
         // World to box frame: rotate by -yaw about z.
         let local = Vector3::new(c * d.x + s * d.y, -s * d.x + c * d.y, d.z);
-        let h = Vector3::from(self.half_extents_m);
-        let q = local.abs() - h;
-        let outside = q.map(|v| v.max(0.0));
-        let (dist, grad_local) = if outside.norm() > 0.0 {
-            let n = outside.norm();
-            (n, outside.component_mul(&local.map(f64::signum)) / n)
-        } else {
-            let k = (0..3).max_by(|&i, &j| q[i].total_cmp(&q[j])).unwrap_or(0);
-            let mut g = Vector3::zeros();
-            g[k] = local[k].signum();
-            (q[k], g)
-        };
+        let (dist, grad_local) = box_distance_local(&local, &Vector3::from(self.half_extents_m));
         let grad = Vector3::new(
             c * grad_local.x - s * grad_local.y,
             s * grad_local.x + c * grad_local.y,
@@ -180,6 +230,40 @@ impl CollisionModel {
                 joint,
                 center_in_joint_frame: link.offset.transform_point(&Vector3::from(s.center_m)),
                 radius_m: s.radius_m,
+                self_collision: s.self_collision,
+            });
+        }
+        let mut boxes = Vec::with_capacity(file.boxes.len());
+        for (i, b) in file.boxes.iter().enumerate() {
+            let link = model.link(&b.link).ok_or_else(|| {
+                err(format!(
+                    "boxes[{i}].link = `{}` is not a link of the URDF",
+                    b.link
+                ))
+            })?;
+            let joint = link.parent_joint.ok_or_else(|| {
+                err(format!(
+                    "boxes[{i}].link = `{}` does not move with the robot",
+                    b.link
+                ))
+            })?;
+            let finite = b
+                .center_m
+                .iter()
+                .chain(&b.half_extents_m)
+                .all(|v| v.is_finite());
+            if !finite || b.half_extents_m.iter().any(|&h| h <= 0.0) {
+                return Err(err(format!(
+                    "boxes[{i}]: half_extents_m = {:?} must be positive and center_m finite",
+                    b.half_extents_m
+                )));
+            }
+            boxes.push(CollisionBox {
+                link: b.link.clone(),
+                joint,
+                rotation_in_joint_frame: link.offset.rotation,
+                center_in_joint_frame: link.offset.transform_point(&Vector3::from(b.center_m)),
+                half_extents_m: Vector3::from(b.half_extents_m),
             });
         }
         for (i, [a, b]) in file.ignore_pairs.iter().enumerate() {
@@ -196,15 +280,22 @@ impl CollisionModel {
                 .iter()
                 .any(|[x, y]| (x == a && y == b) || (x == b && y == a))
         };
+        let checked = |a: &CollisionSphere, joint: usize, link: &str| {
+            a.self_collision && a.joint.abs_diff(joint) > 1 && !ignored(&a.link, link)
+        };
         let mut self_pairs = Vec::new();
         for i in 0..spheres.len() {
             for j in i + 1..spheres.len() {
                 let (a, b) = (&spheres[i], &spheres[j]);
-                if a.joint.abs_diff(b.joint) > 1 && !ignored(&a.link, &b.link) {
+                if b.self_collision && checked(a, b.joint, &b.link) {
                     self_pairs.push((i, j));
                 }
             }
         }
+        let box_pairs = (0..boxes.len())
+            .flat_map(|b| (0..spheres.len()).map(move |s| (b, s)))
+            .filter(|&(b, s)| checked(&spheres[s], boxes[b].joint, &boxes[b].link))
+            .collect();
         // The same rule per body: (body, every sphere of a later body it is checked against).
         let bodies = group_bodies(&spheres);
         let mut body_pairs: Vec<(usize, Vec<usize>)> = Vec::new();
@@ -224,7 +315,9 @@ impl CollisionModel {
         }
         Ok(Self {
             spheres,
+            boxes,
             self_pairs,
+            box_pairs,
             body_pairs,
             bodies,
         })
@@ -232,6 +325,26 @@ impl CollisionModel {
 
     pub fn spheres(&self) -> &[CollisionSphere] {
         &self.spheres
+    }
+
+    pub fn boxes(&self) -> &[CollisionBox] {
+        &self.boxes
+    }
+
+    /// Signed distance from a world point to box `b` and its unit gradient (world frame).
+    fn box_distance(
+        &self,
+        data: &KinematicsData<f64>,
+        b: usize,
+        p: &Vector3<f64>,
+    ) -> (f64, Vector3<f64>) {
+        let bx = &self.boxes[b];
+        let frame = &data.joint_frames[bx.joint];
+        let rotation = frame.rotation * bx.rotation_in_joint_frame;
+        let center = frame.transform_point(&bx.center_in_joint_frame);
+        let local = rotation.transpose() * (p - center);
+        let (d, g) = box_distance_local(&local, &bx.half_extents_m);
+        (d, rotation * g)
     }
 
     /// Pairs of sphere indices checked for self-collision.
@@ -265,6 +378,7 @@ impl CollisionModel {
                     gradient: jac.transpose() * n,
                     sphere: i,
                     other: k,
+                    partner: Partner::Obstacle,
                 });
             }
         }
@@ -293,6 +407,22 @@ impl CollisionModel {
                 gradient: (ja - jb).transpose() * u,
                 sphere: i,
                 other: j,
+                partner: Partner::Sphere,
+            });
+        }
+        for &(b, i) in &self.box_pairs {
+            let s = &self.spheres[i];
+            let c = self.sphere_center(data, i);
+            let (d, n) = self.box_distance(data, b, &c);
+            // The distance changes with the sphere's velocity relative to the box-fixed point at c.
+            let js = model.point_jacobian(data, s.joint, &c);
+            let jb = model.point_jacobian(data, self.boxes[b].joint, &c);
+            out.push(SignedDistance {
+                value_m: d - s.radius_m,
+                gradient: (js - jb).transpose() * n,
+                sphere: i,
+                other: b,
+                partner: Partner::Box,
             });
         }
     }
@@ -352,6 +482,11 @@ impl CollisionModel {
                 }
             }
         }
+        for &(b, i) in &self.box_pairs {
+            let c = self.sphere_center(data, i);
+            let d = self.box_distance(data, b, &c).0 - self.spheres[i].radius_m;
+            own += (self_margin_m - d).max(0.0);
+        }
         (obstacle, own)
     }
 
@@ -387,6 +522,12 @@ impl CollisionModel {
             out.min_self_m = out.min_self_m.min(d);
             out.self_shortfall_m += (self_margin_m - d).max(0.0);
         }
+        for &(b, i) in &self.box_pairs {
+            let c = self.sphere_center(data, i);
+            let d = self.box_distance(data, b, &c).0 - self.spheres[i].radius_m;
+            out.min_self_m = out.min_self_m.min(d);
+            out.self_shortfall_m += (self_margin_m - d).max(0.0);
+        }
         out
     }
 }
@@ -394,7 +535,7 @@ impl CollisionModel {
 /// Groups spheres by link and bounds each group by a box in its joint frame.
 fn group_bodies(spheres: &[CollisionSphere]) -> Vec<Body> {
     let mut bodies: Vec<(String, Body)> = Vec::new();
-    for (i, s) in spheres.iter().enumerate() {
+    for (i, s) in spheres.iter().enumerate().filter(|(_, s)| s.self_collision) {
         let lo = s.center_in_joint_frame.add_scalar(-s.radius_m);
         let hi = s.center_in_joint_frame.add_scalar(s.radius_m);
         match bodies.iter_mut().find(|(link, _)| *link == s.link) {

@@ -15,7 +15,8 @@ mod kinematics;
 mod model;
 
 pub use collision::{
-    validate_obstacles, BoxObstacle, Clearance, CollisionModel, CollisionSphere, SignedDistance,
+    validate_obstacles, BoxObstacle, Clearance, CollisionBox, CollisionModel, CollisionSphere,
+    Partner, SignedDistance,
 };
 pub use error::RobotError;
 pub use frame::Frame;

@@ -205,3 +205,38 @@ fn clearance_agrees_with_the_row_functions() {
         );
     }
 }
+
+#[test]
+fn upper_arm_over_the_base_deck_is_clear_and_lying_on_it_is_not() {
+    let model = RobotModel::builtin();
+    let spheres = CollisionModel::builtin(&model);
+    let mut data = model.data();
+    let mut out = Vec::new();
+    // Upper arm horizontal (q2 = 0) pointing back over the base (the DH arm extends along -x):
+    // its spheres' bottoms sit 4 mm above the 0.45 m deck.
+    let mut over = ready(0.0, 0.0, 0.0);
+    over[3] = 0.0;
+    over[4] = 0.0;
+    over[5] = -1.2;
+    spheres.self_distances(&model, &over, &mut data, &mut out);
+    let base_box: Vec<_> = out
+        .iter()
+        .filter(|d| d.partner == robot::Partner::Box)
+        .collect();
+    assert!(!base_box.is_empty());
+    let min = base_box
+        .iter()
+        .map(|d| d.value_m)
+        .fold(f64::INFINITY, f64::min);
+    assert!(min > 0.0 && min < 0.01, "upper arm over the deck: {min}");
+    // Lowered by 10 deg it presses into the deck.
+    over[4] = 0.17;
+    out.clear();
+    spheres.self_distances(&model, &over, &mut data, &mut out);
+    let min = out
+        .iter()
+        .filter(|d| d.partner == robot::Partner::Box)
+        .map(|d| d.value_m)
+        .fold(f64::INFINITY, f64::min);
+    assert!(min < 0.0, "{min}");
+}
