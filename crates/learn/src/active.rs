@@ -1,0 +1,480 @@
+//! Active learning of one pair's grasping success boundary (SPEC section 2, paper Sec. IV-A).
+//!
+//! A small space-filling initial design, then batches that mix exploration (random candidates,
+//! keeping the one farthest from every labelled offset, so sparsely sampled regions are filled
+//! first) and exploitation (midpoints of nearest opposite-label support-vector pairs, which the
+//! maximal-margin property puts near the boundary). The exploitation weight starts at one half and
+//! rises by a step when the prediction accuracy rose after the last batch, falls when it fell.
+//!
+//! Prediction accuracy is the share of labels the current classifier predicted correctly *before*
+//! the offsets were simulated, over the last `accuracy_window` exploration offsets. Exploitation
+//! offsets sit on the boundary by construction, where a prediction is a coin toss; counting them
+//! would measure how sharp the boundary is rather than how often the classifier is right.
+
+use std::collections::VecDeque;
+
+use rand::Rng;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use crate::classifier::{BoundaryClassifier, HyperparamSelection, SvmHyperparams};
+use crate::offset::dist2;
+use crate::{Labeller, LearnError, OffsetBounds, ScaledPoint};
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ActiveLearningSettings {
+    /// Size of the initial design (the nominal pose plus a Latin hypercube).
+    pub initial_samples: usize,
+    pub batch_size: usize,
+    /// Sample budget, initial design included (SPEC default 500).
+    pub budget: usize,
+    /// Stop when the prediction accuracy reaches this (SPEC default 0.96).
+    pub target_accuracy: f64,
+    /// Number of most recent exploration offsets the prediction accuracy is measured over.
+    pub accuracy_window: usize,
+    /// Random candidates drawn per exploration pick.
+    pub exploration_candidates: usize,
+    /// Change of the exploitation weight per iteration.
+    pub weight_step: f64,
+    /// Bounds of the exploitation weight.
+    pub min_exploitation_weight: f64,
+    pub max_exploitation_weight: f64,
+    /// Exploitation midpoints closer than this (scaled units) to a labelled offset are skipped.
+    pub min_separation: f64,
+    /// Cross-validation is re-run when the labelled set has grown by this factor since the last
+    /// one; in between, refits reuse the chosen (gamma, C).
+    pub reselect_growth: f64,
+    pub hyperparams: HyperparamSelection,
+}
+
+impl Default for ActiveLearningSettings {
+    fn default() -> Self {
+        Self {
+            initial_samples: 20,
+            batch_size: 10,
+            budget: 500,
+            target_accuracy: 0.96,
+            accuracy_window: 50,
+            exploration_candidates: 30,
+            weight_step: 0.1,
+            min_exploitation_weight: 0.2,
+            max_exploitation_weight: 0.8,
+            min_separation: 0.01,
+            reselect_growth: 1.25,
+            hyperparams: HyperparamSelection::default(),
+        }
+    }
+}
+
+impl ActiveLearningSettings {
+    pub fn validate(&self) -> Result<(), LearnError> {
+        let check = |ok: bool, field: &'static str, value: String, allowed: &'static str| {
+            if ok {
+                Ok(())
+            } else {
+                Err(LearnError::InvalidParameter {
+                    field,
+                    value,
+                    allowed,
+                })
+            }
+        };
+        check(
+            self.initial_samples >= 2,
+            "initial_samples",
+            self.initial_samples.to_string(),
+            ">= 2",
+        )?;
+        check(
+            self.batch_size >= 1,
+            "batch_size",
+            self.batch_size.to_string(),
+            ">= 1",
+        )?;
+        check(
+            self.budget >= self.initial_samples,
+            "budget",
+            self.budget.to_string(),
+            ">= initial_samples",
+        )?;
+        check(
+            self.target_accuracy > 0.0 && self.target_accuracy <= 1.0,
+            "target_accuracy",
+            self.target_accuracy.to_string(),
+            "(0, 1]",
+        )?;
+        check(
+            self.accuracy_window >= 1,
+            "accuracy_window",
+            self.accuracy_window.to_string(),
+            ">= 1",
+        )?;
+        check(
+            self.exploration_candidates >= 1,
+            "exploration_candidates",
+            self.exploration_candidates.to_string(),
+            ">= 1",
+        )?;
+        check(
+            (0.0..=1.0).contains(&self.min_exploitation_weight)
+                && self.min_exploitation_weight <= self.max_exploitation_weight
+                && self.max_exploitation_weight <= 1.0,
+            "min_exploitation_weight / max_exploitation_weight",
+            format!(
+                "{} / {}",
+                self.min_exploitation_weight, self.max_exploitation_weight
+            ),
+            "0 <= min <= max <= 1",
+        )?;
+        check(
+            self.weight_step >= 0.0 && self.weight_step.is_finite(),
+            "weight_step",
+            self.weight_step.to_string(),
+            ">= 0",
+        )?;
+        check(
+            self.reselect_growth >= 1.0,
+            "reselect_growth",
+            self.reselect_growth.to_string(),
+            ">= 1",
+        )?;
+        self.hyperparams.validate()
+    }
+}
+
+/// Why the loop ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StopReason {
+    AccuracyReached,
+    BudgetSpent,
+}
+
+/// One iteration of the loop, recorded after its batch was labelled and the classifier refitted.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct IterationRecord {
+    /// Labelled offsets so far (initial design included).
+    pub samples: usize,
+    /// Windowed prediction accuracy; `None` until the window has filled.
+    pub prediction_accuracy: Option<f64>,
+    /// Share of the batch drawn by exploration (1 - exploitation weight).
+    pub exploration_weight: f64,
+    /// Exploration / exploitation offsets actually in the batch.
+    pub explored: usize,
+    pub exploited: usize,
+    /// Accuracy of the refitted classifier on the held-out set, when one was given; recorded for
+    /// reporting only, never used by the loop.
+    pub holdout_accuracy: Option<f64>,
+}
+
+/// Result of one pair's active learning.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LearnedBoundary {
+    pub classifier: BoundaryClassifier,
+    pub points: Vec<ScaledPoint>,
+    pub labels: Vec<bool>,
+    pub history: Vec<IterationRecord>,
+    pub stop: StopReason,
+}
+
+/// Labelled offsets, not counted in the budget, for true accuracy.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HeldOutSet {
+    pub points: Vec<ScaledPoint>,
+    pub labels: Vec<bool>,
+}
+
+impl HeldOutSet {
+    /// `n` offsets uniform in the sampling box, labelled by `labeller`.
+    pub fn draw(
+        labeller: &dyn Labeller,
+        sg_mps: f64,
+        sc_mps: f64,
+        bounds: &OffsetBounds,
+        n: usize,
+        seed: u64,
+    ) -> Result<Self, LearnError> {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let points: Vec<ScaledPoint> = (0..n).map(|_| uniform_point(&mut rng)).collect();
+        let labels = label(labeller, sg_mps, sc_mps, bounds, &points)?;
+        Ok(Self { points, labels })
+    }
+
+    pub fn accuracy(&self, classifier: &BoundaryClassifier) -> f64 {
+        if self.points.is_empty() {
+            return f64::NAN;
+        }
+        let correct = self
+            .points
+            .iter()
+            .zip(&self.labels)
+            .filter(|(p, l)| classifier.predict(p) == **l)
+            .count();
+        correct as f64 / self.points.len() as f64
+    }
+}
+
+pub(crate) fn uniform_point(rng: &mut ChaCha8Rng) -> ScaledPoint {
+    [
+        rng.gen_range(-1.0..=1.0),
+        rng.gen_range(-1.0..=1.0),
+        rng.gen_range(-1.0..=1.0),
+    ]
+}
+
+fn label(
+    labeller: &dyn Labeller,
+    sg_mps: f64,
+    sc_mps: f64,
+    bounds: &OffsetBounds,
+    points: &[ScaledPoint],
+) -> Result<Vec<bool>, LearnError> {
+    let offsets: Vec<_> = points.iter().map(|p| bounds.unscale(p)).collect();
+    let labels = labeller.label_batch(sg_mps, sc_mps, &offsets)?;
+    if labels.len() != offsets.len() {
+        return Err(LearnError::Labeller(crate::LabelError {
+            sg_mps,
+            sc_mps,
+            count: offsets.len(),
+            message: format!("returned {} labels", labels.len()),
+        }));
+    }
+    Ok(labels)
+}
+
+/// Latin hypercube of `n` points in [-1, 1]^3.
+fn latin_hypercube(n: usize, rng: &mut ChaCha8Rng) -> Vec<ScaledPoint> {
+    use rand::seq::SliceRandom;
+    let mut axes: Vec<Vec<usize>> = (0..3).map(|_| (0..n).collect()).collect();
+    for a in &mut axes {
+        a.shuffle(rng);
+    }
+    (0..n)
+        .map(|i| {
+            let mut p = [0.0; 3];
+            for (j, a) in axes.iter().enumerate() {
+                let u = (a[i] as f64 + rng.gen::<f64>()) / n as f64;
+                p[j] = 2.0 * u - 1.0;
+            }
+            p
+        })
+        .collect()
+}
+
+/// Incremental learner state: the labelled set, the classifier and the (gamma, C) in use.
+struct Learner<'a> {
+    settings: &'a ActiveLearningSettings,
+    points: Vec<ScaledPoint>,
+    labels: Vec<bool>,
+    classifier: BoundaryClassifier,
+    hyperparams: Option<SvmHyperparams>,
+    selected_at: usize,
+    seed: u64,
+}
+
+impl Learner<'_> {
+    fn refit(&mut self) -> Result<(), LearnError> {
+        let both = self.labels.iter().any(|&l| l) && self.labels.iter().any(|&l| !l);
+        if !both {
+            self.classifier = BoundaryClassifier::Constant {
+                success: self.labels[0],
+            };
+            return Ok(());
+        }
+        let n = self.points.len();
+        let stale = match self.hyperparams {
+            None => true,
+            Some(_) => n as f64 >= self.selected_at as f64 * self.settings.reselect_growth,
+        };
+        // Cross-validation needs a few labels of each class in every fold.
+        let minority = self
+            .labels
+            .iter()
+            .filter(|&&l| l)
+            .count()
+            .min(self.labels.iter().filter(|&&l| !l).count());
+        if stale && minority >= self.settings.hyperparams.folds {
+            self.hyperparams = Some(self.settings.hyperparams.select(
+                &self.points,
+                &self.labels,
+                self.seed ^ n as u64,
+            )?);
+            self.selected_at = n;
+        }
+        let h = self.hyperparams.unwrap_or(SvmHyperparams {
+            gamma: self.settings.hyperparams.gammas[0],
+            c: *self.settings.hyperparams.cs.last().expect("validated non-empty"),
+        });
+        self.classifier = BoundaryClassifier::fit(
+            &self.points,
+            &self.labels,
+            h,
+            self.settings.hyperparams.solver_eps,
+        )?;
+        Ok(())
+    }
+
+    fn nearest_sample_dist2(&self, p: &ScaledPoint, extra: &[ScaledPoint]) -> f64 {
+        self.points
+            .iter()
+            .chain(extra)
+            .map(|q| dist2(p, q))
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// Midpoints of each support vector and its nearest opposite-label support vector, spread out
+    /// by farthest-point selection.
+    fn exploitation_points(&self, count: usize) -> Vec<ScaledPoint> {
+        let BoundaryClassifier::Svm(svm) = &self.classifier else {
+            return Vec::new();
+        };
+        let sv = &svm.support_vectors;
+        let w = &svm.weights;
+        let mut candidates: Vec<ScaledPoint> = Vec::new();
+        for i in 0..sv.len() {
+            let nearest = (0..sv.len())
+                .filter(|&j| (w[j] > 0.0) != (w[i] > 0.0))
+                .min_by(|&a, &b| dist2(&sv[i], &sv[a]).total_cmp(&dist2(&sv[i], &sv[b])));
+            if let Some(j) = nearest {
+                let m = [
+                    0.5 * (sv[i][0] + sv[j][0]),
+                    0.5 * (sv[i][1] + sv[j][1]),
+                    0.5 * (sv[i][2] + sv[j][2]),
+                ];
+                candidates.push(m);
+            }
+        }
+        let min_sep2 = self.settings.min_separation.powi(2);
+        let mut picked: Vec<ScaledPoint> = Vec::with_capacity(count);
+        while picked.len() < count {
+            let best = candidates
+                .iter()
+                .map(|c| (self.nearest_sample_dist2(c, &picked), c))
+                .filter(|(d2, _)| *d2 > min_sep2)
+                .max_by(|a, b| a.0.total_cmp(&b.0));
+            match best {
+                Some((_, c)) => picked.push(*c),
+                None => break,
+            }
+        }
+        picked
+    }
+
+    fn exploration_points(
+        &self,
+        count: usize,
+        already: &[ScaledPoint],
+        rng: &mut ChaCha8Rng,
+    ) -> Vec<ScaledPoint> {
+        let mut picked: Vec<ScaledPoint> = already.to_vec();
+        let mut out = Vec::with_capacity(count);
+        for _ in 0..count {
+            let best = (0..self.settings.exploration_candidates)
+                .map(|_| uniform_point(rng))
+                .map(|c| (self.nearest_sample_dist2(&c, &picked), c))
+                .max_by(|a, b| a.0.total_cmp(&b.0))
+                .map(|(_, c)| c)
+                .expect("at least one candidate");
+            picked.push(best);
+            out.push(best);
+        }
+        out
+    }
+}
+
+/// Runs active learning for one pair. `holdout`, when given, is only scored after each refit.
+pub fn learn_boundary(
+    labeller: &dyn Labeller,
+    sg_mps: f64,
+    sc_mps: f64,
+    bounds: &OffsetBounds,
+    settings: &ActiveLearningSettings,
+    seed: u64,
+    holdout: Option<&HeldOutSet>,
+) -> Result<LearnedBoundary, LearnError> {
+    settings.validate()?;
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut initial = vec![[0.0; 3]];
+    initial.extend(latin_hypercube(settings.initial_samples - 1, &mut rng));
+    let labels = label(labeller, sg_mps, sc_mps, bounds, &initial)?;
+    let mut learner = Learner {
+        settings,
+        points: initial,
+        labels,
+        classifier: BoundaryClassifier::Constant { success: false },
+        hyperparams: None,
+        selected_at: 0,
+        seed,
+    };
+    learner.refit()?;
+
+    let mut exploitation_weight = 0.5;
+    let mut window: VecDeque<bool> = VecDeque::with_capacity(settings.accuracy_window);
+    let mut last_accuracy: Option<f64> = None;
+    let mut history = Vec::new();
+    let mut stop = StopReason::BudgetSpent;
+    while learner.points.len() < settings.budget {
+        let batch = settings.batch_size.min(settings.budget - learner.points.len());
+        let wanted = (exploitation_weight * batch as f64).round() as usize;
+        let exploit = learner.exploitation_points(wanted);
+        let explore = learner.exploration_points(batch - exploit.len(), &exploit, &mut rng);
+        let new_points: Vec<ScaledPoint> = exploit.iter().chain(&explore).copied().collect();
+        let predicted: Vec<bool> = new_points
+            .iter()
+            .map(|p| learner.classifier.predict(p))
+            .collect();
+        let new_labels = label(labeller, sg_mps, sc_mps, bounds, &new_points)?;
+        for i in exploit.len()..new_points.len() {
+            if window.len() == settings.accuracy_window {
+                window.pop_front();
+            }
+            window.push_back(predicted[i] == new_labels[i]);
+        }
+        learner.points.extend(new_points);
+        learner.labels.extend(new_labels);
+        learner.refit()?;
+
+        let accuracy = (window.len() == settings.accuracy_window)
+            .then(|| window.iter().filter(|&&c| c).count() as f64 / window.len() as f64);
+        if let (Some(now), Some(before)) = (accuracy, last_accuracy) {
+            if now > before {
+                exploitation_weight += settings.weight_step;
+            } else if now < before {
+                exploitation_weight -= settings.weight_step;
+            }
+            exploitation_weight = exploitation_weight.clamp(
+                settings.min_exploitation_weight,
+                settings.max_exploitation_weight,
+            );
+        }
+        history.push(IterationRecord {
+            samples: learner.points.len(),
+            prediction_accuracy: accuracy,
+            exploration_weight: 1.0 - exploitation_weight,
+            explored: explore.len(),
+            exploited: exploit.len(),
+            holdout_accuracy: holdout.map(|h| h.accuracy(&learner.classifier)),
+        });
+        tracing::debug!(
+            sg_mps,
+            sc_mps,
+            samples = learner.points.len(),
+            ?accuracy,
+            exploitation_weight,
+            "active-learning iteration"
+        );
+        last_accuracy = accuracy.or(last_accuracy);
+        if accuracy.is_some_and(|a| a >= settings.target_accuracy) {
+            stop = StopReason::AccuracyReached;
+            break;
+        }
+    }
+    Ok(LearnedBoundary {
+        classifier: learner.classifier,
+        points: learner.points,
+        labels: learner.labels,
+        history,
+        stop,
+    })
+}

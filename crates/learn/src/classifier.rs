@@ -1,0 +1,311 @@
+//! The grasping success boundary (GSB) of one (S_g, S_c) pair: an RBF-kernel SVM over the scaled
+//! offset space, trained with linfa-svm and evaluated directly from its support vectors.
+//!
+//! linfa-svm has no decision-value method; its `alpha` (already label-signed) and `rho` give
+//! f(p) = sum_i alpha_i exp(-gamma |x_i - p|^2) - rho, positive on the success side. Evaluating f
+//! and its gradient from the support vectors ourselves is ~3x faster than `predict` and gives the
+//! gradient the success depth needs.
+
+use linfa::prelude::*;
+use linfa_svm::Svm;
+use ndarray::{Array1, Array2};
+use rand::seq::SliceRandom;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::offset::dist2;
+use crate::{LearnError, ScaledPoint};
+
+/// A scalar field over the scaled offset space whose positive side is the success region.
+pub trait DecisionFunction: Sync {
+    fn value(&self, p: &ScaledPoint) -> f64;
+    fn value_and_gradient(&self, p: &ScaledPoint) -> (f64, [f64; 3]);
+}
+
+/// RBF width and box constraint of one SVM fit.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SvmHyperparams {
+    /// K(a, b) = exp(-gamma |a - b|^2) in scaled units.
+    pub gamma: f64,
+    /// Box constraint C (same for both classes).
+    pub c: f64,
+}
+
+/// How (gamma, C) is chosen at a refit: k-fold cross-validation over a small grid on the labelled
+/// set, best mean accuracy, ties to the smoother kernel (smaller gamma) then the smaller C.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HyperparamSelection {
+    pub gammas: Vec<f64>,
+    pub cs: Vec<f64>,
+    pub folds: usize,
+    /// SMO stopping tolerance (libsvm's default 1e-3; same support vectors as 1e-7, half the time).
+    pub solver_eps: f64,
+}
+
+impl Default for HyperparamSelection {
+    fn default() -> Self {
+        Self {
+            gammas: vec![2.0, 5.0, 12.0, 30.0],
+            cs: vec![10.0, 1000.0],
+            folds: 4,
+            solver_eps: 1e-3,
+        }
+    }
+}
+
+impl HyperparamSelection {
+    pub fn validate(&self) -> Result<(), LearnError> {
+        let bad = |field, value: String, allowed| {
+            Err(LearnError::InvalidParameter {
+                field,
+                value,
+                allowed,
+            })
+        };
+        if self.gammas.is_empty() || self.gammas.iter().any(|g| !(g.is_finite() && *g > 0.0)) {
+            return bad("gammas", format!("{:?}", self.gammas), "non-empty, each > 0");
+        }
+        if self.cs.is_empty() || self.cs.iter().any(|c| !(c.is_finite() && *c > 0.0)) {
+            return bad("cs", format!("{:?}", self.cs), "non-empty, each > 0");
+        }
+        if self.folds < 2 {
+            return bad("folds", self.folds.to_string(), ">= 2");
+        }
+        if !(self.solver_eps.is_finite() && self.solver_eps > 0.0) {
+            return bad("solver_eps", self.solver_eps.to_string(), "> 0");
+        }
+        Ok(())
+    }
+
+    /// Cross-validated choice of (gamma, C) for the labelled set. Needs both labels present.
+    pub fn select(
+        &self,
+        points: &[ScaledPoint],
+        labels: &[bool],
+        seed: u64,
+    ) -> Result<SvmHyperparams, LearnError> {
+        let n = points.len();
+        let mut order: Vec<usize> = (0..n).collect();
+        order.shuffle(&mut ChaCha8Rng::seed_from_u64(seed));
+        // Stratified: deal successes and failures round-robin so every fold holds both labels.
+        let mut fold_of = vec![0usize; n];
+        let (mut next_pos, mut next_neg) = (0usize, 0usize);
+        for &i in &order {
+            let k = if labels[i] { &mut next_pos } else { &mut next_neg };
+            fold_of[i] = *k % self.folds;
+            *k += 1;
+        }
+        let candidates: Vec<SvmHyperparams> = self
+            .gammas
+            .iter()
+            .flat_map(|&gamma| self.cs.iter().map(move |&c| SvmHyperparams { gamma, c }))
+            .collect();
+        let scores: Vec<Result<usize, LearnError>> = candidates
+            .par_iter()
+            .map(|h| {
+                let mut correct = 0;
+                for fold in 0..self.folds {
+                    let (train, test): (Vec<usize>, Vec<usize>) =
+                        (0..n).partition(|&i| fold_of[i] != fold);
+                    let tp: Vec<_> = train.iter().map(|&i| points[i]).collect();
+                    let tl: Vec<_> = train.iter().map(|&i| labels[i]).collect();
+                    let model = BoundaryClassifier::fit(&tp, &tl, *h, self.solver_eps)?;
+                    correct += test
+                        .iter()
+                        .filter(|&&i| model.predict(&points[i]) == labels[i])
+                        .count();
+                }
+                Ok(correct)
+            })
+            .collect();
+        let mut best: Option<(usize, SvmHyperparams)> = None;
+        // Candidates are ordered by gamma then C, ascending: a strict improvement is needed to move
+        // to a rougher kernel.
+        for (h, score) in candidates.iter().zip(scores) {
+            let score = score?;
+            if best.map_or(true, |(s, _)| score > s) {
+                best = Some((score, *h));
+            }
+        }
+        Ok(best.map(|(_, h)| h).expect("non-empty candidate grid"))
+    }
+}
+
+/// The GSB of one pair.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum BoundaryClassifier {
+    /// Every labelled offset had the same label: no boundary was found inside the sampling box.
+    Constant { success: bool },
+    Svm(SvmBoundary),
+}
+
+/// f(p) = sum_i weights_i exp(-gamma |support_vectors_i - p|^2) - bias.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SvmBoundary {
+    pub hyperparams: SvmHyperparams,
+    pub support_vectors: Vec<ScaledPoint>,
+    /// Label-signed dual coefficients (linfa's `alpha`) of the support vectors.
+    pub weights: Vec<f64>,
+    /// linfa's `rho`.
+    pub bias: f64,
+}
+
+impl BoundaryClassifier {
+    /// Trains the SVM (shrinking off: it crashes in linfa-svm 0.8.1). A single-label set gives the
+    /// constant classifier.
+    pub fn fit(
+        points: &[ScaledPoint],
+        labels: &[bool],
+        hyperparams: SvmHyperparams,
+        solver_eps: f64,
+    ) -> Result<Self, LearnError> {
+        assert_eq!(points.len(), labels.len());
+        if points.is_empty() {
+            return Err(LearnError::Training("no labelled offsets".into()));
+        }
+        if labels.iter().all(|&l| l == labels[0]) {
+            return Ok(Self::Constant { success: labels[0] });
+        }
+        let records = Array2::from_shape_fn((points.len(), 3), |(i, j)| points[i][j]);
+        let targets = Array1::from_vec(labels.to_vec());
+        let dataset = Dataset::new(records, targets);
+        let model: Svm<f64, bool> = Svm::<f64, bool>::params()
+            .pos_neg_weights(hyperparams.c, hyperparams.c)
+            .gaussian_kernel(1.0 / hyperparams.gamma)
+            .eps(solver_eps)
+            .shrinking(false)
+            .fit(&dataset)
+            .map_err(|e| LearnError::Training(e.to_string()))?;
+        let threshold = 100.0 * f64::EPSILON;
+        let (support_vectors, weights): (Vec<_>, Vec<_>) = points
+            .iter()
+            .zip(&model.alpha)
+            .filter(|(_, a)| a.abs() > threshold)
+            .map(|(p, a)| (*p, *a))
+            .unzip();
+        if !model.rho.is_finite() || weights.iter().any(|w| !w.is_finite()) {
+            return Err(LearnError::Training("SMO returned non-finite coefficients".into()));
+        }
+        Ok(Self::Svm(SvmBoundary {
+            hyperparams,
+            support_vectors,
+            weights,
+            bias: model.rho,
+        }))
+    }
+
+    pub fn predict(&self, p: &ScaledPoint) -> bool {
+        self.value(p) >= 0.0
+    }
+
+    pub fn support_vector_count(&self) -> usize {
+        match self {
+            Self::Constant { .. } => 0,
+            Self::Svm(s) => s.support_vectors.len(),
+        }
+    }
+
+    pub fn validate(&self) -> Result<(), String> {
+        match self {
+            Self::Constant { .. } => Ok(()),
+            Self::Svm(s) => {
+                if s.support_vectors.len() != s.weights.len() {
+                    return Err("support_vectors and weights differ in length".into());
+                }
+                if !(s.hyperparams.gamma > 0.0 && s.hyperparams.gamma.is_finite()) {
+                    return Err(format!("gamma = {} must be > 0", s.hyperparams.gamma));
+                }
+                let finite = s.bias.is_finite()
+                    && s.weights.iter().all(|w| w.is_finite())
+                    && s.support_vectors.iter().flatten().all(|c| c.is_finite());
+                if !finite {
+                    return Err("non-finite SVM coefficient".into());
+                }
+                Ok(())
+            }
+        }
+    }
+}
+
+/// Constant classifiers get +-1 so that the sign convention holds everywhere.
+impl DecisionFunction for BoundaryClassifier {
+    fn value(&self, p: &ScaledPoint) -> f64 {
+        match self {
+            Self::Constant { success } => {
+                if *success {
+                    1.0
+                } else {
+                    -1.0
+                }
+            }
+            Self::Svm(s) => s.value(p),
+        }
+    }
+
+    fn value_and_gradient(&self, p: &ScaledPoint) -> (f64, [f64; 3]) {
+        match self {
+            Self::Constant { .. } => (self.value(p), [0.0; 3]),
+            Self::Svm(s) => s.value_and_gradient(p),
+        }
+    }
+}
+
+impl DecisionFunction for SvmBoundary {
+    fn value(&self, p: &ScaledPoint) -> f64 {
+        let g = self.hyperparams.gamma;
+        self.support_vectors
+            .iter()
+            .zip(&self.weights)
+            .map(|(x, w)| w * (-g * dist2(x, p)).exp())
+            .sum::<f64>()
+            - self.bias
+    }
+
+    fn value_and_gradient(&self, p: &ScaledPoint) -> (f64, [f64; 3]) {
+        let g = self.hyperparams.gamma;
+        let mut f = -self.bias;
+        let mut grad = [0.0; 3];
+        for (x, w) in self.support_vectors.iter().zip(&self.weights) {
+            let k = w * (-g * dist2(x, p)).exp();
+            f += k;
+            // d/dp exp(-g |x - p|^2) = 2 g (x - p) exp(..)
+            for j in 0..3 {
+                grad[j] += 2.0 * g * (x[j] - p[j]) * k;
+            }
+        }
+        (f, grad)
+    }
+}
+
+impl SvmBoundary {
+    /// Rigorous check that f > 0 on the whole ball of radius `radius` around `p`, from the
+    /// second-order bound f(p + u) >= f(p) - |grad f(p)| r - M r^2 / 2 with M a bound of the
+    /// Hessian's norm over the ball. `false` means "not proven", not "fails".
+    pub fn positive_on_ball(&self, p: &ScaledPoint, radius: f64) -> bool {
+        let g = self.hyperparams.gamma;
+        let (f, grad) = self.value_and_gradient(p);
+        if f <= 0.0 {
+            return false;
+        }
+        // Hessian of exp(-g s), s = |d|^2, has norm 2 g e^{-t} max(1, |2t - 1|) with t = g s.
+        // That factor h(t) falls on [0, 1], rises on [1, 1.5], falls after: its maximum over an
+        // interval is at an end or at t = 1.5.
+        let h = |t: f64| (-t).exp() * (2.0 * t - 1.0).abs().max(1.0);
+        let mut m = 0.0;
+        for (x, w) in self.support_vectors.iter().zip(&self.weights) {
+            let r = dist2(x, p).sqrt();
+            let lo = g * (r - radius).max(0.0).powi(2);
+            let hi = g * (r + radius).powi(2);
+            let mut hmax = h(lo).max(h(hi));
+            if lo < 1.5 && hi > 1.5 {
+                hmax = hmax.max(h(1.5));
+            }
+            m += 2.0 * g * w.abs() * hmax;
+        }
+        let gnorm = crate::offset::norm(&grad);
+        f - gnorm * radius - 0.5 * m * radius * radius > 0.0
+    }
+}

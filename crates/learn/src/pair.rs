@@ -1,0 +1,176 @@
+//! Everything learned for one (S_g, S_c) pair: the boundary, its held-out accuracy and D_FT.
+
+use serde::{Deserialize, Serialize};
+
+use crate::active::{learn_boundary, HeldOutSet, IterationRecord, StopReason};
+use crate::depth::success_depth;
+use crate::probability::rho_monte_carlo;
+use crate::{
+    ActiveLearningSettings, BoundaryClassifier, Labeller, LearnError, OffsetBounds, RhoSettings,
+    Sigma,
+};
+
+/// Settings shared by every pair of a build.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PairSettings {
+    pub active_learning: ActiveLearningSettings,
+    /// Held-out offsets per pair (uniform in the box, own seed, outside the budget).
+    pub holdout_samples: usize,
+}
+
+impl Default for PairSettings {
+    fn default() -> Self {
+        Self {
+            active_learning: ActiveLearningSettings::default(),
+            holdout_samples: 500,
+        }
+    }
+}
+
+impl PairSettings {
+    pub fn validate(&self) -> Result<(), LearnError> {
+        if self.holdout_samples < 50 {
+            return Err(LearnError::InvalidParameter {
+                field: "holdout_samples",
+                value: self.holdout_samples.to_string(),
+                allowed: ">= 50",
+            });
+        }
+        self.active_learning.validate()
+    }
+}
+
+/// True accuracy of a pair's classifier on its held-out set.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HoldoutSummary {
+    pub samples: usize,
+    pub accuracy: f64,
+    /// Predicted success, simulated failure.
+    pub false_positives: usize,
+    /// Predicted failure, simulated success.
+    pub false_negatives: usize,
+    /// Simulated successes among the held-out offsets.
+    pub successes: usize,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PairModel {
+    pub sg_mps: f64,
+    pub sc_mps: f64,
+    pub classifier: BoundaryClassifier,
+    /// Failure threshold distance, in scaled offset units: a query offset counts as a success only
+    /// if predicted success with SD >= d_ft.
+    pub d_ft: f64,
+    /// Labelled offsets spent by active learning.
+    pub samples: usize,
+    pub stop: StopReason,
+    pub holdout: HoldoutSummary,
+    pub history: Vec<IterationRecord>,
+}
+
+impl PairModel {
+    /// rho(sigma) for this pair by Monte Carlo through the classifier.
+    pub fn rho(
+        &self,
+        bounds: &OffsetBounds,
+        sigma: &Sigma,
+        settings: &RhoSettings,
+    ) -> Result<f64, LearnError> {
+        rho_monte_carlo(&self.classifier, self.d_ft, bounds, sigma, settings)
+    }
+
+    /// Labelled offsets at which the held-out accuracy first reached `target` (None if never).
+    pub fn samples_to_holdout_accuracy(&self, target: f64) -> Option<usize> {
+        self.history
+            .iter()
+            .find(|r| r.holdout_accuracy.is_some_and(|a| a >= target))
+            .map(|r| r.samples)
+    }
+}
+
+/// D_FT rule: the largest success depth of any held-out false positive (a predicted success the
+/// simulator calls a failure), so that on held-out data every offset with SD >= D_FT is a true
+/// success, which is the paper's definition of D_FT. Zero when there is no false positive.
+pub fn calibrate_d_ft(classifier: &BoundaryClassifier, holdout: &HeldOutSet) -> f64 {
+    let BoundaryClassifier::Svm(svm) = classifier else {
+        return 0.0;
+    };
+    let failures: Vec<_> = svm
+        .support_vectors
+        .iter()
+        .zip(&svm.weights)
+        .filter(|(_, w)| **w < 0.0)
+        .map(|(p, _)| *p)
+        .collect();
+    holdout
+        .points
+        .iter()
+        .zip(&holdout.labels)
+        .filter(|(p, l)| !**l && classifier.predict(p))
+        .filter_map(|(p, _)| success_depth(classifier, p, &failures))
+        .fold(0.0, f64::max)
+}
+
+/// Learns one pair: held-out set first (so its accuracy can be recorded per iteration), active
+/// learning, then D_FT from the held-out set.
+pub fn learn_pair(
+    labeller: &dyn Labeller,
+    sg_mps: f64,
+    sc_mps: f64,
+    bounds: &OffsetBounds,
+    settings: &PairSettings,
+    seed: u64,
+) -> Result<PairModel, LearnError> {
+    settings.validate()?;
+    let holdout = HeldOutSet::draw(
+        labeller,
+        sg_mps,
+        sc_mps,
+        bounds,
+        settings.holdout_samples,
+        split_seed(seed, 1),
+    )?;
+    let learned = learn_boundary(
+        labeller,
+        sg_mps,
+        sc_mps,
+        bounds,
+        &settings.active_learning,
+        split_seed(seed, 0),
+        Some(&holdout),
+    )?;
+    let (mut fp, mut fneg) = (0, 0);
+    for (p, &l) in holdout.points.iter().zip(&holdout.labels) {
+        match (learned.classifier.predict(p), l) {
+            (true, false) => fp += 1,
+            (false, true) => fneg += 1,
+            _ => {}
+        }
+    }
+    let n = holdout.points.len();
+    let d_ft = calibrate_d_ft(&learned.classifier, &holdout);
+    Ok(PairModel {
+        sg_mps,
+        sc_mps,
+        d_ft,
+        samples: learned.points.len(),
+        stop: learned.stop,
+        holdout: HoldoutSummary {
+            samples: n,
+            accuracy: (n - fp - fneg) as f64 / n as f64,
+            false_positives: fp,
+            false_negatives: fneg,
+            successes: holdout.labels.iter().filter(|&&l| l).count(),
+        },
+        history: learned.history,
+        classifier: learned.classifier,
+    })
+}
+
+/// Independent stream seeds from one seed (splitmix64 finaliser).
+pub fn split_seed(seed: u64, stream: u64) -> u64 {
+    let mut z = seed ^ stream.wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
