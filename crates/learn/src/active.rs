@@ -18,9 +18,17 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
-use crate::classifier::{BoundaryClassifier, HyperparamSelection, SvmHyperparams};
+use crate::classifier::{
+    BoundaryClassifier, DecisionFunction, HyperparamSelection, SvmBoundary, SvmHyperparams,
+};
 use crate::offset::dist2;
 use crate::{Labeller, LearnError, OffsetBounds, ScaledPoint};
+
+/// Opposite-label partners per support vector whose midpoints are exploitation candidates.
+const EXPLOITATION_PARTNERS: usize = 3;
+/// Tangential moves tried from each pair point, and their largest length (scaled units).
+const SLIDES_PER_CANDIDATE: usize = 2;
+const MAX_SLIDE: f64 = 0.15;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ActiveLearningSettings {
@@ -262,6 +270,77 @@ fn latin_hypercube(n: usize, rng: &mut ChaCha8Rng) -> Vec<ScaledPoint> {
         .collect()
 }
 
+/// The "midpoint" of an opposite-label support-vector pair, taken where the segment between them
+/// crosses the current boundary f = 0: the input-space counterpart of the midpoint in feature space
+/// (where the two margins' midpoint lies on the separating hyperplane). The plain midpoint when
+/// the segment does not change sign.
+fn boundary_point_between(svm: &SvmBoundary, a: &ScaledPoint, b: &ScaledPoint) -> ScaledPoint {
+    let at = |t: f64| {
+        [
+            a[0] + t * (b[0] - a[0]),
+            a[1] + t * (b[1] - a[1]),
+            a[2] + t * (b[2] - a[2]),
+        ]
+    };
+    let (fa, fb) = (svm.value(a), svm.value(b));
+    if fa.signum() == fb.signum() {
+        return at(0.5);
+    }
+    let (mut lo, mut hi) = (0.0, 1.0);
+    for _ in 0..30 {
+        let mid = 0.5 * (lo + hi);
+        if (svm.value(&at(mid)) >= 0.0) == (fa >= 0.0) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    at(0.5 * (lo + hi))
+}
+
+/// A random step of up to MAX_SLIDE in the tangent plane of the boundary at `c`, pulled back onto
+/// f = 0 by Newton steps along the gradient; `None` if that leaves the box or does not converge.
+fn slide_along_boundary(
+    svm: &SvmBoundary,
+    c: &ScaledPoint,
+    rng: &mut ChaCha8Rng,
+) -> Option<ScaledPoint> {
+    let (_, g) = svm.value_and_gradient(c);
+    let gn = crate::offset::norm(&g);
+    if gn == 0.0 {
+        return None;
+    }
+    let n = [g[0] / gn, g[1] / gn, g[2] / gn];
+    let r = uniform_point(rng);
+    let along = r[0] * n[0] + r[1] * n[1] + r[2] * n[2];
+    let t = [
+        r[0] - along * n[0],
+        r[1] - along * n[1],
+        r[2] - along * n[2],
+    ];
+    let tn = crate::offset::norm(&t);
+    if tn < 1e-9 {
+        return None;
+    }
+    let len = rng.gen_range(0.0..MAX_SLIDE);
+    let mut x = [
+        c[0] + len * t[0] / tn,
+        c[1] + len * t[1] / tn,
+        c[2] + len * t[2] / tn,
+    ];
+    for _ in 0..10 {
+        let (f, g) = svm.value_and_gradient(&x);
+        let g2 = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+        if g2 < 1e-24 {
+            return None;
+        }
+        for j in 0..3 {
+            x[j] -= f / g2 * g[j];
+        }
+    }
+    (svm.value(&x).abs() < 1e-6 * (1.0 + svm.bias.abs()) && crate::offset::in_box(&x)).then_some(x)
+}
+
 /// Incremental learner state: the labelled set, the classifier and the (gamma, C) in use.
 struct Learner<'a> {
     settings: &'a ActiveLearningSettings,
@@ -304,7 +383,12 @@ impl Learner<'_> {
         }
         let h = self.hyperparams.unwrap_or(SvmHyperparams {
             gamma: self.settings.hyperparams.gammas[0],
-            c: *self.settings.hyperparams.cs.last().expect("validated non-empty"),
+            c: *self
+                .settings
+                .hyperparams
+                .cs
+                .last()
+                .expect("validated non-empty"),
         });
         self.classifier = BoundaryClassifier::fit(
             &self.points,
@@ -323,9 +407,9 @@ impl Learner<'_> {
             .fold(f64::INFINITY, f64::min)
     }
 
-    /// Midpoints of each support vector and its nearest opposite-label support vector, spread out
-    /// by farthest-point selection.
-    fn exploitation_points(&self, count: usize) -> Vec<ScaledPoint> {
+    /// Boundary points between each support vector and its few nearest opposite-label support
+    /// vectors, spread out by farthest-point selection.
+    fn exploitation_points(&self, count: usize, rng: &mut ChaCha8Rng) -> Vec<ScaledPoint> {
         let BoundaryClassifier::Svm(svm) = &self.classifier else {
             return Vec::new();
         };
@@ -333,18 +417,25 @@ impl Learner<'_> {
         let w = &svm.weights;
         let mut candidates: Vec<ScaledPoint> = Vec::new();
         for i in 0..sv.len() {
-            let nearest = (0..sv.len())
+            let mut opposite: Vec<usize> = (0..sv.len())
                 .filter(|&j| (w[j] > 0.0) != (w[i] > 0.0))
-                .min_by(|&a, &b| dist2(&sv[i], &sv[a]).total_cmp(&dist2(&sv[i], &sv[b])));
-            if let Some(j) = nearest {
-                let m = [
-                    0.5 * (sv[i][0] + sv[j][0]),
-                    0.5 * (sv[i][1] + sv[j][1]),
-                    0.5 * (sv[i][2] + sv[j][2]),
-                ];
-                candidates.push(m);
+                .collect();
+            opposite.sort_by(|&a, &b| dist2(&sv[i], &sv[a]).total_cmp(&dist2(&sv[i], &sv[b])));
+            for &j in opposite.iter().take(EXPLOITATION_PARTNERS) {
+                candidates.push(boundary_point_between(svm, &sv[i], &sv[j]));
             }
         }
+        // Pair points repeat once the support vectors settle; slid along the boundary they fill
+        // its gaps, which the farthest-point selection then prefers.
+        let slid: Vec<ScaledPoint> = candidates
+            .iter()
+            .flat_map(|c| {
+                (0..SLIDES_PER_CANDIDATE)
+                    .filter_map(|_| slide_along_boundary(svm, c, rng))
+                    .collect::<Vec<_>>()
+            })
+            .collect();
+        candidates.extend(slid);
         let min_sep2 = self.settings.min_separation.powi(2);
         let mut picked: Vec<ScaledPoint> = Vec::with_capacity(count);
         while picked.len() < count {
@@ -415,9 +506,11 @@ pub fn learn_boundary(
     let mut history = Vec::new();
     let mut stop = StopReason::BudgetSpent;
     while learner.points.len() < settings.budget {
-        let batch = settings.batch_size.min(settings.budget - learner.points.len());
+        let batch = settings
+            .batch_size
+            .min(settings.budget - learner.points.len());
         let wanted = (exploitation_weight * batch as f64).round() as usize;
-        let exploit = learner.exploitation_points(wanted);
+        let exploit = learner.exploitation_points(wanted, &mut rng);
         let explore = learner.exploration_points(batch - exploit.len(), &exploit, &mut rng);
         let new_points: Vec<ScaledPoint> = exploit.iter().chain(&explore).copied().collect();
         let predicted: Vec<bool> = new_points

@@ -65,7 +65,11 @@ impl HyperparamSelection {
             })
         };
         if self.gammas.is_empty() || self.gammas.iter().any(|g| !(g.is_finite() && *g > 0.0)) {
-            return bad("gammas", format!("{:?}", self.gammas), "non-empty, each > 0");
+            return bad(
+                "gammas",
+                format!("{:?}", self.gammas),
+                "non-empty, each > 0",
+            );
         }
         if self.cs.is_empty() || self.cs.iter().any(|c| !(c.is_finite() && *c > 0.0)) {
             return bad("cs", format!("{:?}", self.cs), "non-empty, each > 0");
@@ -93,7 +97,11 @@ impl HyperparamSelection {
         let mut fold_of = vec![0usize; n];
         let (mut next_pos, mut next_neg) = (0usize, 0usize);
         for &i in &order {
-            let k = if labels[i] { &mut next_pos } else { &mut next_neg };
+            let k = if labels[i] {
+                &mut next_pos
+            } else {
+                &mut next_neg
+            };
             fold_of[i] = *k % self.folds;
             *k += 1;
         }
@@ -125,7 +133,7 @@ impl HyperparamSelection {
         // to a rougher kernel.
         for (h, score) in candidates.iter().zip(scores) {
             let score = score?;
-            if best.map_or(true, |(s, _)| score > s) {
+            if best.is_none_or(|(s, _)| score > s) {
                 best = Some((score, *h));
             }
         }
@@ -138,7 +146,9 @@ impl HyperparamSelection {
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum BoundaryClassifier {
     /// Every labelled offset had the same label: no boundary was found inside the sampling box.
-    Constant { success: bool },
+    Constant {
+        success: bool,
+    },
     Svm(SvmBoundary),
 }
 
@@ -187,7 +197,9 @@ impl BoundaryClassifier {
             .map(|(p, a)| (*p, *a))
             .unzip();
         if !model.rho.is_finite() || weights.iter().any(|w| !w.is_finite()) {
-            return Err(LearnError::Training("SMO returned non-finite coefficients".into()));
+            return Err(LearnError::Training(
+                "SMO returned non-finite coefficients".into(),
+            ));
         }
         Ok(Self::Svm(SvmBoundary {
             hyperparams,
@@ -307,5 +319,67 @@ impl SvmBoundary {
         }
         let gnorm = crate::offset::norm(&grad);
         f - gnorm * radius - 0.5 * m * radius * radius > 0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::Rng;
+
+    /// Our support-vector evaluation must agree with linfa's own decision value.
+    #[test]
+    fn decision_value_matches_linfa() {
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let pts: Vec<ScaledPoint> = (0..200)
+            .map(|_| {
+                [
+                    rng.gen_range(-1.0..1.0),
+                    rng.gen_range(-1.0..1.0),
+                    rng.gen_range(-1.0..1.0),
+                ]
+            })
+            .collect();
+        let labels: Vec<bool> = pts
+            .iter()
+            .map(|p| p[0] * p[0] + 2.0 * p[1] * p[1] + p[2] * p[2] < 0.4)
+            .collect();
+        let h = SvmHyperparams {
+            gamma: 5.0,
+            c: 100.0,
+        };
+        let records = Array2::from_shape_fn((pts.len(), 3), |(i, j)| pts[i][j]);
+        let dataset = Dataset::new(records, Array1::from_vec(labels.clone()));
+        let model: Svm<f64, bool> = Svm::<f64, bool>::params()
+            .pos_neg_weights(h.c, h.c)
+            .gaussian_kernel(1.0 / h.gamma)
+            .eps(1e-3)
+            .fit(&dataset)
+            .unwrap();
+        let ours = BoundaryClassifier::fit(&pts, &labels, h, 1e-3).unwrap();
+        for _ in 0..500 {
+            let q = [
+                rng.gen_range(-1.0..1.0),
+                rng.gen_range(-1.0..1.0),
+                rng.gen_range(-1.0..1.0),
+            ];
+            let theirs = model.weighted_sum(&ndarray::arr1(&q)) - model.rho;
+            let (v, g) = ours.value_and_gradient(&q);
+            assert!((v - theirs).abs() < 1e-9, "{v} vs {theirs}");
+            assert!((ours.value(&q) - v).abs() < 1e-12);
+            // gradient vs central differences
+            for j in 0..3 {
+                let mut a = q;
+                let mut b = q;
+                a[j] += 1e-6;
+                b[j] -= 1e-6;
+                let fd = (ours.value(&a) - ours.value(&b)) / 2e-6;
+                assert!(
+                    (fd - g[j]).abs() < 1e-5 * (1.0 + g[j].abs()),
+                    "{fd} vs {}",
+                    g[j]
+                );
+            }
+        }
     }
 }

@@ -51,7 +51,11 @@ pub fn success_depth<F: DecisionFunction + ?Sized>(
     for (d2, q) in nearest.into_iter().take(FAILURE_RAYS) {
         let len = d2.sqrt();
         if len > 0.0 {
-            let d = [(q[0] - p[0]) / len, (q[1] - p[1]) / len, (q[2] - p[2]) / len];
+            let d = [
+                (q[0] - p[0]) / len,
+                (q[1] - p[1]) / len,
+                (q[2] - p[2]) / len,
+            ];
             rays.push((d, len * 1.05));
         }
     }
@@ -140,7 +144,11 @@ fn refine_closest<F: DecisionFunction + ?Sized>(
         }
         let n = [g[0] / gn, g[1] / gn, g[2] / gn];
         let along = (p[0] - q[0]) * n[0] + (p[1] - q[1]) * n[1] + (p[2] - q[2]) * n[2];
-        let target = [p[0] - along * n[0], p[1] - along * n[1], p[2] - along * n[2]];
+        let target = [
+            p[0] - along * n[0],
+            p[1] - along * n[1],
+            p[2] - along * n[2],
+        ];
         let mut scale = 1.0;
         let mut moved = false;
         for _ in 0..8 {
@@ -226,7 +234,11 @@ fn sphere_minimum(svm: &SvmBoundary, p: &ScaledPoint, r: f64, dir: &[f64; 3]) ->
             return fv;
         }
         let radial = g[0] * u[0] + g[1] * u[1] + g[2] * u[2];
-        let t = [g[0] - radial * u[0], g[1] - radial * u[1], g[2] - radial * u[2]];
+        let t = [
+            g[0] - radial * u[0],
+            g[1] - radial * u[1],
+            g[2] - radial * u[2],
+        ];
         let tn = norm(&t);
         if tn * r < 1e-12 {
             break;

@@ -14,7 +14,9 @@ pub enum LearnError {
     Labeller(#[from] LabelError),
     #[error("SVM training failed: {0}")]
     Training(String),
-    #[error("no learned pair at S_g = {sg_mps} m/s, S_c = {sc_mps} m/s in the model (grid: {grid})")]
+    #[error(
+        "no learned pair at S_g = {sg_mps} m/s, S_c = {sc_mps} m/s in the model (grid: {grid})"
+    )]
     NoSuchPair {
         sg_mps: f64,
         sc_mps: f64,
@@ -37,7 +39,9 @@ pub enum ModelFileError {
         path: PathBuf,
         source: std::io::Error,
     },
-    #[error("model file {path} is truncated (unexpected end of data at line {line}, column {column})")]
+    #[error(
+        "model file {path} is truncated (unexpected end of data at line {line}, column {column})"
+    )]
     Truncated {
         path: PathBuf,
         line: usize,

@@ -9,9 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::pair::{learn_pair, split_seed, PairModel, PairSettings};
 use crate::surface::{GridValue, SuccessSurface};
-use crate::{
-    Labeller, LabellerInfo, LearnError, ModelFileError, OffsetBounds, RhoSettings, Sigma,
-};
+use crate::{Labeller, LabellerInfo, LearnError, ModelFileError, OffsetBounds, RhoSettings, Sigma};
 
 pub const MODEL_VERSION: u32 = 1;
 
@@ -33,8 +31,18 @@ impl SpeedGrid {
     /// Validated grid: each axis non-empty, strictly increasing, S_g in (0, 2], S_c in
     /// [0.02, 0.15] m/s.
     pub fn new(sg_mps: Vec<f64>, sc_mps: Vec<f64>) -> Result<Self, LearnError> {
-        check_axis("sg_mps", &sg_mps, SG_RANGE_MPS, "(0, 2] m/s, strictly increasing")?;
-        check_axis("sc_mps", &sc_mps, SC_RANGE_MPS, "[0.02, 0.15] m/s, strictly increasing")?;
+        check_axis(
+            "sg_mps",
+            &sg_mps,
+            SG_RANGE_MPS,
+            "(0, 2] m/s, strictly increasing",
+        )?;
+        check_axis(
+            "sc_mps",
+            &sc_mps,
+            SC_RANGE_MPS,
+            "[0.02, 0.15] m/s, strictly increasing",
+        )?;
         if sg_mps[0] <= 0.0 {
             return Err(LearnError::InvalidParameter {
                 field: "sg_mps",
@@ -89,7 +97,7 @@ fn check_axis(
         return Err(bad("[]".into()));
     }
     for w in values.windows(2) {
-        if !(w[1] > w[0]) {
+        if w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater) {
             return Err(bad(format!("{:?}", values)));
         }
     }
@@ -103,8 +111,7 @@ fn check_axis(
 
 /// START..=STOP by STEP, rounded to 1e-9 so that 0.1 + 0.1 + 0.1 prints as 0.3.
 pub fn axis(start: f64, stop: f64, step: f64) -> Result<Vec<f64>, LearnError> {
-    if !(start.is_finite() && stop.is_finite() && step.is_finite()) || step <= 0.0 || stop < start
-    {
+    if !(start.is_finite() && stop.is_finite() && step.is_finite()) || step <= 0.0 || stop < start {
         return Err(LearnError::InvalidParameter {
             field: "grid axis",
             value: format!("{start}:{stop}:{step}"),
@@ -213,7 +220,11 @@ impl SuccessModel {
     }
 
     /// The conservative surface rho_sigma(S_g, S_c) for one sigma, with the default settings.
-    pub fn surface(&self, sigma_r_m: f64, sigma_phi_rad: f64) -> Result<SuccessSurface, LearnError> {
+    pub fn surface(
+        &self,
+        sigma_r_m: f64,
+        sigma_phi_rad: f64,
+    ) -> Result<SuccessSurface, LearnError> {
         let sigma = Sigma::new(sigma_r_m, sigma_phi_rad)?;
         self.surface_with(&sigma, &RhoSettings::default())
     }
@@ -290,7 +301,10 @@ impl SuccessModel {
                 ));
             }
             if !(p.d_ft.is_finite() && p.d_ft >= 0.0) {
-                return Err(format!("pair S_g = {}, S_c = {}: d_ft = {}", p.sg_mps, p.sc_mps, p.d_ft));
+                return Err(format!(
+                    "pair S_g = {}, S_c = {}: d_ft = {}",
+                    p.sg_mps, p.sc_mps, p.d_ft
+                ));
             }
             p.classifier
                 .validate()

@@ -81,7 +81,7 @@ impl Default for RhoSettings {
     fn default() -> Self {
         Self {
             samples: 100_000,
-            seed: 0x5eed_0f_e140,
+            seed: 0x005e_ed0f_e140,
         }
     }
 }

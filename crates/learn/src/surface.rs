@@ -58,7 +58,7 @@ impl SplineAxis {
         let interior = n_basis - degree - 1;
         let mut knots = vec![0.0; degree + 1];
         knots.extend((1..=interior).map(|i| i as f64 / (interior + 1) as f64));
-        knots.extend(std::iter::repeat(1.0).take(degree + 1));
+        knots.extend(std::iter::repeat_n(1.0, degree + 1));
         Self {
             min,
             max,
@@ -224,12 +224,20 @@ impl SuccessSurface {
         let mut diffs: Vec<Vec<(usize, f64)>> = Vec::new();
         for j in 0..nc {
             for i in 1..ng.saturating_sub(1) {
-                diffs.push(vec![(idx(i - 1, j), 1.0), (idx(i, j), -2.0), (idx(i + 1, j), 1.0)]);
+                diffs.push(vec![
+                    (idx(i - 1, j), 1.0),
+                    (idx(i, j), -2.0),
+                    (idx(i + 1, j), 1.0),
+                ]);
             }
         }
         for i in 0..ng {
             for j in 1..nc.saturating_sub(1) {
-                diffs.push(vec![(idx(i, j - 1), 1.0), (idx(i, j), -2.0), (idx(i, j + 1), 1.0)]);
+                diffs.push(vec![
+                    (idx(i, j - 1), 1.0),
+                    (idx(i, j), -2.0),
+                    (idx(i, j + 1), 1.0),
+                ]);
             }
         }
         for d in &diffs {
@@ -247,7 +255,13 @@ impl SuccessSurface {
         let mut g_rows: Vec<Vec<(usize, f64)>> = Vec::new();
         let mut h: Vec<f64> = Vec::new();
         for (r, u) in rows.iter().zip(&upper) {
-            g_rows.push(r.iter().enumerate().filter(|(_, v)| **v != 0.0).map(|(a, v)| (a, *v)).collect());
+            g_rows.push(
+                r.iter()
+                    .enumerate()
+                    .filter(|(_, v)| **v != 0.0)
+                    .map(|(a, v)| (a, *v))
+                    .collect(),
+            );
             h.push(*u);
         }
         for j in 0..nc {
@@ -372,7 +386,9 @@ fn solve_qp(
                 .collect()
         })
         .collect();
-    let c0: Vec<f64> = (0..n).map(|a| (0..n).map(|c| q_inv[a * n + c] * b[c]).sum()).collect();
+    let c0: Vec<f64> = (0..n)
+        .map(|a| (0..n).map(|c| q_inv[a * n + c] * b[c]).sum())
+        .collect();
     // M = G Q^-1 G^T, r = G c0 - h: dual gradient is r - M mu.
     let mm: Vec<f64> = (0..m)
         .flat_map(|k| {
@@ -391,7 +407,9 @@ fn solve_qp(
     let mut v = vec![1.0; m];
     let mut lip = 1.0;
     for _ in 0..200 {
-        let w: Vec<f64> = (0..m).map(|k| (0..m).map(|l| mm[k * m + l] * v[l]).sum()).collect();
+        let w: Vec<f64> = (0..m)
+            .map(|k| (0..m).map(|l| mm[k * m + l] * v[l]).sum())
+            .collect();
         let norm = w.iter().map(|x| x * x).sum::<f64>().sqrt();
         if norm == 0.0 {
             break;
@@ -444,7 +462,8 @@ fn invert(a: &[f64], n: usize) -> Option<Vec<f64>> {
         inv[i * n + i] = 1.0;
     }
     for col in 0..n {
-        let pivot = (col..n).max_by(|&x, &y| m[x * n + col].abs().total_cmp(&m[y * n + col].abs()))?;
+        let pivot =
+            (col..n).max_by(|&x, &y| m[x * n + col].abs().total_cmp(&m[y * n + col].abs()))?;
         if m[pivot * n + col].abs() < 1e-300 {
             return None;
         }
