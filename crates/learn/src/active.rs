@@ -1,10 +1,12 @@
 //! Active learning of one pair's grasping success boundary (SPEC section 2, paper Sec. IV-A).
 //!
-//! A small space-filling initial design, then batches that mix exploration (random candidates,
-//! keeping the one farthest from every labelled offset, so sparsely sampled regions are filled
-//! first) and exploitation (midpoints of nearest opposite-label support-vector pairs, which the
-//! maximal-margin property puts near the boundary). The exploitation weight starts at one half and
-//! rises by a step when the prediction accuracy rose after the last batch, falls when it fell.
+//! A small space-filling initial design (the nominal pose plus a Latin hypercube), then batches
+//! that mix exploration (a few random candidates, keeping the one farthest from every labelled
+//! offset, so sparsely sampled regions are filled first) and exploitation (for pairs of nearby
+//! opposite-label support vectors, the point between them on the current boundary, plus short
+//! random slides along the boundary from there, spread by farthest-point selection). The
+//! exploitation weight starts at one half and rises by a step when the prediction accuracy rose
+//! after the last batch, falls when it fell.
 //!
 //! Prediction accuracy is the share of labels the current classifier predicted correctly *before*
 //! the offsets were simulated, over the last `accuracy_window` exploration offsets. Exploitation
@@ -39,9 +41,14 @@ pub struct ActiveLearningSettings {
     pub budget: usize,
     /// Stop when the prediction accuracy reaches this (SPEC default 0.96).
     pub target_accuracy: f64,
-    /// Number of most recent exploration offsets the prediction accuracy is measured over.
+    /// Number of most recent exploration offsets the prediction accuracy is measured over (100: a
+    /// standard error of 2 points at 96%).
     pub accuracy_window: usize,
-    /// Random candidates drawn per exploration pick.
+    /// Random candidates drawn per exploration pick (the one farthest from the labelled offsets
+    /// is kept). Few candidates keep the bias mild, so that the exploration offsets stay close to
+    /// uniform and their prediction accuracy is an honest estimate of the true accuracy; many
+    /// candidates push every pick to the box's empty corners, where everything is predicted right
+    /// and the loop stops with a coarse boundary.
     pub exploration_candidates: usize,
     /// Change of the exploitation weight per iteration.
     pub weight_step: f64,
@@ -63,8 +70,8 @@ impl Default for ActiveLearningSettings {
             batch_size: 10,
             budget: 500,
             target_accuracy: 0.96,
-            accuracy_window: 50,
-            exploration_candidates: 30,
+            accuracy_window: 100,
+            exploration_candidates: 4,
             weight_step: 0.1,
             min_exploitation_weight: 0.2,
             max_exploitation_weight: 0.8,

@@ -17,6 +17,7 @@ mod model;
 mod offset;
 pub mod oracle;
 mod pair;
+mod physics;
 mod probability;
 mod surface;
 
@@ -36,6 +37,7 @@ pub use model::{
 };
 pub use offset::{in_box, Offset, OffsetBounds, ScaledPoint};
 pub use pair::{calibrate_d_ft, learn_pair, split_seed, HoldoutSummary, PairModel, PairSettings};
+pub use physics::{PartSource, PhysicsLabeller};
 pub use probability::{
     extensive_sampling, rho_monte_carlo, wilson_interval, RhoSettings, SamplingEstimate, Sigma,
 };

@@ -32,6 +32,14 @@ pub struct OffsetBounds {
 }
 
 impl OffsetBounds {
+    /// +-40 mm, +-40 mm, +-50 deg: 3.3 standard deviations of SPEC's high uncertainty (12 mm,
+    /// 15 deg), so at most ~0.3% of that Gaussian falls outside the box (and counts as failure).
+    pub const DEFAULT: OffsetBounds = OffsetBounds {
+        dx_max_m: 0.040,
+        dy_max_m: 0.040,
+        dphi_max_rad: 50.0 * std::f64::consts::PI / 180.0,
+    };
+
     /// Validated constructor: every half-width finite and positive.
     pub fn new(dx_max_m: f64, dy_max_m: f64, dphi_max_rad: f64) -> Result<Self, LearnError> {
         for (field, value) in [

@@ -22,7 +22,7 @@ impl Default for PairSettings {
     fn default() -> Self {
         Self {
             active_learning: ActiveLearningSettings::default(),
-            holdout_samples: 500,
+            holdout_samples: 300,
         }
     }
 }

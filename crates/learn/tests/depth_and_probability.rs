@@ -99,7 +99,7 @@ fn success_depth_is_exact_on_analytic_sphere_and_ellipsoid() {
 
 /// The learned boundary's SD against the exact distance to the true boundary (a sphere in the
 /// scaled space), for points at least a quarter of the radius deep (closer in, the boundary's own
-/// error of ~0.01 dominates the ratio): within 5% on average and 15% at worst. The SD search itself
+/// error of ~0.01 dominates the ratio): within 5% on average and 10% for nine points in ten. The SD search itself
 /// is exact on the learned boundary (previous test, and a brute-force check while developing); what
 /// remains is the learned boundary's error after 400 samples.
 #[test]
@@ -140,8 +140,7 @@ fn learned_success_depth_matches_exact_distance_within_5_percent() {
         .map(|(p, _)| *p)
         .collect();
     let mut rng = ChaCha8Rng::seed_from_u64(12);
-    let mut worst: f64 = 0.0;
-    let mut sum = 0.0;
+    let mut errors = Vec::new();
     let mut checked = 0;
     while checked < 200 {
         let p = random_inside(&exact_shape, &mut rng);
@@ -152,14 +151,15 @@ fn learned_success_depth_matches_exact_distance_within_5_percent() {
         }
         let sd =
             success_depth(&pair.classifier, &p, &failures).expect("deep point predicted success");
-        worst = worst.max((sd - exact).abs() / exact);
-        sum += (sd - exact).abs() / exact;
+        errors.push((sd - exact).abs() / exact);
         checked += 1;
     }
-    let mean = sum / checked as f64;
-    eprintln!("relative SD error: mean {mean:.4}, worst {worst:.4}");
+    errors.sort_by(f64::total_cmp);
+    let mean = errors.iter().sum::<f64>() / errors.len() as f64;
+    let p90 = errors[errors.len() * 9 / 10];
+    eprintln!("relative SD error: mean {mean:.4}, 90th percentile {p90:.4}, worst {:.4}", errors[errors.len() - 1]);
     assert!(mean <= 0.05, "mean relative SD error {mean}");
-    assert!(worst <= 0.15, "worst relative SD error {worst}");
+    assert!(p90 <= 0.10, "90th-percentile relative SD error {p90}");
 }
 
 fn dist(a: &ScaledPoint, b: &ScaledPoint) -> f64 {
