@@ -1,7 +1,10 @@
 //! `movegrasp`: the command-line entry point. It parses arguments and wires the pipeline crates;
 //! every error is reported once, here, with its context, and exits non-zero.
 
+mod learn_cmd;
+mod probability_cmd;
 mod robot_cmd;
+mod sampling_cmd;
 
 use clap::{Parser, Subcommand};
 
@@ -16,6 +19,12 @@ struct Cli {
 enum Command {
     /// Inspect the robot model: joints, limits, forward kinematics and Jacobian.
     Robot(robot_cmd::RobotArgs),
+    /// Learn the grasp success model of a part over a grid of (S_g, S_c) pairs (active learning on the physics simulator).
+    Learn(learn_cmd::LearnArgs),
+    /// Success probability rho_sigma(S_g, S_c) from a model, for any sigma, without new rollouts.
+    Probability(probability_cmd::ProbabilityArgs),
+    /// Active-learning probabilities beside extensive physics sampling per pair (paper Fig. 3).
+    Sampling(sampling_cmd::SamplingArgs),
 }
 
 fn main() {
@@ -29,6 +38,9 @@ fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Robot(args) => robot_cmd::run(args),
+        Command::Learn(args) => learn_cmd::run(args),
+        Command::Probability(args) => probability_cmd::run(args),
+        Command::Sampling(args) => sampling_cmd::run(args),
     };
     if let Err(err) = result {
         eprintln!("error: {err:#}");
