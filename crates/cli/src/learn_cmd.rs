@@ -16,7 +16,11 @@ use sim::{BuiltinPart, SimParams};
 #[derive(clap::Args)]
 pub struct LearnArgs {
     /// Built-in part: P1, P2 or P3.
-    #[arg(long, conflicts_with = "part_file", required_unless_present = "part_file")]
+    #[arg(
+        long,
+        conflicts_with = "part_file",
+        required_unless_present = "part_file"
+    )]
     pub part: Option<String>,
     /// A part file (mesh, mass, friction, grasp strategy) instead of a built-in part.
     #[arg(long)]
@@ -63,8 +67,10 @@ pub fn parse_axis(field: &str, text: &str) -> Result<Vec<f64>> {
     };
     match parts.as_slice() {
         [v] => Ok(vec![num(v)?]),
-        [a, b, c] => Ok(learn::axis(num(a)?, num(b)?, num(c)?)
-            .with_context(|| format!("--{field} {text}"))?),
+        [a, b, c] => {
+            Ok(learn::axis(num(a)?, num(b)?, num(c)?)
+                .with_context(|| format!("--{field} {text}"))?)
+        }
         _ => bail!("--{field} {text}: expected START:STOP:STEP or one value"),
     }
 }

@@ -9,7 +9,11 @@ mod sampling_cmd;
 use clap::{Parser, Subcommand};
 
 #[derive(Parser)]
-#[command(name = "movegrasp", version, about = "Plan mobile-manipulator pick-ups on the move")]
+#[command(
+    name = "movegrasp",
+    version,
+    about = "Plan mobile-manipulator pick-ups on the move"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -117,9 +117,16 @@ pub fn run(args: ProbabilityArgs) -> Result<()> {
             args.sc,
             args.sigma_r_mm,
             args.sigma_phi_deg,
-            if in_domain { "" } else { " [outside the grid: extrapolated]" }
+            if in_domain {
+                ""
+            } else {
+                " [outside the grid: extrapolated]"
+            }
         );
-        println!("d rho / d S_g = {:.4} s/m, d rho / d S_c = {:.4} s/m", grad[0], grad[1]);
+        println!(
+            "d rho / d S_g = {:.4} s/m, d rho / d S_c = {:.4} s/m",
+            grad[0], grad[1]
+        );
         if let Some(v) = grid_rho {
             println!("grid value (Monte Carlo through the classifier): {v:.4}");
         }

@@ -6,7 +6,10 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
-use learn::{extensive_sampling, split_seed, PhysicsLabeller, RhoSettings, SamplingEstimate, Sigma, SuccessModel};
+use learn::{
+    extensive_sampling, split_seed, PhysicsLabeller, RhoSettings, SamplingEstimate, Sigma,
+    SuccessModel,
+};
 use plotters::prelude::*;
 use serde::Serialize;
 
@@ -90,8 +93,16 @@ pub fn run(args: SamplingArgs) -> Result<()> {
         seed: split_seed(args.seed, 1),
     };
     settings.validate()?;
-    let sg_filter = args.sg.as_deref().map(|s| parse_axis("sg", s)).transpose()?;
-    let sc_filter = args.sc.as_deref().map(|s| parse_axis("sc", s)).transpose()?;
+    let sg_filter = args
+        .sg
+        .as_deref()
+        .map(|s| parse_axis("sg", s))
+        .transpose()?;
+    let sc_filter = args
+        .sc
+        .as_deref()
+        .map(|s| parse_axis("sc", s))
+        .transpose()?;
     let sgs = selected(&model.grid.sg_mps, sg_filter.as_ref());
     let scs = selected(&model.grid.sc_mps, sc_filter.as_ref());
     let pairs: Vec<_> = sgs
@@ -166,7 +177,11 @@ pub fn run(args: SamplingArgs) -> Result<()> {
                 r.sampling.lower_95,
                 r.sampling.upper_95,
                 r.difference_points,
-                if r.above_upper_bound { "  above the interval" } else { "" }
+                if r.above_upper_bound {
+                    "  above the interval"
+                } else {
+                    ""
+                }
             );
         }
         println!(
@@ -218,7 +233,8 @@ fn bar_chart(path: &Path, report: &Report, scs: &[f64]) -> Result<()> {
             .x_labels(n)
             .x_label_formatter(&|x| {
                 let i = x.floor() as usize;
-                rows.get(i).map_or(String::new(), |r| format!("{:.1}", r.sg))
+                rows.get(i)
+                    .map_or(String::new(), |r| format!("{:.1}", r.sg))
             })
             .x_desc("S_g (m/s)")
             .y_desc("rho")
@@ -234,7 +250,10 @@ fn bar_chart(path: &Path, report: &Report, scs: &[f64]) -> Result<()> {
                 dark.filled(),
             )))?;
             chart.draw_series(std::iter::once(PathElement::new(
-                vec![(x + 0.29, r.sampling.lower_95), (x + 0.29, r.sampling.upper_95)],
+                vec![
+                    (x + 0.29, r.sampling.lower_95),
+                    (x + 0.29, r.sampling.upper_95),
+                ],
                 BLACK.stroke_width(2),
             )))?;
         }

@@ -3,7 +3,10 @@
 use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
-use sim::{BuiltinPart, GraspSimulator, GraspStrategy, PartFile, PartModel, PartOffset, SimError, SimParams};
+use sim::{
+    BuiltinPart, GraspSimulator, GraspStrategy, PartFile, PartModel, PartOffset, SimError,
+    SimParams,
+};
 
 use crate::{LabelError, Labeller, LabellerInfo, Offset};
 

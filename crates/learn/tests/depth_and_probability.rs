@@ -157,7 +157,10 @@ fn learned_success_depth_matches_exact_distance_within_5_percent() {
     errors.sort_by(f64::total_cmp);
     let mean = errors.iter().sum::<f64>() / errors.len() as f64;
     let p90 = errors[errors.len() * 9 / 10];
-    eprintln!("relative SD error: mean {mean:.4}, 90th percentile {p90:.4}, worst {:.4}", errors[errors.len() - 1]);
+    eprintln!(
+        "relative SD error: mean {mean:.4}, 90th percentile {p90:.4}, worst {:.4}",
+        errors[errors.len() - 1]
+    );
     assert!(mean <= 0.05, "mean relative SD error {mean}");
     assert!(p90 <= 0.10, "90th-percentile relative SD error {p90}");
 }
