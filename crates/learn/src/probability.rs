@@ -163,7 +163,10 @@ pub fn wilson_interval(successes: usize, n: usize, z: f64) -> (f64, f64) {
     let denom = 1.0 + z2 / n_f;
     let centre = (p + z2 / (2.0 * n_f)) / denom;
     let half = z * (p * (1.0 - p) / n_f + z2 / (4.0 * n_f * n_f)).sqrt() / denom;
-    ((centre - half).max(0.0), (centre + half).min(1.0))
+    // At p = 0 or 1 the interval's end is exactly 0 or 1; rounding must not move it inside.
+    let lower = if successes == 0 { 0.0 } else { (centre - half).max(0.0) };
+    let upper = if successes == n { 1.0 } else { (centre + half).min(1.0) };
+    (lower, upper)
 }
 
 /// The extensive-sampling baseline: `rollouts` offsets from N(0, sigma), each labelled by the

@@ -302,6 +302,7 @@ fn wilson_interval_matches_reference_values() {
     );
     let (lo, hi) = wilson_interval(0, 20, 1.959_963_984_540_054);
     assert!(lo == 0.0 && (hi - 0.1611).abs() < 1e-4, "{lo} {hi}");
+    assert_eq!(wilson_interval(20, 20, 1.96).1, 1.0);
     let e = SamplingEstimate::from_counts(1900, 2000);
     assert!(e.lower_95 < 0.95 && 0.95 < e.upper_95);
 }
