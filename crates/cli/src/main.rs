@@ -4,6 +4,9 @@
 mod bench_cmd;
 mod robot_cmd;
 mod simulate_cmd;
+mod learn_cmd;
+mod probability_cmd;
+mod sampling_cmd;
 
 use clap::{Parser, Subcommand};
 
@@ -26,6 +29,12 @@ enum Command {
     Simulate(Box<simulate_cmd::SimulateArgs>),
     /// Benchmarks printing JSON-able figures.
     Bench(bench_cmd::BenchArgs),
+    /// Learn the grasp success model of a part over a grid of (S_g, S_c) pairs (active learning on the physics simulator).
+    Learn(learn_cmd::LearnArgs),
+    /// Success probability rho_sigma(S_g, S_c) from a model, for any sigma, without new rollouts.
+    Probability(probability_cmd::ProbabilityArgs),
+    /// Active-learning probabilities beside extensive physics sampling per pair (paper Fig. 3).
+    Sampling(sampling_cmd::SamplingArgs),
 }
 
 fn main() {
@@ -41,6 +50,9 @@ fn main() {
         Command::Robot(args) => robot_cmd::run(args),
         Command::Simulate(args) => simulate_cmd::run(*args),
         Command::Bench(args) => bench_cmd::run(args),
+        Command::Learn(args) => learn_cmd::run(args),
+        Command::Probability(args) => probability_cmd::run(args),
+        Command::Sampling(args) => sampling_cmd::run(args),
     };
     if let Err(err) = result {
         eprintln!("error: {err:#}");
