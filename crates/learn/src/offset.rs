@@ -94,17 +94,6 @@ impl OffsetBounds {
             dphi_rad: p[2] * h[2],
         }
     }
-
-    /// Standard deviations of a physical Gaussian (sigma_r on dx and dy, sigma_phi on dphi) in
-    /// scaled units.
-    pub fn scale_sigma(&self, sigma: &crate::Sigma) -> [f64; 3] {
-        let h = self.half_widths();
-        [
-            sigma.sigma_r_m / h[0],
-            sigma.sigma_r_m / h[1],
-            sigma.sigma_phi_rad / h[2],
-        ]
-    }
 }
 
 /// True when a scaled point lies in the sampling box.
