@@ -2,11 +2,11 @@
 //! every error is reported once, here, with its context, and exits non-zero.
 
 mod bench_cmd;
-mod robot_cmd;
-mod simulate_cmd;
 mod learn_cmd;
 mod probability_cmd;
+mod robot_cmd;
 mod sampling_cmd;
+mod simulate_cmd;
 
 use clap::{Parser, Subcommand};
 
