@@ -1,0 +1,203 @@
+//! Groups that need the robot's kinematics: the grasp pose at T2, the gripper velocity on
+//! [T1, T2], the grasping area A_g and collisions.
+
+use nalgebra::{Isometry3, Matrix3, Vector3, Vector6};
+
+use super::{point_group_violation, ConstraintGroup, PointConstraint, PointRows};
+use crate::kinematics::{Kinematics, TcpJacobian};
+use crate::parametrisation::{DecisionLayout, PolynomialTrajectory, SampleState, SampleTime, DOF};
+
+/// Orientation error between R and the target R_d: e = 1/2 sum_k r_k x r_dk over the columns
+/// (zero iff R = R_d near the solution), with de/dt = L omega, L = 1/2 sum_k S(r_dk) S(r_k).
+fn orientation_error(r: &Matrix3<f64>, rd: &Matrix3<f64>) -> (Vector3<f64>, Matrix3<f64>) {
+    let mut e = Vector3::zeros();
+    let mut l = Matrix3::zeros();
+    for k in 0..3 {
+        let rk: Vector3<f64> = r.column(k).into();
+        let rdk: Vector3<f64> = rd.column(k).into();
+        e += 0.5 * rk.cross(&rdk);
+        l += 0.5 * rdk.cross_matrix() * rk.cross_matrix();
+    }
+    (e, l)
+}
+
+/// FK(Theta(T2)) = grasp pose: three position rows (m) and three orientation-error rows, all
+/// equalities (nine DOF against six rows: the parametrisation can meet them exactly).
+pub struct GraspPose {
+    pub target: Isometry3<f64>,
+    kinematics: Kinematics,
+    layout: DecisionLayout,
+}
+
+impl GraspPose {
+    pub fn new(target: Isometry3<f64>, kinematics: Kinematics) -> Self {
+        Self {
+            target,
+            kinematics,
+            layout: DecisionLayout::default(),
+        }
+    }
+
+    /// Position error (m) and orientation error angle (rad) at T2.
+    pub fn pose_error(&self, trajectory: &PolynomialTrajectory) -> (f64, f64) {
+        let (q, _) = trajectory.state(trajectory.timing.t2_s);
+        let pose = self.kinematics.tcp_pose(&q);
+        let dp = (pose.translation.vector - self.target.translation.vector).norm();
+        let dr = (self.target.rotation.inverse() * pose.rotation).angle();
+        (dp, dr)
+    }
+}
+
+impl ConstraintGroup for GraspPose {
+    fn name(&self) -> &str {
+        "grasp_pose"
+    }
+    fn num_rows(&self) -> usize {
+        6
+    }
+    fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
+        lower.fill(0.0);
+        upper.fill(0.0);
+    }
+    fn columns(&self) -> Vec<usize> {
+        (0..self.layout.len()).collect()
+    }
+    fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>) {
+        let state = SampleState::evaluate(&self.layout, x, &SampleTime::at_t2());
+        let TcpJacobian {
+            pose,
+            jacobian: jac,
+        } = self.kinematics.tcp_pose_and_jacobian(&state.q);
+        let dp = pose.translation.vector - self.target.translation.vector;
+        let r = pose.rotation.to_rotation_matrix().into_inner();
+        let rd = self.target.rotation.to_rotation_matrix().into_inner();
+        let (e, l) = orientation_error(&r, &rd);
+        for k in 0..3 {
+            values[k] = dp[k];
+            values[3 + k] = e[k];
+        }
+        if let Some(j) = jacobian {
+            let n = self.layout.len();
+            j.fill(0.0);
+            let lw = l * jac.fixed_rows::<3>(3);
+            for k in 0..6 {
+                let mut dr_dq = [0.0; DOF];
+                for c in 0..DOF {
+                    dr_dq[c] = if k < 3 { jac[(k, c)] } else { lw[(k - 3, c)] };
+                }
+                state.accumulate(
+                    &self.layout,
+                    &dr_dq,
+                    &[0.0; DOF],
+                    &mut j[k * n..(k + 1) * n],
+                );
+            }
+        }
+    }
+    fn dense_violation(&self, trajectory: &PolynomialTrajectory, _rate_hz: f64) -> f64 {
+        point_group_violation(self, trajectory)
+    }
+    /// 0.1 mm / 0.1 mrad.
+    fn check_tolerance(&self) -> f64 {
+        1e-4
+    }
+}
+
+/// d(J(q) qd)/dq_j for the geometric world-frame Jacobian of a chain x, y (prismatic along the
+/// world axes), yaw, theta_1..6 (revolute). With z_i the i-th angular column (the joint axis):
+/// for revolute j <= i: dJ_i/dq_j = (z_j x Jv_i, z_j x z_i); for j > i: (z_i x Jv_j, 0); the
+/// prismatic columns are constant. Exact, from the Jacobian alone.
+pub fn twist_partials(
+    jac: &nalgebra::SMatrix<f64, 6, DOF>,
+    qd: &[f64; DOF],
+) -> [Vector6<f64>; DOF] {
+    let mut out = [Vector6::zeros(); DOF];
+    let v = |i: usize| Vector3::new(jac[(0, i)], jac[(1, i)], jac[(2, i)]);
+    let z = |i: usize| Vector3::new(jac[(3, i)], jac[(4, i)], jac[(5, i)]);
+    for (j, slot) in out.iter_mut().enumerate().skip(2) {
+        let zj = z(j);
+        let vj = v(j);
+        let mut dv = Vector3::zeros();
+        let mut dw = Vector3::zeros();
+        for (i, &rate) in qd.iter().enumerate().skip(2) {
+            if rate == 0.0 {
+                continue;
+            }
+            if i >= j {
+                dv += rate * zj.cross(&v(i));
+                dw += rate * zj.cross(&z(i));
+            } else {
+                dv += rate * z(i).cross(&vj);
+            }
+        }
+        *slot = Vector6::new(dv.x, dv.y, dv.z, dw.x, dw.y, dw.z);
+    }
+    out
+}
+
+/// J(Theta) Thetadot = (S_g n_g, 0) on [T1, T2], as bands: |linear - S_g n_g| <= band_v and
+/// |angular| <= band_w per axis. A band because the polynomials cannot hold a constant TCP
+/// twist exactly over an interval while the base moves; the violation is reported.
+pub struct GraspVelocity {
+    pub approach: Vector3<f64>,
+    pub linear_band_mps: f64,
+    pub angular_band_radps: f64,
+    pub check_slack: f64,
+    kinematics: Kinematics,
+}
+
+impl GraspVelocity {
+    pub fn new(
+        approach: Vector3<f64>,
+        linear_band_mps: f64,
+        angular_band_radps: f64,
+        check_slack: f64,
+        kinematics: Kinematics,
+    ) -> Self {
+        Self {
+            approach,
+            linear_band_mps,
+            angular_band_radps,
+            check_slack,
+            kinematics,
+        }
+    }
+}
+
+impl PointConstraint for GraspVelocity {
+    fn name(&self) -> &'static str {
+        "grasp_velocity"
+    }
+    fn rows(&self) -> usize {
+        6
+    }
+    fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
+        for k in 0..6 {
+            let b = if k < 3 {
+                self.linear_band_mps
+            } else {
+                self.angular_band_radps
+            };
+            lower[k] = -b;
+            upper[k] = b;
+        }
+    }
+    fn evaluate(&self, q: &[f64; DOF], qd: &[f64; DOF], sg: f64, out: &mut PointRows) {
+        let TcpJacobian { jacobian: jac, .. } = self.kinematics.tcp_pose_and_jacobian(q);
+        let qd_v = nalgebra::SVector::<f64, DOF>::from_column_slice(qd);
+        let twist = jac * qd_v;
+        let partials = twist_partials(&jac, qd);
+        for k in 0..6 {
+            let target = if k < 3 { sg * self.approach[k] } else { 0.0 };
+            out.values[k] = twist[k] - target;
+            out.d_sg[k] = if k < 3 { -self.approach[k] } else { 0.0 };
+            for c in 0..DOF {
+                out.d_q[k][c] = partials[c][k];
+                out.d_qd[k][c] = jac[(k, c)];
+            }
+        }
+    }
+    fn check_tolerance(&self) -> f64 {
+        (self.check_slack - 1.0) * self.linear_band_mps.min(self.angular_band_radps)
+    }
+}

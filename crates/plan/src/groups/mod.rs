@@ -1,0 +1,246 @@
+//! Constraint groups as objects (the Drake pattern): each group owns its rows, their bounds and
+//! their exact Jacobian with respect to the decision vector. A refinement stage is a list of
+//! groups; the no-sequencing baseline is the same list all at once.
+//!
+//! Path constraints are written once, pointwise in (Theta, Thetadot, S_g), as a
+//! [`PointConstraint`]; [`SampledGroup`] imposes one at the paper's m samples per interval and
+//! chains its partials through the polynomial parametrisation, and the independent check
+//! evaluates the same definition on a dense grid of the plain trajectory.
+
+mod kinematic;
+mod path;
+mod point;
+
+pub use kinematic::{GraspPose, GraspVelocity};
+pub use path::{BaseSpeed, JointLimits, JointRates, NonHolonomic};
+pub use point::{GoalRegionGroup, StartState, TimingOrder, UncertaintyThreshold};
+
+use crate::parametrisation::{
+    DecisionLayout, Interval, PolynomialTrajectory, SampleState, SampleTime, DOF,
+};
+
+/// A block of constraint rows `lower <= g(x) <= upper`.
+pub trait ConstraintGroup: Send + Sync {
+    fn name(&self) -> &str;
+    fn num_rows(&self) -> usize;
+    fn bounds(&self, lower: &mut [f64], upper: &mut [f64]);
+    /// Decision-vector columns the rows may depend on (sorted, unique): the sparsity pattern.
+    fn columns(&self) -> Vec<usize>;
+    /// Row values and, when asked, the dense row-major Jacobian (num_rows x decision length).
+    fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>);
+    /// Worst violation of the group's constraint on the trajectory beyond its bounds: on a dense
+    /// grid at `rate_hz` for path constraints, at the exact instant for point constraints.
+    fn dense_violation(&self, trajectory: &PolynomialTrajectory, rate_hz: f64) -> f64;
+    /// Dense violation the independent check still accepts, in the rows' units.
+    fn check_tolerance(&self) -> f64;
+}
+
+/// Values and partials of a pointwise constraint at one instant.
+#[derive(Debug, Clone)]
+pub struct PointRows {
+    pub values: Vec<f64>,
+    pub d_q: Vec<[f64; DOF]>,
+    pub d_qd: Vec<[f64; DOF]>,
+    pub d_sg: Vec<f64>,
+}
+
+impl PointRows {
+    pub fn new(rows: usize) -> Self {
+        Self {
+            values: vec![0.0; rows],
+            d_q: vec![[0.0; DOF]; rows],
+            d_qd: vec![[0.0; DOF]; rows],
+            d_sg: vec![0.0; rows],
+        }
+    }
+
+    fn clear(&mut self) {
+        self.values.fill(0.0);
+        self.d_q.iter_mut().for_each(|r| *r = [0.0; DOF]);
+        self.d_qd.iter_mut().for_each(|r| *r = [0.0; DOF]);
+        self.d_sg.fill(0.0);
+    }
+}
+
+/// A constraint on (Theta(t), Thetadot(t), S_g) at one instant.
+pub trait PointConstraint: Send + Sync {
+    fn name(&self) -> &'static str;
+    fn rows(&self) -> usize;
+    fn bounds(&self, lower: &mut [f64], upper: &mut [f64]);
+    /// Values and partials; `out` has `rows()` rows and arrives zeroed.
+    fn evaluate(&self, q: &[f64; DOF], qd: &[f64; DOF], sg_mps: f64, out: &mut PointRows);
+    fn check_tolerance(&self) -> f64;
+}
+
+/// Violation of `values` beyond `[lower, upper]`.
+pub fn bound_violation(values: &[f64], lower: &[f64], upper: &[f64]) -> f64 {
+    values
+        .iter()
+        .zip(lower.iter().zip(upper))
+        .map(|(v, (l, u))| {
+            if v.is_finite() {
+                (l - v).max(v - u).max(0.0)
+            } else {
+                f64::INFINITY
+            }
+        })
+        .fold(0.0, f64::max)
+}
+
+/// A [`PointConstraint`] imposed at m uniform samples of each of the given intervals.
+pub struct SampledGroup<C: PointConstraint> {
+    pub constraint: C,
+    intervals: Vec<Interval>,
+    samples: Vec<SampleTime>,
+    layout: DecisionLayout,
+}
+
+impl<C: PointConstraint> SampledGroup<C> {
+    pub fn new(constraint: C, intervals: &[Interval], m: usize) -> Self {
+        let samples = intervals
+            .iter()
+            .flat_map(|&iv| (0..m).map(move |j| SampleTime::uniform(iv, j, m)))
+            .collect();
+        Self {
+            constraint,
+            intervals: intervals.to_vec(),
+            samples,
+            layout: DecisionLayout::default(),
+        }
+    }
+
+    fn interval_span(&self, interval: Interval, trajectory: &PolynomialTrajectory) -> (f64, f64) {
+        let t = &trajectory.timing;
+        match interval {
+            Interval::Approach => (0.0, t.t1_s),
+            Interval::Grasp => (t.t1_s, t.t2_s),
+            Interval::Depart => (t.t2_s, t.duration_s),
+        }
+    }
+}
+
+impl<C: PointConstraint> ConstraintGroup for SampledGroup<C> {
+    fn name(&self) -> &str {
+        self.constraint.name()
+    }
+
+    fn num_rows(&self) -> usize {
+        self.constraint.rows() * self.samples.len()
+    }
+
+    fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
+        let r = self.constraint.rows();
+        for s in 0..self.samples.len() {
+            self.constraint.bounds(
+                &mut lower[s * r..(s + 1) * r],
+                &mut upper[s * r..(s + 1) * r],
+            );
+        }
+    }
+
+    fn columns(&self) -> Vec<usize> {
+        // Conservative: every coefficient, the times and S_g. Unused columns are zeros that the
+        // solver's sparse structure carries at negligible cost next to the kinematics.
+        (0..self.layout.len()).collect()
+    }
+
+    fn evaluate(&self, x: &[f64], values: &mut [f64], mut jacobian: Option<&mut [f64]>) {
+        let r = self.constraint.rows();
+        let n = self.layout.len();
+        let sg = x[self.layout.sg()];
+        let mut rows = PointRows::new(r);
+        if let Some(j) = jacobian.as_deref_mut() {
+            j.fill(0.0);
+        }
+        for (s, sample) in self.samples.iter().enumerate() {
+            let state = SampleState::evaluate(&self.layout, x, sample);
+            rows.clear();
+            self.constraint.evaluate(&state.q, &state.qd, sg, &mut rows);
+            values[s * r..(s + 1) * r].copy_from_slice(&rows.values);
+            if let Some(j) = jacobian.as_deref_mut() {
+                for k in 0..r {
+                    let row = &mut j[(s * r + k) * n..(s * r + k + 1) * n];
+                    state.accumulate(&self.layout, &rows.d_q[k], &rows.d_qd[k], row);
+                    row[self.layout.sg()] += rows.d_sg[k];
+                }
+            }
+        }
+    }
+
+    fn dense_violation(&self, trajectory: &PolynomialTrajectory, rate_hz: f64) -> f64 {
+        let r = self.constraint.rows();
+        let (mut lo, mut hi) = (vec![0.0; r], vec![0.0; r]);
+        self.constraint.bounds(&mut lo, &mut hi);
+        let mut rows = PointRows::new(r);
+        let mut worst = 0.0f64;
+        for &interval in &self.intervals {
+            let (a, b) = self.interval_span(interval, trajectory);
+            let steps = (((b - a) * rate_hz).ceil() as usize).max(1);
+            for k in 0..=steps {
+                let t = a + (b - a) * k as f64 / steps as f64;
+                let (q, qd) = trajectory.state(t);
+                rows.clear();
+                self.constraint
+                    .evaluate(&q, &qd, trajectory.timing.sg_mps, &mut rows);
+                worst = worst.max(bound_violation(&rows.values, &lo, &hi));
+            }
+        }
+        worst
+    }
+
+    fn check_tolerance(&self) -> f64 {
+        self.constraint.check_tolerance()
+    }
+}
+
+/// Exact-instant violation for groups that are not sampled over time.
+pub(crate) fn point_group_violation(
+    group: &dyn ConstraintGroup,
+    trajectory: &PolynomialTrajectory,
+) -> f64 {
+    let layout = DecisionLayout::default();
+    let x = trajectory.to_decision(&layout);
+    let m = group.num_rows();
+    let (mut lo, mut hi, mut v) = (vec![0.0; m], vec![0.0; m], vec![0.0; m]);
+    group.bounds(&mut lo, &mut hi);
+    group.evaluate(&x, &mut v, None);
+    bound_violation(&v, &lo, &hi)
+}
+
+#[cfg(test)]
+pub(crate) mod fd {
+    use super::ConstraintGroup;
+
+    /// Max |analytic - central difference| over the Jacobian, relative to 1 + |fd|.
+    pub fn jacobian_error(group: &dyn ConstraintGroup, x: &[f64], h: f64) -> f64 {
+        let m = group.num_rows();
+        let n = x.len();
+        let mut values = vec![0.0; m];
+        let mut jac = vec![0.0; m * n];
+        group.evaluate(x, &mut values, Some(&mut jac));
+        let columns = group.columns();
+        let mut worst = 0.0f64;
+        for c in 0..n {
+            let mut xp = x.to_vec();
+            xp[c] += h;
+            let mut xm = x.to_vec();
+            xm[c] -= h;
+            let (mut vp, mut vm) = (vec![0.0; m], vec![0.0; m]);
+            group.evaluate(&xp, &mut vp, None);
+            group.evaluate(&xm, &mut vm, None);
+            for r in 0..m {
+                let fd = (vp[r] - vm[r]) / (2.0 * h);
+                let a = jac[r * n + c];
+                if !columns.contains(&c) {
+                    assert!(
+                        fd.abs() < 1e-9,
+                        "{}: column {c} missing from the structure",
+                        group.name()
+                    );
+                }
+                worst = worst.max((a - fd).abs() / (1.0 + fd.abs()));
+            }
+        }
+        worst
+    }
+}

@@ -1,0 +1,295 @@
+//! Groups evaluated at fixed instants or on the scalar variables: start state, goal region,
+//! the ordering of T1, T2, T with the closing-time rule, and the success-probability threshold.
+
+use std::sync::Arc;
+
+use super::{point_group_violation, ConstraintGroup, PointRows};
+use crate::parametrisation::{DecisionLayout, PolynomialTrajectory, SampleState, SampleTime, DOF};
+use crate::probability::SuccessProbability;
+
+/// Theta(0) = start and Thetadot(0) = 0 (at rest). In tau the start velocity is c_i1 / T, so the
+/// rest rows are written as c_i1 = 0, the same condition without the 1/T factor.
+pub struct StartState {
+    pub start: [f64; DOF],
+    layout: DecisionLayout,
+}
+
+impl StartState {
+    pub fn new(start: [f64; DOF]) -> Self {
+        Self {
+            start,
+            layout: DecisionLayout::default(),
+        }
+    }
+}
+
+impl ConstraintGroup for StartState {
+    fn name(&self) -> &str {
+        "start"
+    }
+    fn num_rows(&self) -> usize {
+        2 * DOF
+    }
+    fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
+        for i in 0..DOF {
+            lower[i] = self.start[i];
+            upper[i] = self.start[i];
+            lower[DOF + i] = 0.0;
+            upper[DOF + i] = 0.0;
+        }
+    }
+    fn columns(&self) -> Vec<usize> {
+        (0..DOF)
+            .flat_map(|i| {
+                let r = self.layout.coefficients(i);
+                [r.start, r.start + 1]
+            })
+            .collect::<std::collections::BTreeSet<_>>()
+            .into_iter()
+            .collect()
+    }
+    fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>) {
+        let n = self.layout.len();
+        for i in 0..DOF {
+            let c0 = self.layout.coefficients(i).start;
+            values[i] = x[c0];
+            values[DOF + i] = x[c0 + 1];
+        }
+        if let Some(j) = jacobian {
+            j.fill(0.0);
+            for i in 0..DOF {
+                let c0 = self.layout.coefficients(i).start;
+                j[i * n + c0] = 1.0;
+                j[(DOF + i) * n + c0 + 1] = 1.0;
+            }
+        }
+    }
+    fn dense_violation(&self, trajectory: &PolynomialTrajectory, _rate_hz: f64) -> f64 {
+        // Measured on the physical quantities, velocity in rad/s or m/s.
+        let (q, qd) = trajectory.state(0.0);
+        (0..DOF)
+            .map(|i| (q[i] - self.start[i]).abs().max(qd[i].abs()))
+            .fold(0.0, f64::max)
+    }
+    fn check_tolerance(&self) -> f64 {
+        1e-6
+    }
+}
+
+/// Base within `position_tolerance` of the goal position and `yaw_tolerance` of its heading at
+/// T; optionally the robot at rest there.
+pub struct GoalRegionGroup {
+    pub goal_xy_m: [f64; 2],
+    pub goal_yaw_rad: f64,
+    pub position_tolerance_m: f64,
+    pub yaw_tolerance_rad: f64,
+    pub at_rest: bool,
+    layout: DecisionLayout,
+}
+
+impl GoalRegionGroup {
+    pub fn new(
+        goal_xy_m: [f64; 2],
+        goal_yaw_rad: f64,
+        position_tolerance_m: f64,
+        yaw_tolerance_rad: f64,
+        at_rest: bool,
+    ) -> Self {
+        Self {
+            goal_xy_m,
+            goal_yaw_rad,
+            position_tolerance_m,
+            yaw_tolerance_rad,
+            at_rest,
+            layout: DecisionLayout::default(),
+        }
+    }
+
+    fn rows_at(&self, q: &[f64; DOF], qd: &[f64; DOF], out: &mut PointRows) {
+        let dx = q[0] - self.goal_xy_m[0];
+        let dy = q[1] - self.goal_xy_m[1];
+        out.values[0] = dx * dx + dy * dy;
+        out.d_q[0][0] = 2.0 * dx;
+        out.d_q[0][1] = 2.0 * dy;
+        out.values[1] = q[2];
+        out.d_q[1][2] = 1.0;
+        if self.at_rest {
+            for i in 0..DOF {
+                out.values[2 + i] = qd[i];
+                out.d_qd[2 + i][i] = 1.0;
+            }
+        }
+    }
+}
+
+impl ConstraintGroup for GoalRegionGroup {
+    fn name(&self) -> &str {
+        "goal"
+    }
+    fn num_rows(&self) -> usize {
+        if self.at_rest {
+            2 + DOF
+        } else {
+            2
+        }
+    }
+    fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
+        lower[0] = f64::NEG_INFINITY;
+        upper[0] = self.position_tolerance_m * self.position_tolerance_m;
+        lower[1] = self.goal_yaw_rad - self.yaw_tolerance_rad;
+        upper[1] = self.goal_yaw_rad + self.yaw_tolerance_rad;
+        for i in 2..self.num_rows() {
+            lower[i] = 0.0;
+            upper[i] = 0.0;
+        }
+    }
+    fn columns(&self) -> Vec<usize> {
+        (0..self.layout.len()).collect()
+    }
+    fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>) {
+        let state = SampleState::evaluate(&self.layout, x, &SampleTime::at_end());
+        let mut rows = PointRows::new(self.num_rows());
+        self.rows_at(&state.q, &state.qd, &mut rows);
+        values.copy_from_slice(&rows.values);
+        if let Some(j) = jacobian {
+            let n = self.layout.len();
+            j.fill(0.0);
+            for k in 0..self.num_rows() {
+                state.accumulate(
+                    &self.layout,
+                    &rows.d_q[k],
+                    &rows.d_qd[k],
+                    &mut j[k * n..(k + 1) * n],
+                );
+            }
+        }
+    }
+    fn dense_violation(&self, trajectory: &PolynomialTrajectory, _rate_hz: f64) -> f64 {
+        // In metres and radians rather than the squared-distance row.
+        let (q, qd) = trajectory.state(trajectory.timing.duration_s);
+        let d = ((q[0] - self.goal_xy_m[0]).powi(2) + (q[1] - self.goal_xy_m[1]).powi(2)).sqrt();
+        let mut worst = (d - self.position_tolerance_m)
+            .max((q[2] - self.goal_yaw_rad).abs() - self.yaw_tolerance_rad)
+            .max(0.0);
+        if self.at_rest {
+            worst = qd.iter().fold(worst, |w, v| w.max(v.abs()));
+        }
+        worst
+    }
+    fn check_tolerance(&self) -> f64 {
+        1e-6
+    }
+}
+
+/// 0 <= T1 < T2 <= T with the closing-time rule T2 - T1 = (0.085 - w) / S_c and S_c within the
+/// gripper's range, i.e. T2 - T1 in [(0.085 - w) / S_c,max, (0.085 - w) / S_c,min].
+/// T1 >= 0 and the range of T are variable bounds; these rows are T2 - T1 and T - T2.
+pub struct TimingOrder {
+    pub grasp_duration_range_s: [f64; 2],
+    layout: DecisionLayout,
+}
+
+impl TimingOrder {
+    pub fn new(grasp_duration_range_s: [f64; 2]) -> Self {
+        Self {
+            grasp_duration_range_s,
+            layout: DecisionLayout::default(),
+        }
+    }
+}
+
+impl ConstraintGroup for TimingOrder {
+    fn name(&self) -> &str {
+        "timing"
+    }
+    fn num_rows(&self) -> usize {
+        2
+    }
+    fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
+        lower[0] = self.grasp_duration_range_s[0];
+        upper[0] = self.grasp_duration_range_s[1];
+        lower[1] = 0.0;
+        upper[1] = f64::INFINITY;
+    }
+    fn columns(&self) -> Vec<usize> {
+        let mut c = self.layout.time_columns().to_vec();
+        c.sort_unstable();
+        c
+    }
+    fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>) {
+        let l = &self.layout;
+        values[0] = x[l.t2()] - x[l.t1()];
+        values[1] = x[l.duration()] - x[l.t2()];
+        if let Some(j) = jacobian {
+            let n = l.len();
+            j.fill(0.0);
+            j[l.t2()] = 1.0;
+            j[l.t1()] = -1.0;
+            j[n + l.duration()] = 1.0;
+            j[n + l.t2()] = -1.0;
+        }
+    }
+    fn dense_violation(&self, trajectory: &PolynomialTrajectory, _rate_hz: f64) -> f64 {
+        let t1 = trajectory.timing.t1_s;
+        point_group_violation(self, trajectory).max(-t1)
+    }
+    fn check_tolerance(&self) -> f64 {
+        1e-9
+    }
+}
+
+/// gamma - rho_sigma(S_g, S_c) <= 0 with S_c = (0.085 - w) / (T2 - T1); written as the row
+/// rho >= gamma.
+pub struct UncertaintyThreshold {
+    pub gamma: f64,
+    pub closing_distance_m: f64,
+    pub model: Arc<dyn SuccessProbability>,
+    layout: DecisionLayout,
+}
+
+impl UncertaintyThreshold {
+    pub fn new(gamma: f64, closing_distance_m: f64, model: Arc<dyn SuccessProbability>) -> Self {
+        Self {
+            gamma,
+            closing_distance_m,
+            model,
+            layout: DecisionLayout::default(),
+        }
+    }
+}
+
+impl ConstraintGroup for UncertaintyThreshold {
+    fn name(&self) -> &str {
+        "uncertainty"
+    }
+    fn num_rows(&self) -> usize {
+        1
+    }
+    fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
+        lower[0] = self.gamma;
+        upper[0] = f64::INFINITY;
+    }
+    fn columns(&self) -> Vec<usize> {
+        vec![self.layout.t1(), self.layout.t2(), self.layout.sg()]
+    }
+    fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>) {
+        let l = &self.layout;
+        let duration = (x[l.t2()] - x[l.t1()]).max(1e-9);
+        let sc = self.closing_distance_m / duration;
+        let (rho, grad) = self.model.evaluate(x[l.sg()], sc);
+        values[0] = rho;
+        if let Some(j) = jacobian {
+            j.fill(0.0);
+            let dsc_dduration = -self.closing_distance_m / (duration * duration);
+            j[l.sg()] = grad[0];
+            j[l.t2()] = grad[1] * dsc_dduration;
+            j[l.t1()] = -grad[1] * dsc_dduration;
+        }
+    }
+    fn dense_violation(&self, trajectory: &PolynomialTrajectory, _rate_hz: f64) -> f64 {
+        point_group_violation(self, trajectory)
+    }
+    fn check_tolerance(&self) -> f64 {
+        1e-6
+    }
+}

@@ -1,0 +1,368 @@
+//! Nonlinear programs and the solvers behind one trait. A program states its variables with
+//! bounds, an objective with gradient, and constraint rows `lower <= g(x) <= upper` with a sparse
+//! Jacobian (structure once, values per call). Backends translate that to their own interface;
+//! every result is re-checked here so a status never claims more than the numbers show.
+
+mod ipopt_backend;
+mod slsqp_backend;
+
+pub use ipopt_backend::IpoptSolver;
+pub use slsqp_backend::SlsqpSolver;
+
+use serde::{Deserialize, Serialize};
+
+/// A smooth NLP: minimise f(x) s.t. x_l <= x <= x_u, g_l <= g(x) <= g_u.
+/// Rows with g_l == g_u are equalities.
+pub trait NlpProblem: Sync {
+    fn num_variables(&self) -> usize;
+    fn variable_bounds(&self, lower: &mut [f64], upper: &mut [f64]);
+    fn objective(&self, x: &[f64]) -> f64;
+    fn objective_gradient(&self, x: &[f64], gradient: &mut [f64]);
+    fn num_constraints(&self) -> usize;
+    fn constraint_bounds(&self, lower: &mut [f64], upper: &mut [f64]);
+    fn constraints(&self, x: &[f64], values: &mut [f64]);
+    /// (row, column) of every structurally non-zero Jacobian entry, in the order
+    /// `jacobian_values` fills them.
+    fn jacobian_structure(&self) -> Vec<(usize, usize)>;
+    fn jacobian_values(&self, x: &[f64], values: &mut [f64]);
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct SolverSettings {
+    pub max_iterations: usize,
+    /// Largest bound or row violation accepted as feasible.
+    pub constraint_tolerance: f64,
+    /// Relative objective tolerance (Ipopt `tol`, SLSQP `ftol_rel`).
+    pub objective_tolerance: f64,
+    pub max_time_s: f64,
+}
+
+impl Default for SolverSettings {
+    fn default() -> Self {
+        Self {
+            max_iterations: 1000,
+            constraint_tolerance: 1e-6,
+            objective_tolerance: 1e-8,
+            max_time_s: 30.0,
+        }
+    }
+}
+
+/// How a solve ended. Only `Converged` is a solution.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SolveStatus {
+    /// The backend reported local optimality and the re-check found every row and bound within
+    /// the constraint tolerance.
+    Converged,
+    /// The backend reported success but the re-check found a violation above tolerance.
+    ConvergedInfeasible,
+    IterationLimit,
+    TimeLimit,
+    /// The backend declared the problem locally infeasible.
+    Infeasible,
+    /// More equality rows than variables: refused before calling the backend.
+    TooManyEqualities {
+        equalities: usize,
+        variables: usize,
+    },
+    /// Any other backend failure, with its own name for it.
+    Failed(String),
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct NlpSolution {
+    pub x: Vec<f64>,
+    pub objective: f64,
+    pub status: SolveStatus,
+    /// Ipopt iterations; SLSQP objective evaluations (it does not report iterations).
+    pub iterations: usize,
+    /// Largest violation of a bound or row at `x`, measured here.
+    pub max_violation: f64,
+    pub solve_time_s: f64,
+    pub backend: String,
+}
+
+impl NlpSolution {
+    pub fn converged(&self) -> bool {
+        self.status == SolveStatus::Converged
+    }
+}
+
+pub trait NlpSolver: Sync {
+    fn name(&self) -> &'static str;
+    fn solve(&self, problem: &dyn NlpProblem, x0: &[f64], settings: &SolverSettings)
+        -> NlpSolution;
+}
+
+/// Largest violation of variable bounds and constraint rows at `x`.
+pub fn max_violation(problem: &dyn NlpProblem, x: &[f64]) -> f64 {
+    let n = problem.num_variables();
+    let m = problem.num_constraints();
+    let (mut xl, mut xu) = (vec![0.0; n], vec![0.0; n]);
+    problem.variable_bounds(&mut xl, &mut xu);
+    let (mut gl, mut gu, mut g) = (vec![0.0; m], vec![0.0; m], vec![0.0; m]);
+    problem.constraint_bounds(&mut gl, &mut gu);
+    problem.constraints(x, &mut g);
+    let mut worst = 0.0f64;
+    for i in 0..n {
+        worst = worst.max(xl[i] - x[i]).max(x[i] - xu[i]);
+    }
+    for i in 0..m {
+        if !g[i].is_finite() {
+            return f64::INFINITY;
+        }
+        worst = worst.max(gl[i] - g[i]).max(g[i] - gu[i]);
+    }
+    worst
+}
+
+/// Number of equality rows (g_l == g_u).
+pub fn count_equalities(problem: &dyn NlpProblem) -> usize {
+    let m = problem.num_constraints();
+    let (mut gl, mut gu) = (vec![0.0; m], vec![0.0; m]);
+    problem.constraint_bounds(&mut gl, &mut gu);
+    gl.iter().zip(&gu).filter(|(l, u)| l == u).count()
+}
+
+/// Shared ending of every backend: re-check feasibility and downgrade a claimed success that
+/// the numbers do not support.
+pub(crate) fn finish(
+    problem: &dyn NlpProblem,
+    x: Vec<f64>,
+    claimed: SolveStatus,
+    iterations: usize,
+    settings: &SolverSettings,
+    started: std::time::Instant,
+    backend: &str,
+) -> NlpSolution {
+    let violation = max_violation(problem, &x);
+    let objective = problem.objective(&x);
+    let status = match claimed {
+        SolveStatus::Converged if !(violation <= settings.constraint_tolerance) => {
+            SolveStatus::ConvergedInfeasible
+        }
+        s => s,
+    };
+    NlpSolution {
+        x,
+        objective,
+        status,
+        iterations,
+        max_violation: violation,
+        solve_time_s: started.elapsed().as_secs_f64(),
+        backend: backend.to_string(),
+    }
+}
+
+#[cfg(test)]
+pub(crate) mod test_problems {
+    use super::NlpProblem;
+
+    /// Hock-Schittkowski 71: min x1 x4 (x1 + x2 + x3) + x3, x1 x2 x3 x4 >= 25,
+    /// sum x_i^2 = 40, 1 <= x_i <= 5. Optimum f* = 17.0140172891.
+    pub struct Hs071;
+
+    impl NlpProblem for Hs071 {
+        fn num_variables(&self) -> usize {
+            4
+        }
+        fn variable_bounds(&self, l: &mut [f64], u: &mut [f64]) {
+            l.fill(1.0);
+            u.fill(5.0);
+        }
+        fn objective(&self, x: &[f64]) -> f64 {
+            x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2]
+        }
+        fn objective_gradient(&self, x: &[f64], g: &mut [f64]) {
+            g[0] = x[3] * (2.0 * x[0] + x[1] + x[2]);
+            g[1] = x[0] * x[3];
+            g[2] = x[0] * x[3] + 1.0;
+            g[3] = x[0] * (x[0] + x[1] + x[2]);
+        }
+        fn num_constraints(&self) -> usize {
+            2
+        }
+        fn constraint_bounds(&self, l: &mut [f64], u: &mut [f64]) {
+            l[0] = 25.0;
+            u[0] = f64::INFINITY;
+            l[1] = 40.0;
+            u[1] = 40.0;
+        }
+        fn constraints(&self, x: &[f64], g: &mut [f64]) {
+            g[0] = x[0] * x[1] * x[2] * x[3];
+            g[1] = x.iter().map(|v| v * v).sum();
+        }
+        fn jacobian_structure(&self) -> Vec<(usize, usize)> {
+            (0..2).flat_map(|r| (0..4).map(move |c| (r, c))).collect()
+        }
+        fn jacobian_values(&self, x: &[f64], v: &mut [f64]) {
+            v[0] = x[1] * x[2] * x[3];
+            v[1] = x[0] * x[2] * x[3];
+            v[2] = x[0] * x[1] * x[3];
+            v[3] = x[0] * x[1] * x[2];
+            for i in 0..4 {
+                v[4 + i] = 2.0 * x[i];
+            }
+        }
+    }
+
+    /// Closest point to (a, b) on the unit circle with x >= 0.2: a known optimum
+    /// (a, b) / |(a, b)| when that lies in x >= 0.2. Sparse Jacobian with one zero left out.
+    pub struct CircleProjection {
+        pub target: [f64; 2],
+    }
+
+    impl NlpProblem for CircleProjection {
+        fn num_variables(&self) -> usize {
+            2
+        }
+        fn variable_bounds(&self, l: &mut [f64], u: &mut [f64]) {
+            l.fill(-10.0);
+            u.fill(10.0);
+        }
+        fn objective(&self, x: &[f64]) -> f64 {
+            (x[0] - self.target[0]).powi(2) + (x[1] - self.target[1]).powi(2)
+        }
+        fn objective_gradient(&self, x: &[f64], g: &mut [f64]) {
+            g[0] = 2.0 * (x[0] - self.target[0]);
+            g[1] = 2.0 * (x[1] - self.target[1]);
+        }
+        fn num_constraints(&self) -> usize {
+            2
+        }
+        fn constraint_bounds(&self, l: &mut [f64], u: &mut [f64]) {
+            l[0] = 1.0;
+            u[0] = 1.0;
+            l[1] = 0.2;
+            u[1] = f64::INFINITY;
+        }
+        fn constraints(&self, x: &[f64], g: &mut [f64]) {
+            g[0] = x[0] * x[0] + x[1] * x[1];
+            g[1] = x[0];
+        }
+        fn jacobian_structure(&self) -> Vec<(usize, usize)> {
+            vec![(0, 0), (0, 1), (1, 0)]
+        }
+        fn jacobian_values(&self, x: &[f64], v: &mut [f64]) {
+            v[0] = 2.0 * x[0];
+            v[1] = 2.0 * x[1];
+            v[2] = 1.0;
+        }
+    }
+
+    /// Three equalities on two variables: the guard case.
+    pub struct OverDetermined;
+
+    impl NlpProblem for OverDetermined {
+        fn num_variables(&self) -> usize {
+            2
+        }
+        fn variable_bounds(&self, l: &mut [f64], u: &mut [f64]) {
+            l.fill(-1.0);
+            u.fill(1.0);
+        }
+        fn objective(&self, x: &[f64]) -> f64 {
+            x[0] + x[1]
+        }
+        fn objective_gradient(&self, _x: &[f64], g: &mut [f64]) {
+            g.fill(1.0);
+        }
+        fn num_constraints(&self) -> usize {
+            3
+        }
+        fn constraint_bounds(&self, l: &mut [f64], u: &mut [f64]) {
+            l.copy_from_slice(&[0.1, 0.2, 0.3]);
+            u.copy_from_slice(&[0.1, 0.2, 0.3]);
+        }
+        fn constraints(&self, x: &[f64], g: &mut [f64]) {
+            g[0] = x[0];
+            g[1] = x[1];
+            g[2] = x[0] + x[1] * x[1];
+        }
+        fn jacobian_structure(&self) -> Vec<(usize, usize)> {
+            vec![(0, 0), (1, 1), (2, 0), (2, 1)]
+        }
+        fn jacobian_values(&self, x: &[f64], v: &mut [f64]) {
+            v.copy_from_slice(&[1.0, 1.0, 1.0, 2.0 * x[1]]);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::test_problems::*;
+    use super::*;
+
+    fn solvers() -> Vec<Box<dyn NlpSolver>> {
+        vec![Box::new(IpoptSolver), Box::new(SlsqpSolver)]
+    }
+
+    #[test]
+    fn hs071_known_optimum_both_backends() {
+        for s in solvers() {
+            let sol = s.solve(&Hs071, &[1.0, 5.0, 5.0, 1.0], &SolverSettings::default());
+            assert!(sol.converged(), "{}: {:?}", s.name(), sol.status);
+            assert!(
+                (sol.objective - 17.014_017_289_1).abs() < 1e-6,
+                "{}: f = {}",
+                s.name(),
+                sol.objective
+            );
+            let expected = [1.0, 4.743, 3.82115, 1.37941];
+            for (a, b) in sol.x.iter().zip(expected) {
+                assert!((a - b).abs() < 1e-3, "{}: x = {:?}", s.name(), sol.x);
+            }
+        }
+    }
+
+    #[test]
+    fn circle_projection_known_optimum_both_backends() {
+        for s in solvers() {
+            let p = CircleProjection { target: [2.0, 1.0] };
+            let sol = s.solve(&p, &[0.5, 0.5], &SolverSettings::default());
+            assert!(sol.converged(), "{}: {:?}", s.name(), sol.status);
+            let r = 5f64.sqrt();
+            assert!(
+                (sol.x[0] - 2.0 / r).abs() < 1e-4 && (sol.x[1] - 1.0 / r).abs() < 1e-4,
+                "{}: {:?}",
+                s.name(),
+                sol
+            );
+            // Active inequality: the optimum moves to x = 0.2 on the circle.
+            let p = CircleProjection {
+                target: [-2.0, 1.0],
+            };
+            let sol = s.solve(&p, &[0.5, 0.5], &SolverSettings::default());
+            assert!(sol.converged(), "{}: {:?}", s.name(), sol.status);
+            assert!((sol.x[0] - 0.2).abs() < 1e-4, "{}: {:?}", s.name(), sol.x);
+            assert!((sol.x[1] - (1.0f64 - 0.04).sqrt()).abs() < 1e-4);
+        }
+    }
+
+    #[test]
+    fn over_determined_equalities_are_refused_or_reported_never_solved() {
+        for s in solvers() {
+            let sol = s.solve(&OverDetermined, &[0.0, 0.0], &SolverSettings::default());
+            assert!(!sol.converged(), "{}: {:?}", s.name(), sol.status);
+        }
+        let sol = SlsqpSolver.solve(&OverDetermined, &[0.0, 0.0], &SolverSettings::default());
+        assert_eq!(
+            sol.status,
+            SolveStatus::TooManyEqualities {
+                equalities: 3,
+                variables: 2
+            }
+        );
+    }
+
+    #[test]
+    fn iteration_limit_is_reported() {
+        let settings = SolverSettings {
+            max_iterations: 2,
+            ..Default::default()
+        };
+        let sol = IpoptSolver.solve(&Hs071, &[1.0, 5.0, 5.0, 1.0], &settings);
+        assert_eq!(sol.status, SolveStatus::IterationLimit);
+    }
+}

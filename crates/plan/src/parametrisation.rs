@@ -1,0 +1,363 @@
+//! The paper's parametrisation: one polynomial in time per DOF and the decision vector
+//! q = (coefficients, T, T1, T2, S_g).
+//!
+//! Degrees: cubic for the base (x, y, phi) and the three wrist joints, quintic for the arm's base
+//! and shoulder joints and, a documented change, also for the elbow (theta_3), which has to
+//! reach the grasp pose and move with it while the base passes.
+//!
+//! One change of *scaling*, not of the function space: the coefficients multiply powers of the
+//! normalised time tau = t / T, i.e. theta_i(t) = sum_k c_ik (t/T)^k, which is the paper's
+//! sum_k a_ik t^k with a_ik = c_ik / T^k. With T around 20 s the raw t^5 basis spans six orders
+//! of magnitude and neither solver converges reliably on it; with tau every coefficient is a
+//! joint displacement of order one.
+
+use std::ops::Range;
+
+/// Degrees of freedom: x, y, phi, theta_1..theta_6.
+pub const DOF: usize = 9;
+
+/// Polynomial degree per DOF.
+pub const DEGREES: [usize; DOF] = [3, 3, 3, 5, 5, 5, 3, 3, 3];
+
+/// Where each piece of the decision vector lives.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct DecisionLayout {
+    offsets: [usize; DOF + 1],
+}
+
+impl Default for DecisionLayout {
+    fn default() -> Self {
+        let mut offsets = [0; DOF + 1];
+        for i in 0..DOF {
+            offsets[i + 1] = offsets[i] + DEGREES[i] + 1;
+        }
+        Self { offsets }
+    }
+}
+
+impl DecisionLayout {
+    pub fn coefficients(&self, dof: usize) -> Range<usize> {
+        self.offsets[dof]..self.offsets[dof + 1]
+    }
+    pub fn num_coefficients(&self) -> usize {
+        self.offsets[DOF]
+    }
+    /// Index of T (total duration).
+    pub fn duration(&self) -> usize {
+        self.offsets[DOF]
+    }
+    pub fn t1(&self) -> usize {
+        self.offsets[DOF] + 1
+    }
+    pub fn t2(&self) -> usize {
+        self.offsets[DOF] + 2
+    }
+    pub fn sg(&self) -> usize {
+        self.offsets[DOF] + 3
+    }
+    pub fn len(&self) -> usize {
+        self.offsets[DOF] + 4
+    }
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+    /// Columns of the time variables in the order (T1, T2, T) used by `SampleTime`.
+    pub fn time_columns(&self) -> [usize; 3] {
+        [self.t1(), self.t2(), self.duration()]
+    }
+}
+
+/// One of the three intervals the paper samples.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Interval {
+    /// [0, T1]
+    Approach,
+    /// [T1, T2]: the gripper closes while moving along n_g.
+    Grasp,
+    /// [T2, T]
+    Depart,
+}
+
+pub const ALL_INTERVALS: [Interval; 3] = [Interval::Approach, Interval::Grasp, Interval::Depart];
+
+/// A sample time as a fixed linear combination t = w1 T1 + w2 T2 + w3 T of the time variables.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SampleTime {
+    pub weights: [f64; 3],
+}
+
+impl SampleTime {
+    /// The j-th of m uniform samples (end points included) of an interval.
+    pub fn uniform(interval: Interval, j: usize, m: usize) -> Self {
+        let s = if m > 1 {
+            j as f64 / (m - 1) as f64
+        } else {
+            0.0
+        };
+        let weights = match interval {
+            Interval::Approach => [s, 0.0, 0.0],
+            Interval::Grasp => [1.0 - s, s, 0.0],
+            Interval::Depart => [0.0, 1.0 - s, s],
+        };
+        Self { weights }
+    }
+
+    pub fn at_t2() -> Self {
+        Self {
+            weights: [0.0, 1.0, 0.0],
+        }
+    }
+
+    pub fn at_end() -> Self {
+        Self {
+            weights: [0.0, 0.0, 1.0],
+        }
+    }
+
+    pub fn time(&self, timing: &Timing) -> f64 {
+        self.weights[0] * timing.t1_s
+            + self.weights[1] * timing.t2_s
+            + self.weights[2] * timing.duration_s
+    }
+}
+
+/// The scalar decision variables.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Timing {
+    pub duration_s: f64,
+    pub t1_s: f64,
+    pub t2_s: f64,
+    pub sg_mps: f64,
+}
+
+/// A trajectory: the nine polynomials (in tau = t / T) and the timing. Evaluation here uses
+/// only this plain description, which is what the independent check and the output rely on.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct PolynomialTrajectory {
+    /// coefficients[i][k] multiplies tau^k for DOF i.
+    pub coefficients: Vec<Vec<f64>>,
+    pub timing: Timing,
+}
+
+impl PolynomialTrajectory {
+    pub fn from_decision(layout: &DecisionLayout, x: &[f64]) -> Self {
+        let coefficients = (0..DOF)
+            .map(|i| x[layout.coefficients(i)].to_vec())
+            .collect();
+        Self {
+            coefficients,
+            timing: Timing {
+                duration_s: x[layout.duration()],
+                t1_s: x[layout.t1()],
+                t2_s: x[layout.t2()],
+                sg_mps: x[layout.sg()],
+            },
+        }
+    }
+
+    pub fn to_decision(&self, layout: &DecisionLayout) -> Vec<f64> {
+        let mut x = vec![0.0; layout.len()];
+        for i in 0..DOF {
+            x[layout.coefficients(i)].copy_from_slice(&self.coefficients[i]);
+        }
+        x[layout.duration()] = self.timing.duration_s;
+        x[layout.t1()] = self.timing.t1_s;
+        x[layout.t2()] = self.timing.t2_s;
+        x[layout.sg()] = self.timing.sg_mps;
+        x
+    }
+
+    /// Positions and velocities at time t (seconds).
+    pub fn state(&self, t: f64) -> ([f64; DOF], [f64; DOF]) {
+        let big_t = self.timing.duration_s;
+        let tau = t / big_t;
+        let mut q = [0.0; DOF];
+        let mut qd = [0.0; DOF];
+        for i in 0..DOF {
+            let (p, dp, _) = horner(&self.coefficients[i], tau);
+            q[i] = p;
+            qd[i] = dp / big_t;
+        }
+        (q, qd)
+    }
+}
+
+/// p(tau), p'(tau), p''(tau).
+fn horner(c: &[f64], tau: f64) -> (f64, f64, f64) {
+    let (mut p, mut dp, mut ddp) = (0.0, 0.0, 0.0);
+    for &a in c.iter().rev() {
+        ddp = ddp * tau + 2.0 * dp;
+        dp = dp * tau + p;
+        p = p * tau + a;
+    }
+    (p, dp, ddp)
+}
+
+/// State at one sample time together with its exact derivatives with respect to the decision
+/// vector: dq_i/dc_ik = tau^k, dqd_i/dc_ik = k tau^(k-1) / T, plus the time variables through
+/// tau = t/T and the 1/T factor of the velocity.
+#[derive(Debug, Clone)]
+pub struct SampleState {
+    pub tau: f64,
+    pub q: [f64; DOF],
+    pub qd: [f64; DOF],
+    /// dq_i / d(T1, T2, T)
+    pub dq_dtime: [[f64; 3]; DOF],
+    pub dqd_dtime: [[f64; 3]; DOF],
+    duration_s: f64,
+}
+
+impl SampleState {
+    pub fn evaluate(layout: &DecisionLayout, x: &[f64], sample: &SampleTime) -> Self {
+        let big_t = x[layout.duration()];
+        let times = [x[layout.t1()], x[layout.t2()], big_t];
+        let t: f64 = (0..3).map(|k| sample.weights[k] * times[k]).sum();
+        let tau = t / big_t;
+        // d tau / d(T1, T2, T)
+        let dtau = [
+            sample.weights[0] / big_t,
+            sample.weights[1] / big_t,
+            sample.weights[2] / big_t - t / (big_t * big_t),
+        ];
+        let mut q = [0.0; DOF];
+        let mut qd = [0.0; DOF];
+        let mut dq_dtime = [[0.0; 3]; DOF];
+        let mut dqd_dtime = [[0.0; 3]; DOF];
+        for i in 0..DOF {
+            let (p, dp, ddp) = horner(&x[layout.coefficients(i)], tau);
+            q[i] = p;
+            qd[i] = dp / big_t;
+            for k in 0..3 {
+                dq_dtime[i][k] = dp * dtau[k];
+                dqd_dtime[i][k] = ddp * dtau[k] / big_t;
+            }
+            dqd_dtime[i][2] -= dp / (big_t * big_t);
+        }
+        Self {
+            tau,
+            q,
+            qd,
+            dq_dtime,
+            dqd_dtime,
+            duration_s: big_t,
+        }
+    }
+
+    /// Add d r / d x to `row` (length = decision vector) for a row r with partials
+    /// dr/dq and dr/dqd at this sample.
+    pub fn accumulate(
+        &self,
+        layout: &DecisionLayout,
+        dr_dq: &[f64; DOF],
+        dr_dqd: &[f64; DOF],
+        row: &mut [f64],
+    ) {
+        let time_cols = layout.time_columns();
+        for i in 0..DOF {
+            let (a, b) = (dr_dq[i], dr_dqd[i]);
+            if a == 0.0 && b == 0.0 {
+                continue;
+            }
+            let range = layout.coefficients(i);
+            let mut power = 1.0; // tau^k
+            let mut power_prev = 0.0; // tau^(k-1), 0 for k = 0
+            for (k, col) in range.enumerate() {
+                row[col] += a * power + b * k as f64 * power_prev / self.duration_s;
+                power_prev = power;
+                power *= self.tau;
+            }
+            for k in 0..3 {
+                row[time_cols[k]] += a * self.dq_dtime[i][k] + b * self.dqd_dtime[i][k];
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    fn random_decision(rng: &mut ChaCha8Rng, layout: &DecisionLayout) -> Vec<f64> {
+        let mut x: Vec<f64> = (0..layout.len())
+            .map(|_| rng.gen_range(-1.0..1.0))
+            .collect();
+        x[layout.duration()] = rng.gen_range(8.0..20.0);
+        x[layout.t1()] = rng.gen_range(2.0..4.0);
+        x[layout.t2()] = rng.gen_range(4.5..6.0);
+        x
+    }
+
+    #[test]
+    fn reparametrisation_matches_raw_time_polynomial() {
+        // theta(t) = sum c_k (t/T)^k equals sum a_k t^k with a_k = c_k / T^k.
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let layout = DecisionLayout::default();
+        let x = random_decision(&mut rng, &layout);
+        let traj = PolynomialTrajectory::from_decision(&layout, &x);
+        let big_t = traj.timing.duration_s;
+        let t = 3.7;
+        let (q, qd) = traj.state(t);
+        for i in 0..DOF {
+            let c = &traj.coefficients[i];
+            let raw: f64 = c
+                .iter()
+                .enumerate()
+                .map(|(k, ck)| ck / big_t.powi(k as i32) * t.powi(k as i32))
+                .sum();
+            let raw_d: f64 = c
+                .iter()
+                .enumerate()
+                .skip(1)
+                .map(|(k, ck)| k as f64 * ck / big_t.powi(k as i32) * t.powi(k as i32 - 1))
+                .sum();
+            assert!((q[i] - raw).abs() < 1e-12);
+            assert!((qd[i] - raw_d).abs() < 1e-12);
+        }
+        assert_eq!(traj.to_decision(&layout), x);
+    }
+
+    #[test]
+    fn sample_derivatives_match_finite_differences() {
+        let mut rng = ChaCha8Rng::seed_from_u64(2);
+        let layout = DecisionLayout::default();
+        let x = random_decision(&mut rng, &layout);
+        for interval in ALL_INTERVALS {
+            let sample = SampleTime::uniform(interval, 3, 7);
+            let s = SampleState::evaluate(&layout, &x, &sample);
+            for dof in 0..DOF {
+                for velocity in [false, true] {
+                    let mut dr_dq = [0.0; DOF];
+                    let mut dr_dqd = [0.0; DOF];
+                    if velocity {
+                        dr_dqd[dof] = 1.0;
+                    } else {
+                        dr_dq[dof] = 1.0;
+                    }
+                    let mut row = vec![0.0; layout.len()];
+                    s.accumulate(&layout, &dr_dq, &dr_dqd, &mut row);
+                    for (col, analytic) in row.iter().enumerate() {
+                        let h = 1e-6;
+                        let mut xp = x.clone();
+                        xp[col] += h;
+                        let mut xm = x.clone();
+                        xm[col] -= h;
+                        let sp = SampleState::evaluate(&layout, &xp, &sample);
+                        let sm = SampleState::evaluate(&layout, &xm, &sample);
+                        let fd = if velocity {
+                            (sp.qd[dof] - sm.qd[dof]) / (2.0 * h)
+                        } else {
+                            (sp.q[dof] - sm.q[dof]) / (2.0 * h)
+                        };
+                        assert!(
+                            (analytic - fd).abs() < 1e-6 * (1.0 + fd.abs()),
+                            "{interval:?} dof {dof} vel {velocity} col {col}: {analytic} vs {fd}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,541 @@
+//! The planning scenario: one versioned TOML file that fixes everything a plan depends on
+//! (robot, start and goal, part and grasp strategy, uncertainty, limits, obstacles, sampling,
+//! solver). Validation happens once, here, so the planner can trust every number it reads.
+
+use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+use crate::error::PlanError;
+
+/// The only scenario file version this crate reads.
+pub const SCENARIO_VERSION: u32 = 1;
+
+/// Robotiq 2F-85 stroke: the fingers are fully open (85 mm) when closing starts at T1.
+pub const GRIPPER_FULL_OPENING_M: f64 = 0.085;
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    pub version: u32,
+    /// Free text shown in reports.
+    #[serde(default)]
+    pub name: String,
+    #[serde(default)]
+    pub robot: RobotSource,
+    pub start: StartState,
+    pub goal: GoalRegion,
+    pub part: PartPlacement,
+    pub grasp: GraspSpec,
+    pub uncertainty: UncertaintySpec,
+    #[serde(default)]
+    pub limits: Limits,
+    #[serde(default)]
+    pub obstacles: Vec<BoxObstacleSpec>,
+    #[serde(default)]
+    pub discretisation: Discretisation,
+    #[serde(default)]
+    pub tolerances: Tolerances,
+    #[serde(default)]
+    pub solver: SolverSpec,
+}
+
+/// Which URDF describes the robot. Relative paths are resolved against the scenario file.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
+#[serde(deny_unknown_fields)]
+pub struct RobotSource {
+    /// `None`: the robot crate's built-in mobile UR5.
+    #[serde(default)]
+    pub urdf: Option<PathBuf>,
+}
+
+/// The robot is at rest at t = 0 in this configuration.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct StartState {
+    pub base_xy_m: [f64; 2],
+    pub base_yaw_rad: f64,
+    /// UR5 joints theta_1..theta_6.
+    pub arm_rad: [f64; 6],
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct GoalRegion {
+    pub base_xy_m: [f64; 2],
+    pub base_yaw_rad: f64,
+    /// Allowed distance of the base position from `base_xy_m` at T.
+    pub position_tolerance_m: f64,
+    /// Allowed |yaw(T) - base_yaw_rad|.
+    pub yaw_tolerance_rad: f64,
+    /// Also require the whole robot at rest at T (the paper does not; default false).
+    #[serde(default)]
+    pub at_rest: bool,
+}
+
+/// The three built-in parts of the conventions file.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+pub enum PartKind {
+    P1,
+    P2,
+    P3,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct PartPlacement {
+    pub kind: PartKind,
+    /// Nominal position of the part frame origin in the world.
+    pub xy_m: [f64; 2],
+    /// Nominal part yaw; n_g is the part's x axis rotated by it.
+    pub yaw_rad: f64,
+    /// Height of the table top above the floor.
+    pub table_top_m: f64,
+}
+
+/// Grasp strategy Gamma_g = (n_g, G pose in P). Only the strategies the built-in parts define.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum GraspStrategy {
+    /// Fingers close horizontally around an upright part (P1, P2).
+    Side,
+    /// Gripper rolled 90 deg, fingers close across a plate's thickness at its overhanging edge (P3).
+    RolledEdge,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct GraspSpec {
+    pub strategy: GraspStrategy,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct UncertaintySpec {
+    /// Standard deviation of the part position error (x and y).
+    pub sigma_r_m: f64,
+    /// Standard deviation of the part yaw error.
+    pub sigma_phi_rad: f64,
+    /// Required grasp success probability.
+    pub gamma: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Limits {
+    pub base_speed_mps: f64,
+    /// Rate limit for the base yaw and the six arm joints (the paper: pi rad/s).
+    pub joint_rate_radps: f64,
+    /// Range of the gripper speed S_g along n_g.
+    pub sg_range_mps: [f64; 2],
+    /// Range of the finger closing rate S_c (Robotiq 2F-85 datasheet: 0.02-0.15 m/s).
+    pub sc_range_mps: [f64; 2],
+    /// Required clearance between collision spheres and obstacles / other links.
+    pub collision_margin_m: f64,
+    /// Upper bound on the trajectory time T (keeps the NLP bounded).
+    pub max_duration_s: f64,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Self {
+            base_speed_mps: 2.0,
+            joint_rate_radps: std::f64::consts::PI,
+            sg_range_mps: [0.02, 1.5],
+            sc_range_mps: [0.02, 0.15],
+            collision_margin_m: 0.01,
+            max_duration_s: 120.0,
+        }
+    }
+}
+
+/// An axis-aligned box in the world (the table, a fixture).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct BoxObstacleSpec {
+    pub name: String,
+    pub center_m: [f64; 3],
+    pub half_extents_m: [f64; 3],
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Discretisation {
+    /// m: samples in each of [0,T1], [T1,T2], [T2,T] (endpoints included).
+    pub samples_per_interval: usize,
+    /// Rate of the independent dense check (>= 1000 Hz).
+    pub check_rate_hz: f64,
+    /// Rate of the emitted trajectory.
+    pub control_rate_hz: f64,
+}
+
+impl Default for Discretisation {
+    fn default() -> Self {
+        Self {
+            samples_per_interval: 10,
+            check_rate_hz: 1000.0,
+            control_rate_hz: 100.0,
+        }
+    }
+}
+
+/// Half-widths of the tolerance bands replacing equality rows that the polynomial base cannot
+/// meet exactly at every sample (see the crate README), and the slack the dense check allows.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Tolerances {
+    /// |xdot sin(phi) - ydot cos(phi)| <= this at every sample.
+    pub nonholonomic_band_mps: f64,
+    /// |J(Theta) Thetadot - S_g n_g| per axis on [T1, T2].
+    pub grasp_linear_band_mps: f64,
+    /// |angular part of J(Theta) Thetadot| per axis on [T1, T2].
+    pub grasp_angular_band_radps: f64,
+    /// Dense check: a group passes when its worst violation is at most this multiple of its
+    /// band or, for plain bounds, this fraction of the bound's scale (see `check`).
+    pub check_slack: f64,
+}
+
+impl Default for Tolerances {
+    fn default() -> Self {
+        Self {
+            nonholonomic_band_mps: 0.02,
+            grasp_linear_band_mps: 0.01,
+            grasp_angular_band_radps: 0.02,
+            check_slack: 1.5,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum SolverBackend {
+    Ipopt,
+    Slsqp,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct SolverSpec {
+    pub backend: SolverBackend,
+    /// Retry a failed stage with the other backend (counted in the per-stage records).
+    pub fallback: bool,
+    pub max_iterations: usize,
+    /// Constraint violation accepted as feasible (in each row's own units).
+    pub constraint_tolerance: f64,
+    pub max_time_per_stage_s: f64,
+    /// Seed for every random choice (no-sequencing seeds, seed perturbations).
+    pub seed: u64,
+}
+
+impl Default for SolverSpec {
+    fn default() -> Self {
+        Self {
+            backend: SolverBackend::Ipopt,
+            fallback: true,
+            max_iterations: 1000,
+            constraint_tolerance: 1e-6,
+            max_time_per_stage_s: 30.0,
+            seed: 0,
+        }
+    }
+}
+
+impl PartKind {
+    /// Opening of the fingers once they touch the part at the grasp (conventions file).
+    pub fn width_at_grasp_m(self) -> f64 {
+        match self {
+            PartKind::P1 => 0.040,
+            PartKind::P2 => 0.050,
+            PartKind::P3 => 0.008,
+        }
+    }
+
+    /// Height of the part frame origin above the table top (P3 rests on a 0.10 m fixture).
+    pub fn surface_above_table_m(self) -> f64 {
+        match self {
+            PartKind::P1 | PartKind::P2 => 0.0,
+            PartKind::P3 => 0.10,
+        }
+    }
+
+    /// The grasp strategy the built-in part is defined with.
+    pub fn grasp_strategy(self) -> GraspStrategy {
+        match self {
+            PartKind::P1 | PartKind::P2 => GraspStrategy::Side,
+            PartKind::P3 => GraspStrategy::RolledEdge,
+        }
+    }
+
+    /// Pose of the gripper TCP frame G in the part frame P (conventions file).
+    pub fn tcp_in_part(self) -> Isometry3<f64> {
+        let (origin, x_g, y_g, z_g) = match self {
+            PartKind::P1 => (
+                Vector3::new(0.0, 0.0, 0.040),
+                -Vector3::z(),
+                Vector3::y(),
+                Vector3::x(),
+            ),
+            PartKind::P2 => (
+                Vector3::new(0.0, 0.0, 0.050),
+                -Vector3::z(),
+                Vector3::y(),
+                Vector3::x(),
+            ),
+            PartKind::P3 => (
+                Vector3::new(-0.045, 0.0, 0.004),
+                Vector3::y(),
+                Vector3::z(),
+                Vector3::x(),
+            ),
+        };
+        let rotation = Rotation3::from_matrix_unchecked(Matrix3::from_columns(&[x_g, y_g, z_g]));
+        Isometry3::from_parts(
+            Translation3::from(origin),
+            UnitQuaternion::from_rotation_matrix(&rotation),
+        )
+    }
+}
+
+impl Scenario {
+    /// Read, parse and validate a scenario file.
+    pub fn from_file(path: &Path) -> Result<Self, PlanError> {
+        let text = std::fs::read_to_string(path).map_err(|e| PlanError::Io {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        let mut scenario = Self::from_toml_str(&text)?;
+        if let Some(urdf) = &scenario.robot.urdf {
+            if urdf.is_relative() {
+                let base = path.parent().unwrap_or(Path::new("."));
+                scenario.robot.urdf = Some(base.join(urdf));
+            }
+        }
+        Ok(scenario)
+    }
+
+    pub fn from_toml_str(text: &str) -> Result<Self, PlanError> {
+        let scenario: Scenario = toml::from_str(text).map_err(|e| PlanError::Parse {
+            message: e.to_string(),
+        })?;
+        scenario.validate()?;
+        Ok(scenario)
+    }
+
+    pub fn to_toml_string(&self) -> String {
+        toml::to_string_pretty(self).expect("a scenario always serialises")
+    }
+
+    /// World pose of the part frame P.
+    pub fn part_pose_world(&self) -> Isometry3<f64> {
+        let p = &self.part;
+        Isometry3::from_parts(
+            Translation3::new(
+                p.xy_m[0],
+                p.xy_m[1],
+                p.table_top_m + p.kind.surface_above_table_m(),
+            ),
+            UnitQuaternion::from_axis_angle(&Vector3::z_axis(), p.yaw_rad),
+        )
+    }
+
+    /// World pose the TCP must have at T2.
+    pub fn grasp_pose_world(&self) -> Isometry3<f64> {
+        self.part_pose_world() * self.part.kind.tcp_in_part()
+    }
+
+    /// Approach vector n_g in the world (= in B).
+    pub fn approach_vector(&self) -> Vector3<f64> {
+        Vector3::new(self.part.yaw_rad.cos(), self.part.yaw_rad.sin(), 0.0)
+    }
+
+    /// The admissible grasp duration T2 - T1 = (0.085 - w) / S_c over the S_c range.
+    pub fn grasp_duration_range_s(&self) -> [f64; 2] {
+        let closing = GRIPPER_FULL_OPENING_M - self.part.kind.width_at_grasp_m();
+        [
+            closing / self.limits.sc_range_mps[1],
+            closing / self.limits.sc_range_mps[0],
+        ]
+    }
+
+    /// Every field checked; the first problem found is reported with its name, value and range.
+    pub fn validate(&self) -> Result<(), PlanError> {
+        if self.version != SCENARIO_VERSION {
+            return Err(invalid(
+                "version",
+                self.version,
+                format!("exactly {SCENARIO_VERSION}"),
+            ));
+        }
+        finite_all("start.base_xy_m", &self.start.base_xy_m)?;
+        finite("start.base_yaw_rad", self.start.base_yaw_rad)?;
+        finite_all("start.arm_rad", &self.start.arm_rad)?;
+        finite_all("goal.base_xy_m", &self.goal.base_xy_m)?;
+        finite("goal.base_yaw_rad", self.goal.base_yaw_rad)?;
+        positive("goal.position_tolerance_m", self.goal.position_tolerance_m)?;
+        in_range(
+            "goal.yaw_tolerance_rad",
+            self.goal.yaw_tolerance_rad,
+            1e-6,
+            std::f64::consts::PI,
+        )?;
+        finite_all("part.xy_m", &self.part.xy_m)?;
+        finite("part.yaw_rad", self.part.yaw_rad)?;
+        in_range("part.table_top_m", self.part.table_top_m, 0.0, 2.0)?;
+        if self.grasp.strategy != self.part.kind.grasp_strategy() {
+            return Err(invalid(
+                "grasp.strategy",
+                format!("{:?}", self.grasp.strategy),
+                format!(
+                    "{:?} (the strategy part {:?} defines)",
+                    self.part.kind.grasp_strategy(),
+                    self.part.kind
+                ),
+            ));
+        }
+        in_range(
+            "uncertainty.sigma_r_m",
+            self.uncertainty.sigma_r_m,
+            0.0,
+            0.1,
+        )?;
+        in_range(
+            "uncertainty.sigma_phi_rad",
+            self.uncertainty.sigma_phi_rad,
+            0.0,
+            1.0,
+        )?;
+        in_range("uncertainty.gamma", self.uncertainty.gamma, 0.0, 1.0)?;
+        let l = &self.limits;
+        in_range("limits.base_speed_mps", l.base_speed_mps, 1e-3, 10.0)?;
+        in_range("limits.joint_rate_radps", l.joint_rate_radps, 1e-3, 20.0)?;
+        ordered_range("limits.sg_range_mps", l.sg_range_mps, 1e-4, 5.0)?;
+        ordered_range("limits.sc_range_mps", l.sc_range_mps, 1e-4, 1.0)?;
+        in_range("limits.collision_margin_m", l.collision_margin_m, 0.0, 0.5)?;
+        in_range("limits.max_duration_s", l.max_duration_s, 0.1, 3600.0)?;
+        for (i, o) in self.obstacles.iter().enumerate() {
+            finite_all(&format!("obstacles[{i}].center_m"), &o.center_m)?;
+            for (k, h) in o.half_extents_m.iter().enumerate() {
+                in_range(
+                    &format!("obstacles[{i}].half_extents_m[{k}]"),
+                    *h,
+                    1e-4,
+                    100.0,
+                )?;
+            }
+        }
+        let d = &self.discretisation;
+        if !(3..=100).contains(&d.samples_per_interval) {
+            return Err(invalid(
+                "discretisation.samples_per_interval",
+                d.samples_per_interval,
+                "3..=100",
+            ));
+        }
+        in_range(
+            "discretisation.check_rate_hz",
+            d.check_rate_hz,
+            1000.0,
+            100_000.0,
+        )?;
+        in_range(
+            "discretisation.control_rate_hz",
+            d.control_rate_hz,
+            1.0,
+            10_000.0,
+        )?;
+        let t = &self.tolerances;
+        in_range(
+            "tolerances.nonholonomic_band_mps",
+            t.nonholonomic_band_mps,
+            1e-6,
+            1.0,
+        )?;
+        in_range(
+            "tolerances.grasp_linear_band_mps",
+            t.grasp_linear_band_mps,
+            1e-6,
+            1.0,
+        )?;
+        in_range(
+            "tolerances.grasp_angular_band_radps",
+            t.grasp_angular_band_radps,
+            1e-6,
+            1.0,
+        )?;
+        in_range("tolerances.check_slack", t.check_slack, 1.0, 100.0)?;
+        let s = &self.solver;
+        if !(1..=100_000).contains(&s.max_iterations) {
+            return Err(invalid(
+                "solver.max_iterations",
+                s.max_iterations,
+                "1..=100000",
+            ));
+        }
+        in_range(
+            "solver.constraint_tolerance",
+            s.constraint_tolerance,
+            1e-12,
+            1e-2,
+        )?;
+        in_range(
+            "solver.max_time_per_stage_s",
+            s.max_time_per_stage_s,
+            0.01,
+            3600.0,
+        )?;
+        Ok(())
+    }
+}
+
+fn invalid(field: &str, value: impl std::fmt::Display, allowed: impl Into<String>) -> PlanError {
+    PlanError::InvalidField {
+        field: field.to_string(),
+        value: value.to_string(),
+        allowed: allowed.into(),
+    }
+}
+
+fn finite(field: &str, v: f64) -> Result<(), PlanError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(invalid(field, v, "a finite number"))
+    }
+}
+
+fn finite_all(field: &str, v: &[f64]) -> Result<(), PlanError> {
+    for (i, x) in v.iter().enumerate() {
+        finite(&format!("{field}[{i}]"), *x)?;
+    }
+    Ok(())
+}
+
+fn positive(field: &str, v: f64) -> Result<(), PlanError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(invalid(field, v, "> 0"))
+    }
+}
+
+fn in_range(field: &str, v: f64, lo: f64, hi: f64) -> Result<(), PlanError> {
+    if v.is_finite() && v >= lo && v <= hi {
+        Ok(())
+    } else {
+        Err(invalid(field, v, format!("[{lo}, {hi}]")))
+    }
+}
+
+fn ordered_range(field: &str, v: [f64; 2], lo: f64, hi: f64) -> Result<(), PlanError> {
+    in_range(&format!("{field}[0]"), v[0], lo, hi)?;
+    in_range(&format!("{field}[1]"), v[1], lo, hi)?;
+    if v[0] < v[1] {
+        Ok(())
+    } else {
+        Err(invalid(
+            field,
+            format!("{v:?}"),
+            "[low, high] with low < high",
+        ))
+    }
+}
