@@ -1,0 +1,130 @@
+//! A trajectory program: minimise T over the decision vector subject to a list of constraint
+//! groups. This is the NLP one refinement stage (or the no-sequencing baseline) hands a solver.
+
+use std::sync::Arc;
+
+use crate::groups::ConstraintGroup;
+use crate::nlp::NlpProblem;
+use crate::parametrisation::DecisionLayout;
+
+/// Box bounds of the decision vector.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VariableBounds {
+    /// |c_ik| <= this for every coefficient (a joint displacement in rad or m).
+    pub coefficient_abs: f64,
+    pub duration_s: [f64; 2],
+    pub sg_mps: [f64; 2],
+}
+
+pub struct TrajectoryProgram {
+    pub layout: DecisionLayout,
+    pub groups: Vec<Arc<dyn ConstraintGroup>>,
+    bounds: VariableBounds,
+    row_offsets: Vec<usize>,
+    columns: Vec<Vec<usize>>,
+}
+
+impl TrajectoryProgram {
+    pub fn new(groups: Vec<Arc<dyn ConstraintGroup>>, bounds: VariableBounds) -> Self {
+        let mut row_offsets = vec![0];
+        for g in &groups {
+            row_offsets.push(row_offsets.last().unwrap() + g.num_rows());
+        }
+        let columns = groups.iter().map(|g| g.columns()).collect();
+        Self { layout: DecisionLayout::default(), groups, bounds, row_offsets, columns }
+    }
+
+    pub fn group_names(&self) -> Vec<String> {
+        self.groups.iter().map(|g| g.name().to_string()).collect()
+    }
+
+    /// Largest row violation of each group at x.
+    pub fn group_violations(&self, x: &[f64]) -> Vec<(String, f64)> {
+        self.groups
+            .iter()
+            .map(|g| {
+                let m = g.num_rows();
+                let (mut lo, mut hi, mut v) = (vec![0.0; m], vec![0.0; m], vec![0.0; m]);
+                g.bounds(&mut lo, &mut hi);
+                g.evaluate(x, &mut v, None);
+                (g.name().to_string(), crate::groups::bound_violation(&v, &lo, &hi))
+            })
+            .collect()
+    }
+}
+
+impl NlpProblem for TrajectoryProgram {
+    fn num_variables(&self) -> usize {
+        self.layout.len()
+    }
+
+    fn variable_bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
+        let l = &self.layout;
+        lower[..l.num_coefficients()].fill(-self.bounds.coefficient_abs);
+        upper[..l.num_coefficients()].fill(self.bounds.coefficient_abs);
+        lower[l.duration()] = self.bounds.duration_s[0];
+        upper[l.duration()] = self.bounds.duration_s[1];
+        lower[l.t1()] = 0.0;
+        upper[l.t1()] = self.bounds.duration_s[1];
+        lower[l.t2()] = 0.0;
+        upper[l.t2()] = self.bounds.duration_s[1];
+        lower[l.sg()] = self.bounds.sg_mps[0];
+        upper[l.sg()] = self.bounds.sg_mps[1];
+    }
+
+    fn objective(&self, x: &[f64]) -> f64 {
+        x[self.layout.duration()]
+    }
+
+    fn objective_gradient(&self, _x: &[f64], gradient: &mut [f64]) {
+        gradient.fill(0.0);
+        gradient[self.layout.duration()] = 1.0;
+    }
+
+    fn num_constraints(&self) -> usize {
+        *self.row_offsets.last().unwrap()
+    }
+
+    fn constraint_bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
+        for (k, g) in self.groups.iter().enumerate() {
+            let (a, b) = (self.row_offsets[k], self.row_offsets[k + 1]);
+            g.bounds(&mut lower[a..b], &mut upper[a..b]);
+        }
+    }
+
+    fn constraints(&self, x: &[f64], values: &mut [f64]) {
+        for (k, g) in self.groups.iter().enumerate() {
+            let (a, b) = (self.row_offsets[k], self.row_offsets[k + 1]);
+            g.evaluate(x, &mut values[a..b], None);
+        }
+    }
+
+    fn jacobian_structure(&self) -> Vec<(usize, usize)> {
+        let mut s = Vec::new();
+        for (k, g) in self.groups.iter().enumerate() {
+            for r in 0..g.num_rows() {
+                for &c in &self.columns[k] {
+                    s.push((self.row_offsets[k] + r, c));
+                }
+            }
+        }
+        s
+    }
+
+    fn jacobian_values(&self, x: &[f64], values: &mut [f64]) {
+        let n = self.layout.len();
+        let mut at = 0;
+        for (k, g) in self.groups.iter().enumerate() {
+            let m = g.num_rows();
+            let mut rows = vec![0.0; m];
+            let mut dense = vec![0.0; m * n];
+            g.evaluate(x, &mut rows, Some(&mut dense));
+            for r in 0..m {
+                for &c in &self.columns[k] {
+                    values[at] = dense[r * n + c];
+                    at += 1;
+                }
+            }
+        }
+    }
+}
