@@ -1,18 +1,92 @@
+//! The planner's view of the robot crate: TCP pose and geometric Jacobian, collision distances
+//! with joint gradients, arm IK for seeds. Scratch buffers are pooled so the NLP's inner loops
+//! reuse them (Pinocchio's model/data split, one data per thread in flight).
+
+use std::sync::{Arc, Mutex};
+
 use nalgebra::{Isometry3, SMatrix};
+use robot::{BoxObstacle, CollisionModel, JointVector, KinematicsData, RobotModel, SignedDistance};
+
+use crate::parametrisation::DOF;
+
+/// TCP pose in the world and the 6x9 geometric Jacobian (linear rows first).
 pub struct TcpJacobian {
     pub pose: Isometry3<f64>,
-    pub jacobian: SMatrix<f64, 6, 9>,
+    pub jacobian: SMatrix<f64, 6, DOF>,
 }
+
 #[derive(Clone)]
-pub struct Kinematics;
+pub struct Kinematics {
+    model: Arc<RobotModel>,
+    collision: Arc<CollisionModel>,
+    pool: Arc<Mutex<Vec<KinematicsData<f64>>>>,
+}
+
 impl Kinematics {
-    pub fn tcp_pose_and_jacobian(&self, _q: &[f64; 9]) -> TcpJacobian {
-        TcpJacobian {
-            pose: Isometry3::identity(),
-            jacobian: SMatrix::zeros(),
+    pub fn new(model: RobotModel, collision: CollisionModel) -> Self {
+        Self {
+            model: Arc::new(model),
+            collision: Arc::new(collision),
+            pool: Arc::default(),
         }
     }
-    pub fn tcp_pose(&self, _q: &[f64; 9]) -> Isometry3<f64> {
-        Isometry3::identity()
+
+    /// The built-in mobile UR5 with its built-in collision spheres.
+    pub fn builtin() -> Self {
+        let model = RobotModel::builtin();
+        let collision = CollisionModel::builtin(&model);
+        Self::new(model, collision)
+    }
+
+    pub fn model(&self) -> &RobotModel {
+        &self.model
+    }
+
+    pub fn collision(&self) -> &CollisionModel {
+        &self.collision
+    }
+
+    fn with_data<R>(&self, f: impl FnOnce(&mut KinematicsData<f64>) -> R) -> R {
+        let taken = self.pool.lock().ok().and_then(|mut p| p.pop());
+        let mut data = taken.unwrap_or_else(|| self.model.data::<f64>());
+        let r = f(&mut data);
+        if let Ok(mut p) = self.pool.lock() {
+            p.push(data);
+        }
+        r
+    }
+
+    pub fn tcp_pose_and_jacobian(&self, q: &[f64; DOF]) -> TcpJacobian {
+        let qv = JointVector::from_column_slice(q);
+        self.with_data(|data| {
+            self.model.tcp_pose_and_jacobian(&qv, data);
+            TcpJacobian {
+                pose: data.tcp.to_isometry(),
+                jacobian: data.jacobian,
+            }
+        })
+    }
+
+    pub fn tcp_pose(&self, q: &[f64; DOF]) -> Isometry3<f64> {
+        self.tcp_pose_and_jacobian(q).pose
+    }
+
+    /// Sphere-to-obstacle and sphere-to-sphere signed distances with joint gradients.
+    pub fn distances(
+        &self,
+        q: &[f64; DOF],
+        obstacles: &[BoxObstacle],
+        obstacle_out: &mut Vec<SignedDistance>,
+        self_out: &mut Vec<SignedDistance>,
+    ) {
+        let qv = JointVector::from_column_slice(q);
+        self.with_data(|data| {
+            obstacle_out.clear();
+            self_out.clear();
+            self.collision
+                .obstacle_distances(&self.model, &qv, obstacles, data, obstacle_out);
+            self.collision
+                .self_distances(&self.model, &qv, data, self_out);
+        })
     }
 }

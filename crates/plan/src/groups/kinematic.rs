@@ -2,6 +2,7 @@
 //! [T1, T2], the grasping area A_g and collisions.
 
 use nalgebra::{Isometry3, Matrix3, Vector3, Vector6};
+use robot::SignedDistance;
 
 use super::{point_group_violation, ConstraintGroup, PointConstraint, PointRows};
 use crate::kinematics::{Kinematics, TcpJacobian};
@@ -199,5 +200,141 @@ impl PointConstraint for GraspVelocity {
     }
     fn check_tolerance(&self) -> f64 {
         (self.check_slack - 1.0) * self.linear_band_mps.min(self.angular_band_radps)
+    }
+}
+
+/// Smooth lower bound of min_i d_i: m - ln(sum_i exp(-k (d_i - m))) / k with m = min_i d_i.
+/// It never exceeds the true minimum and undershoots it by at most ln(N) / k (less when only a
+/// few distances are near the minimum), so a satisfied row guarantees the true clearance.
+fn soft_min(distances: &[SignedDistance], sharpness: f64) -> (f64, [f64; DOF]) {
+    let m = distances
+        .iter()
+        .map(|d| d.value_m)
+        .fold(f64::INFINITY, f64::min);
+    let mut sum = 0.0;
+    let mut grad = [0.0; DOF];
+    for d in distances {
+        let w = (-sharpness * (d.value_m - m)).exp();
+        sum += w;
+        for c in 0..DOF {
+            grad[c] += w * d.gradient[c];
+        }
+    }
+    for g in &mut grad {
+        *g /= sum;
+    }
+    (m - sum.ln() / sharpness, grad)
+}
+
+/// Self and external collisions on the sphere model: one row per obstacle (the soft-min over
+/// every sphere) and one row for self-collision (the soft-min over the non-adjacent pairs), each
+/// >= the margin. The dense check uses the exact minima.
+pub struct CollisionAvoidance {
+    pub obstacles: Vec<robot::BoxObstacle>,
+    pub margin_m: f64,
+    /// k of the soft-min (1/m): 300 bounds the undershoot by ln(N)/300, about 2 cm for the
+    /// 400-odd self pairs, far less when one pair dominates.
+    pub sharpness_per_m: f64,
+    kinematics: Kinematics,
+}
+
+impl CollisionAvoidance {
+    pub fn new(obstacles: Vec<robot::BoxObstacle>, margin_m: f64, kinematics: Kinematics) -> Self {
+        Self {
+            obstacles,
+            margin_m,
+            sharpness_per_m: 300.0,
+            kinematics,
+        }
+    }
+
+    fn distances(&self, q: &[f64; DOF]) -> (Vec<SignedDistance>, Vec<SignedDistance>) {
+        let (mut obstacle, mut own) = (Vec::new(), Vec::new());
+        self.kinematics
+            .distances(q, &self.obstacles, &mut obstacle, &mut own);
+        (obstacle, own)
+    }
+}
+
+impl PointConstraint for CollisionAvoidance {
+    fn name(&self) -> &'static str {
+        "collision"
+    }
+    fn rows(&self) -> usize {
+        self.obstacles.len() + 1
+    }
+    fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
+        lower.fill(self.margin_m);
+        upper.fill(f64::INFINITY);
+    }
+    fn evaluate(&self, q: &[f64; DOF], _qd: &[f64; DOF], _sg: f64, out: &mut PointRows) {
+        let (obstacle, own) = self.distances(q);
+        for k in 0..self.obstacles.len() {
+            let of_k: Vec<SignedDistance> =
+                obstacle.iter().filter(|d| d.other == k).cloned().collect();
+            let (v, g) = soft_min(&of_k, self.sharpness_per_m);
+            out.values[k] = v;
+            out.d_q[k] = g;
+        }
+        let last = self.obstacles.len();
+        if own.is_empty() {
+            out.values[last] = f64::MAX;
+        } else {
+            let (v, g) = soft_min(&own, self.sharpness_per_m);
+            out.values[last] = v;
+            out.d_q[last] = g;
+        }
+    }
+    fn exact_values(&self, q: &[f64; DOF], _qd: &[f64; DOF], _sg: f64, out: &mut PointRows) {
+        let (obstacle, own) = self.distances(q);
+        for k in 0..self.obstacles.len() {
+            out.values[k] = obstacle
+                .iter()
+                .filter(|d| d.other == k)
+                .map(|d| d.value_m)
+                .fold(f64::MAX, f64::min);
+        }
+        out.values[self.obstacles.len()] = own.iter().map(|d| d.value_m).fold(f64::MAX, f64::min);
+    }
+    /// 2 mm of clearance lost between samples.
+    fn check_tolerance(&self) -> f64 {
+        2e-3
+    }
+}
+
+/// Smooth inequalities g(x, y, yaw) <= 0 on the base pose that describe the grasping area A_g.
+pub trait BaseRegion: Send + Sync {
+    fn rows(&self) -> usize;
+    /// Values and gradients w.r.t. (x, y, yaw).
+    fn evaluate(&self, base: [f64; 3], values: &mut [f64], gradients: &mut [[f64; 3]]);
+}
+
+/// The base inside the grasping area A_g at every sample of [T1, T2].
+pub struct GraspAreaMembership {
+    pub region: std::sync::Arc<dyn BaseRegion>,
+}
+
+impl PointConstraint for GraspAreaMembership {
+    fn name(&self) -> &'static str {
+        "grasp_area"
+    }
+    fn rows(&self) -> usize {
+        self.region.rows()
+    }
+    fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
+        lower.fill(f64::NEG_INFINITY);
+        upper.fill(0.0);
+    }
+    fn evaluate(&self, q: &[f64; DOF], _qd: &[f64; DOF], _sg: f64, out: &mut PointRows) {
+        let r = self.region.rows();
+        let mut grads = vec![[0.0; 3]; r];
+        self.region
+            .evaluate([q[0], q[1], q[2]], &mut out.values, &mut grads);
+        for k in 0..r {
+            out.d_q[k][..3].copy_from_slice(&grads[k]);
+        }
+    }
+    fn check_tolerance(&self) -> f64 {
+        1e-3
     }
 }

@@ -11,7 +11,9 @@ mod kinematic;
 mod path;
 mod point;
 
-pub use kinematic::{GraspPose, GraspVelocity};
+pub use kinematic::{
+    twist_partials, BaseRegion, CollisionAvoidance, GraspAreaMembership, GraspPose, GraspVelocity,
+};
 pub use path::{BaseSpeed, JointLimits, JointRates, NonHolonomic};
 pub use point::{GoalRegionGroup, StartState, TimingOrder, UncertaintyThreshold};
 
@@ -70,6 +72,12 @@ pub trait PointConstraint: Send + Sync {
     /// Values and partials; `out` has `rows()` rows and arrives zeroed.
     fn evaluate(&self, q: &[f64; DOF], qd: &[f64; DOF], sg_mps: f64, out: &mut PointRows);
     fn check_tolerance(&self) -> f64;
+    /// The values the independent check compares with the bounds. Default: the NLP rows; a
+    /// group whose rows are a conservative smooth surrogate (collision soft-min) gives the
+    /// quantity itself.
+    fn exact_values(&self, q: &[f64; DOF], qd: &[f64; DOF], sg_mps: f64, out: &mut PointRows) {
+        self.evaluate(q, qd, sg_mps, out);
+    }
 }
 
 /// Violation of `values` beyond `[lower, upper]`.
