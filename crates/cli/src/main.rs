@@ -1,6 +1,7 @@
 //! `movegrasp`: the command-line entry point. It parses arguments and wires the pipeline crates;
 //! every error is reported once, here, with its context, and exits non-zero.
 
+mod plan_cmd;
 mod robot_cmd;
 
 use clap::{Parser, Subcommand};
@@ -20,6 +21,8 @@ struct Cli {
 enum Command {
     /// Inspect the robot model: joints, limits, forward kinematics and Jacobian.
     Robot(robot_cmd::RobotArgs),
+    /// Plan a time-optimal pick-up trajectory for a scenario (successive refinement).
+    Plan(plan_cmd::PlanArgs),
 }
 
 fn main() {
@@ -33,6 +36,7 @@ fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Robot(args) => robot_cmd::run(args),
+        Command::Plan(args) => plan_cmd::run(args),
     };
     if let Err(err) = result {
         eprintln!("error: {err:#}");

@@ -1,11 +1,21 @@
-//! Time-optimal pick-up-on-the-move trajectories for a mobile manipulator (paper Sec. V).
+//! Time-optimal pick-up-on-the-move trajectories for a mobile manipulator (paper Sec. V):
+//! a polynomial per DOF, constraint groups as objects with exact Jacobians, the five-stage
+//! successive refinement and its no-sequencing baseline, two NLP backends behind one trait, an
+//! independent dense check, and the sampled trajectory with the paper's metrics.
 
+pub mod check;
 pub mod error;
+pub mod grasp_area;
 pub mod groups;
 pub mod kinematics;
 pub mod nlp;
+pub mod output;
 pub mod parametrisation;
+pub mod planner;
 pub mod probability;
+pub mod program;
 pub mod scenario;
 
 pub use error::PlanError;
+pub use planner::{PlanOutcome, PlanningProblem, Stage};
+pub use scenario::Scenario;

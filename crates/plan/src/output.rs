@@ -187,3 +187,56 @@ mod tests {
         assert_eq!(csv.lines().next().unwrap().split(',').count(), 20);
     }
 }
+
+/// The summary of one planning run (the CLI's `--json` output and the head of the trajectory
+/// file).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct PlanSummary {
+    pub scenario: String,
+    pub method: String,
+    /// "planned": every stage converged and the independent check passed; "failed" otherwise.
+    pub status: String,
+    #[serde(flatten)]
+    pub metrics: Option<PlanMetrics>,
+    /// Worst dense-check violation per group.
+    pub max_violation: std::collections::BTreeMap<String, f64>,
+    pub check_passed: bool,
+    pub failed_groups: Vec<String>,
+    pub stages: Vec<crate::planner::StageRecord>,
+    pub solve_time_s: f64,
+    pub probability_model: String,
+}
+
+impl PlanSummary {
+    pub fn from_outcome(scenario: &str, outcome: &crate::planner::PlanOutcome, model: &str) -> Self {
+        let (max_violation, failed_groups, check_passed) = match &outcome.check {
+            Some(c) => (
+                c.groups.iter().map(|g| (g.group.clone(), g.max_violation)).collect(),
+                c.failed_groups().into_iter().map(String::from).collect(),
+                c.passed,
+            ),
+            None => (Default::default(), Vec::new(), false),
+        };
+        Self {
+            scenario: scenario.to_string(),
+            method: outcome.method.clone(),
+            status: if outcome.succeeded { "planned" } else { "failed" }.to_string(),
+            metrics: outcome.metrics.clone(),
+            max_violation,
+            check_passed,
+            failed_groups,
+            stages: outcome.stages.clone(),
+            solve_time_s: outcome.solve_time_s,
+            probability_model: model.to_string(),
+        }
+    }
+}
+
+/// The trajectory file `--out` writes.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct TrajectoryFile {
+    pub version: u32,
+    pub summary: PlanSummary,
+    pub polynomial: PolynomialTrajectory,
+    pub trajectory: SampledTrajectory,
+}

@@ -1,9 +1,15 @@
 //! The paper's parametrisation: one polynomial in time per DOF and the decision vector
 //! q = (coefficients, T, T1, T2, S_g).
 //!
-//! Degrees: cubic for the base (x, y, phi) and the three wrist joints, quintic for the arm's base
-//! and shoulder joints and, a documented change, also for the elbow (theta_3), which has to
-//! reach the grasp pose and move with it while the base passes.
+//! Degrees: cubic for the three wrist joints, quintic for the arm's base and shoulder joints as
+//! the paper has it, and two documented changes: quintic also for the elbow (theta_3), which
+//! has to reach the grasp pose and move with it while the base passes, and quintic for the base
+//! (x, y, phi). The cubic base cannot do the paper's cases: at rest at t = 0 the base velocity
+//! is (2 c_x2 tau + 3 c_x3 tau^2, 2 c_y2 tau + 3 c_y3 tau^2) / T, whose direction is that of a
+//! vector moving on a straight line, so the heading turns monotonically; starting at heading
+//! pi/6 (the start pose's, or the non-holonomic rows fail at once), rising 3+ m to the grasping
+//! area and coming down to (8, 0) within pi/4 of heading 0 is then impossible within the
+//! non-holonomic band (the path overshoots x = 8 and arrives heading about -120 deg).
 //!
 //! One change of *scaling*, not of the function space: the coefficients multiply powers of the
 //! normalised time tau = t / T, i.e. theta_i(t) = sum_k c_ik (t/T)^k, which is the paper's
@@ -17,7 +23,7 @@ use std::ops::Range;
 pub const DOF: usize = 9;
 
 /// Polynomial degree per DOF.
-pub const DEGREES: [usize; DOF] = [3, 3, 3, 5, 5, 5, 3, 3, 3];
+pub const DEGREES: [usize; DOF] = [5, 5, 5, 5, 5, 5, 3, 3, 3];
 
 /// Where each piece of the decision vector lives.
 #[derive(Debug, Clone, PartialEq, Eq)]

@@ -21,7 +21,8 @@ pub struct TrajectoryProgram {
     pub groups: Vec<Arc<dyn ConstraintGroup>>,
     bounds: VariableBounds,
     row_offsets: Vec<usize>,
-    columns: Vec<Vec<usize>>,
+    /// Per group, per row: the structural columns.
+    sparsity: Vec<Vec<Vec<usize>>>,
 }
 
 impl TrajectoryProgram {
@@ -30,8 +31,8 @@ impl TrajectoryProgram {
         for g in &groups {
             row_offsets.push(row_offsets.last().unwrap() + g.num_rows());
         }
-        let columns = groups.iter().map(|g| g.columns()).collect();
-        Self { layout: DecisionLayout::default(), groups, bounds, row_offsets, columns }
+        let sparsity = groups.iter().map(|g| g.sparsity()).collect();
+        Self { layout: DecisionLayout::default(), groups, bounds, row_offsets, sparsity }
     }
 
     pub fn group_names(&self) -> Vec<String> {
@@ -103,7 +104,7 @@ impl NlpProblem for TrajectoryProgram {
         let mut s = Vec::new();
         for (k, g) in self.groups.iter().enumerate() {
             for r in 0..g.num_rows() {
-                for &c in &self.columns[k] {
+                for &c in &self.sparsity[k][r] {
                     s.push((self.row_offsets[k] + r, c));
                 }
             }
@@ -120,7 +121,7 @@ impl NlpProblem for TrajectoryProgram {
             let mut dense = vec![0.0; m * n];
             g.evaluate(x, &mut rows, Some(&mut dense));
             for r in 0..m {
-                for &c in &self.columns[k] {
+                for &c in &self.sparsity[k][r] {
                     values[at] = dense[r * n + c];
                     at += 1;
                 }

@@ -30,8 +30,9 @@ pub struct Scenario {
     pub uncertainty: UncertaintySpec,
     #[serde(default)]
     pub limits: Limits,
+    /// Boxes the robot must clear (the table, a fixture), in the robot crate's format.
     #[serde(default)]
-    pub obstacles: Vec<BoxObstacleSpec>,
+    pub obstacles: Vec<robot::BoxObstacle>,
     #[serde(default)]
     pub discretisation: Discretisation,
     #[serde(default)]
@@ -147,15 +148,6 @@ impl Default for Limits {
             max_duration_s: 120.0,
         }
     }
-}
-
-/// An axis-aligned box in the world (the table, a fixture).
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct BoxObstacleSpec {
-    pub name: String,
-    pub center_m: [f64; 3],
-    pub half_extents_m: [f64; 3],
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -414,6 +406,7 @@ impl Scenario {
         in_range("limits.max_duration_s", l.max_duration_s, 0.1, 3600.0)?;
         for (i, o) in self.obstacles.iter().enumerate() {
             finite_all(&format!("obstacles[{i}].center_m"), &o.center_m)?;
+            finite(&format!("obstacles[{i}].yaw_rad"), o.yaw_rad)?;
             for (k, h) in o.half_extents_m.iter().enumerate() {
                 in_range(
                     &format!("obstacles[{i}].half_extents_m[{k}]"),

@@ -52,7 +52,8 @@ fn jacobian_error(group: &dyn ConstraintGroup, x: &[f64], h: f64) -> f64 {
     let mut values = vec![0.0; m];
     let mut jac = vec![0.0; m * n];
     group.evaluate(x, &mut values, Some(&mut jac));
-    let columns = group.columns();
+    let sparsity = group.sparsity();
+    assert_eq!(sparsity.len(), m, "{}: one sparsity row per constraint row", group.name());
     let mut worst = 0.0f64;
     for c in 0..n {
         let (mut xp, mut xm) = (x.to_vec(), x.to_vec());

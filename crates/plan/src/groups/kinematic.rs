@@ -60,8 +60,8 @@ impl ConstraintGroup for GraspPose {
         lower.fill(0.0);
         upper.fill(0.0);
     }
-    fn columns(&self) -> Vec<usize> {
-        (0..self.layout.len()).collect()
+    fn sparsity(&self) -> Vec<Vec<usize>> {
+        vec![(0..self.layout.len()).collect(); 6]
     }
     fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>) {
         let state = SampleState::evaluate(&self.layout, x, &SampleTime::at_t2());
@@ -168,6 +168,9 @@ impl GraspVelocity {
 impl PointConstraint for GraspVelocity {
     fn name(&self) -> &'static str {
         "grasp_velocity"
+    }
+    fn uses_sg(&self) -> bool {
+        true
     }
     fn rows(&self) -> usize {
         6
@@ -317,6 +320,9 @@ pub struct GraspAreaMembership {
 impl PointConstraint for GraspAreaMembership {
     fn name(&self) -> &'static str {
         "grasp_area"
+    }
+    fn row_dofs(&self, _row: usize) -> Vec<usize> {
+        vec![0, 1, 2]
     }
     fn rows(&self) -> usize {
         self.region.rows()

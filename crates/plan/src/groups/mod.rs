@@ -26,8 +26,9 @@ pub trait ConstraintGroup: Send + Sync {
     fn name(&self) -> &str;
     fn num_rows(&self) -> usize;
     fn bounds(&self, lower: &mut [f64], upper: &mut [f64]);
-    /// Decision-vector columns the rows may depend on (sorted, unique): the sparsity pattern.
-    fn columns(&self) -> Vec<usize>;
+    /// For each row, the decision-vector columns it may depend on (sorted, unique): the
+    /// sparsity pattern handed to the solver.
+    fn sparsity(&self) -> Vec<Vec<usize>>;
     /// Row values and, when asked, the dense row-major Jacobian (num_rows x decision length).
     fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>);
     /// Worst violation of the group's constraint on the trajectory beyond its bounds: on a dense
@@ -72,6 +73,14 @@ pub trait PointConstraint: Send + Sync {
     /// Values and partials; `out` has `rows()` rows and arrives zeroed.
     fn evaluate(&self, q: &[f64; DOF], qd: &[f64; DOF], sg_mps: f64, out: &mut PointRows);
     fn check_tolerance(&self) -> f64;
+    /// DOFs (indices into Theta) whose position or rate row `row` depends on.
+    fn row_dofs(&self, _row: usize) -> Vec<usize> {
+        (0..DOF).collect()
+    }
+    /// Whether any row depends on S_g.
+    fn uses_sg(&self) -> bool {
+        false
+    }
     /// The values the independent check compares with the bounds. Default: the NLP rows; a
     /// group whose rows are a conservative smooth surrogate (collision soft-min) gives the
     /// quantity itself.
@@ -146,10 +155,26 @@ impl<C: PointConstraint> ConstraintGroup for SampledGroup<C> {
         }
     }
 
-    fn columns(&self) -> Vec<usize> {
-        // Conservative: every coefficient, the times and S_g. Unused columns are zeros that the
-        // solver's sparse structure carries at negligible cost next to the kinematics.
-        (0..self.layout.len()).collect()
+    fn sparsity(&self) -> Vec<Vec<usize>> {
+        let r = self.constraint.rows();
+        let per_row: Vec<Vec<usize>> = (0..r)
+            .map(|k| {
+                let mut cols: Vec<usize> = self
+                    .constraint
+                    .row_dofs(k)
+                    .into_iter()
+                    .flat_map(|d| self.layout.coefficients(d))
+                    .chain(self.layout.time_columns())
+                    .collect();
+                if self.constraint.uses_sg() {
+                    cols.push(self.layout.sg());
+                }
+                cols.sort_unstable();
+                cols.dedup();
+                cols
+            })
+            .collect();
+        (0..self.samples.len()).flat_map(|_| per_row.iter().cloned()).collect()
     }
 
     fn evaluate(&self, x: &[f64], values: &mut [f64], mut jacobian: Option<&mut [f64]>) {
@@ -213,42 +238,4 @@ pub(crate) fn point_group_violation(
     group.bounds(&mut lo, &mut hi);
     group.evaluate(&x, &mut v, None);
     bound_violation(&v, &lo, &hi)
-}
-
-#[cfg(test)]
-pub(crate) mod fd {
-    use super::ConstraintGroup;
-
-    /// Max |analytic - central difference| over the Jacobian, relative to 1 + |fd|.
-    pub fn jacobian_error(group: &dyn ConstraintGroup, x: &[f64], h: f64) -> f64 {
-        let m = group.num_rows();
-        let n = x.len();
-        let mut values = vec![0.0; m];
-        let mut jac = vec![0.0; m * n];
-        group.evaluate(x, &mut values, Some(&mut jac));
-        let columns = group.columns();
-        let mut worst = 0.0f64;
-        for c in 0..n {
-            let mut xp = x.to_vec();
-            xp[c] += h;
-            let mut xm = x.to_vec();
-            xm[c] -= h;
-            let (mut vp, mut vm) = (vec![0.0; m], vec![0.0; m]);
-            group.evaluate(&xp, &mut vp, None);
-            group.evaluate(&xm, &mut vm, None);
-            for r in 0..m {
-                let fd = (vp[r] - vm[r]) / (2.0 * h);
-                let a = jac[r * n + c];
-                if !columns.contains(&c) {
-                    assert!(
-                        fd.abs() < 1e-9,
-                        "{}: column {c} missing from the structure",
-                        group.name()
-                    );
-                }
-                worst = worst.max((a - fd).abs() / (1.0 + fd.abs()));
-            }
-        }
-        worst
-    }
 }

@@ -16,6 +16,9 @@ impl PointConstraint for NonHolonomic {
     fn name(&self) -> &'static str {
         "nonholonomic"
     }
+    fn row_dofs(&self, _row: usize) -> Vec<usize> {
+        vec![0, 1, 2]
+    }
     fn rows(&self) -> usize {
         1
     }
@@ -44,6 +47,9 @@ pub struct JointLimits {
 impl PointConstraint for JointLimits {
     fn name(&self) -> &'static str {
         "joint_limits"
+    }
+    fn row_dofs(&self, row: usize) -> Vec<usize> {
+        vec![3 + row]
     }
     fn rows(&self) -> usize {
         6
@@ -75,6 +81,9 @@ impl PointConstraint for JointRates {
     fn name(&self) -> &'static str {
         "joint_rates"
     }
+    fn row_dofs(&self, row: usize) -> Vec<usize> {
+        vec![2 + row]
+    }
     fn rows(&self) -> usize {
         7
     }
@@ -102,6 +111,9 @@ pub struct BaseSpeed {
 impl PointConstraint for BaseSpeed {
     fn name(&self) -> &'static str {
         "base_speed"
+    }
+    fn row_dofs(&self, _row: usize) -> Vec<usize> {
+        vec![0, 1]
     }
     fn rows(&self) -> usize {
         1

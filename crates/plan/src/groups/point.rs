@@ -38,15 +38,9 @@ impl ConstraintGroup for StartState {
             upper[DOF + i] = 0.0;
         }
     }
-    fn columns(&self) -> Vec<usize> {
-        (0..DOF)
-            .flat_map(|i| {
-                let r = self.layout.coefficients(i);
-                [r.start, r.start + 1]
-            })
-            .collect::<std::collections::BTreeSet<_>>()
-            .into_iter()
-            .collect()
+    fn sparsity(&self) -> Vec<Vec<usize>> {
+        let c0 = |i: usize| self.layout.coefficients(i).start;
+        (0..DOF).map(|i| vec![c0(i)]).chain((0..DOF).map(|i| vec![c0(i) + 1])).collect()
     }
     fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>) {
         let n = self.layout.len();
@@ -143,8 +137,19 @@ impl ConstraintGroup for GoalRegionGroup {
             upper[i] = 0.0;
         }
     }
-    fn columns(&self) -> Vec<usize> {
-        (0..self.layout.len()).collect()
+    fn sparsity(&self) -> Vec<Vec<usize>> {
+        let l = &self.layout;
+        let with_times = |dofs: &[usize]| {
+            let mut c: Vec<usize> =
+                dofs.iter().flat_map(|&d| l.coefficients(d)).chain(l.time_columns()).collect();
+            c.sort_unstable();
+            c
+        };
+        let mut rows = vec![with_times(&[0, 1]), with_times(&[2])];
+        if self.at_rest {
+            rows.extend((0..DOF).map(|d| with_times(&[d])));
+        }
+        rows
     }
     fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>) {
         let state = SampleState::evaluate(&self.layout, x, &SampleTime::at_end());
@@ -211,10 +216,13 @@ impl ConstraintGroup for TimingOrder {
         lower[1] = 0.0;
         upper[1] = f64::INFINITY;
     }
-    fn columns(&self) -> Vec<usize> {
-        let mut c = self.layout.time_columns().to_vec();
-        c.sort_unstable();
-        c
+    fn sparsity(&self) -> Vec<Vec<usize>> {
+        let l = &self.layout;
+        let mut a = vec![l.t1(), l.t2()];
+        a.sort_unstable();
+        let mut b = vec![l.t2(), l.duration()];
+        b.sort_unstable();
+        vec![a, b]
     }
     fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>) {
         let l = &self.layout;
@@ -269,8 +277,11 @@ impl ConstraintGroup for UncertaintyThreshold {
         lower[0] = self.gamma;
         upper[0] = f64::INFINITY;
     }
-    fn columns(&self) -> Vec<usize> {
-        vec![self.layout.t1(), self.layout.t2(), self.layout.sg()]
+    fn sparsity(&self) -> Vec<Vec<usize>> {
+        let l = &self.layout;
+        let mut c = vec![l.t1(), l.t2(), l.sg()];
+        c.sort_unstable();
+        vec![c]
     }
     fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>) {
         let l = &self.layout;

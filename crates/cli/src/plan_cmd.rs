@@ -1,0 +1,195 @@
+//! `movegrasp plan`: time-optimal pick-up trajectory for a scenario file.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use anyhow::{bail, Context, Result};
+use plan::kinematics::Kinematics;
+use plan::output::{write_atomically, PlanSummary, SampledTrajectory, TrajectoryFile, TRAJECTORY_FILE_VERSION};
+use plan::probability::{LogisticStandIn, SuccessProbability};
+use plan::scenario::SolverBackend;
+use plan::{PlanError, PlanningProblem, Scenario};
+
+#[derive(clap::Args)]
+pub struct PlanArgs {
+    /// Scenario file (TOML, see assets/scenarios/).
+    #[arg(long)]
+    scenario: PathBuf,
+    /// Run the no-sequencing baseline (all constraint groups at once from random seeds).
+    #[arg(long)]
+    no_sequencing: bool,
+    /// Random seeds for --no-sequencing.
+    #[arg(long, default_value_t = 20)]
+    seeds: usize,
+    /// Override the scenario's solver backend.
+    #[arg(long, value_parser = ["ipopt", "slsqp"])]
+    backend: Option<String>,
+    /// Disable the retry of a failed stage with the other backend.
+    #[arg(long)]
+    no_fallback: bool,
+    /// Trajectory output (JSON); a CSV with the same stem is written beside it.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Print the summary as JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn run(args: PlanArgs) -> Result<()> {
+    let mut scenario = Scenario::from_file(&args.scenario)
+        .with_context(|| format!("loading scenario {}", args.scenario.display()))?;
+    if let Some(b) = &args.backend {
+        scenario.solver.backend = if b == "slsqp" { SolverBackend::Slsqp } else { SolverBackend::Ipopt };
+    }
+    if args.no_fallback {
+        scenario.solver.fallback = false;
+    }
+    if args.no_sequencing && args.seeds == 0 {
+        bail!("--seeds = 0 is out of range: allowed >= 1");
+    }
+    let kinematics = match &scenario.robot.urdf {
+        None => Kinematics::builtin(),
+        Some(path) => {
+            let model = robot::RobotModel::from_urdf_file(path)
+                .with_context(|| format!("loading robot.urdf {}", path.display()))?;
+            let collision = robot::CollisionModel::builtin(&model);
+            Kinematics::new(model, collision)
+        }
+    };
+    // The learned meta-model is not wired yet; the analytic stand-in is labelled as such.
+    let probability: Arc<dyn SuccessProbability> = Arc::new(LogisticStandIn::for_uncertainty(&scenario.uncertainty));
+    let model_name = probability.describe();
+    let name = scenario.name.clone();
+    let width = scenario.part.kind.width_at_grasp_m();
+    let control_rate = scenario.discretisation.control_rate_hz;
+    let problem = match PlanningProblem::new(scenario, kinematics, probability) {
+        Ok(p) => p,
+        Err(e @ PlanError::Infeasible(_)) => return report_infeasible(&name, &e, args.json),
+        Err(e) => return Err(e).context("building the planning problem"),
+    };
+
+    let (outcome, baseline) = if args.no_sequencing {
+        let runs = problem.solve_no_sequencing(args.seeds);
+        let stats = baseline_stats(&runs);
+        let best = runs
+            .iter()
+            .filter(|r| r.succeeded)
+            .min_by(|a, b| a.metrics.as_ref().map(|m| m.duration_s).unwrap_or(f64::MAX).total_cmp(&b.metrics.as_ref().map(|m| m.duration_s).unwrap_or(f64::MAX)))
+            .or(runs.first())
+            .cloned()
+            .context("no run")?;
+        (best, Some(stats))
+    } else {
+        match problem.solve_sequential() {
+            Ok(o) => (o, None),
+            Err(e @ PlanError::Infeasible(_)) => return report_infeasible(&name, &e, args.json),
+            Err(e) => return Err(e.into()),
+        }
+    };
+
+    let summary = PlanSummary::from_outcome(&name, &outcome, &model_name);
+    if let (Some(out), Some(poly)) = (&args.out, &outcome.trajectory) {
+        if outcome.succeeded {
+            let sampled = SampledTrajectory::sample(poly, control_rate, width);
+            let file = TrajectoryFile {
+                version: TRAJECTORY_FILE_VERSION,
+                summary: summary.clone(),
+                polynomial: poly.clone(),
+                trajectory: sampled.clone(),
+            };
+            write_atomically(out, serde_json::to_string_pretty(&file)?.as_bytes())?;
+            write_atomically(&out.with_extension("csv"), sampled.to_csv().as_bytes())?;
+        }
+    }
+    if args.json {
+        let mut v = serde_json::to_value(&summary)?;
+        if let Some(b) = baseline {
+            v["no_sequencing"] = b;
+        }
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    } else {
+        print_human(&summary);
+        if let Some(b) = baseline {
+            println!("no-sequencing baseline: {}", serde_json::to_string(&b)?);
+        }
+    }
+    if !outcome.succeeded {
+        bail!(
+            "no plan: {}",
+            if summary.failed_groups.is_empty() {
+                "a stage did not converge".to_string()
+            } else {
+                format!("independent check failed for {}", summary.failed_groups.join(", "))
+            }
+        );
+    }
+    Ok(())
+}
+
+fn report_infeasible(name: &str, e: &PlanError, json: bool) -> Result<()> {
+    if json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&serde_json::json!({"scenario": name, "status": "infeasible", "reason": e.to_string()}))?
+        );
+    }
+    bail!("{e}")
+}
+
+/// Success rate and distributions of the baseline runs.
+fn baseline_stats(runs: &[plan::PlanOutcome]) -> serde_json::Value {
+    let ok: Vec<&plan::PlanOutcome> = runs.iter().filter(|r| r.succeeded).collect();
+    let pick = |f: &dyn Fn(&plan::output::PlanMetrics) -> f64| -> Vec<f64> {
+        let mut v: Vec<f64> = ok.iter().filter_map(|r| r.metrics.as_ref().map(f)).collect();
+        v.sort_by(f64::total_cmp);
+        v
+    };
+    let worst: Vec<f64> = runs
+        .iter()
+        .map(|r| r.check.as_ref().map(|c| c.groups.iter().map(|g| g.max_violation).fold(0.0, f64::max)).unwrap_or(f64::INFINITY))
+        .collect();
+    let times: Vec<f64> = runs.iter().map(|r| r.solve_time_s).collect();
+    serde_json::json!({
+        "seeds": runs.len(),
+        "succeeded": ok.len(),
+        "success_rate": ok.len() as f64 / runs.len().max(1) as f64,
+        "T_s": pick(&|m| m.duration_s),
+        "pose_error_mm": pick(&|m| m.pose_error_mm),
+        "nonholonomic_violation_m": pick(&|m| m.nonholonomic_violation_m),
+        "worst_check_violation_per_run": worst,
+        "solve_time_s_per_run": times,
+    })
+}
+
+fn print_human(s: &PlanSummary) {
+    println!("scenario {} ({}): {}", s.scenario, s.method, s.status);
+    for st in &s.stages {
+        let last = st.attempts.last();
+        println!(
+            "  stage {} {:<14} {:<10} {} attempt(s), last {} {:?}, {:.3} s",
+            st.stage,
+            st.name,
+            if st.converged { "converged" } else { "FAILED" },
+            st.attempts.len(),
+            last.map(|a| a.backend.as_str()).unwrap_or("-"),
+            last.map(|a| a.status.clone()),
+            st.solve_time_s
+        );
+    }
+    if let Some(m) = &s.metrics {
+        println!(
+            "  T = {:.3} s, T1 = {:.3} s, T2 = {:.3} s, S_g = {:.3} m/s, S_c = {:.3} m/s, rho = {:.4}",
+            m.duration_s, m.t1_s, m.t2_s, m.sg_mps, m.sc_mps, m.rho
+        );
+        println!(
+            "  avg base speed {:.3} m/s, pose error {:.2e} mm / {:.2e} rad, non-holonomic slip {:.3e} m (max {:.3e} m/s)",
+            m.avg_base_speed_mps, m.pose_error_mm, m.orientation_error_rad, m.nonholonomic_violation_m, m.nonholonomic_max_mps
+        );
+    }
+    println!("  independent check: {}", if s.check_passed { "passed" } else { "FAILED" });
+    for (g, v) in &s.max_violation {
+        println!("    {g:<16} worst violation {v:.3e}");
+    }
+    println!("  probability model: {}", s.probability_model);
+    println!("  solve time {:.3} s", s.solve_time_s);
+}

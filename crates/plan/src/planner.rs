@@ -1,0 +1,746 @@
+//! The planning problem of one scenario, the paper's five-stage successive refinement, and the
+//! no-sequencing baseline.
+//!
+//! Stages (paper Sec. V-B), each minimising T from the previous stage's solution:
+//! 1. C_mbpath (non-holonomic band, base speed, base in A_g on [T1,T2]), C_i,f (start, goal),
+//!    C_joints (joint limits and rates), plus the ordering 0 <= T1 < T2 <= T with the
+//!    closing-time rule, which every stage carries because S_c is defined by it;
+//! 2. + C_gT2 (grasp pose at T2); 3. + C_jacobian (TCP twist (S_g n_g, 0) on [T1,T2]);
+//! 4. + C_uncertainty (gamma <= rho_sigma(S_g, S_c)); 5. + C_coll (self and external).
+//!
+//! A stage that does not converge with the scenario's backend is retried once with the other
+//! backend from the same seed when `solver.fallback` is set; both attempts are recorded.
+
+use std::sync::Arc;
+use std::time::Instant;
+
+use nalgebra::{DMatrix, DVector, Matrix6, SVector, Vector6};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use crate::check::{check_trajectory, CheckReport};
+use crate::error::PlanError;
+use crate::grasp_area::ArmReachArea;
+use crate::groups::*;
+use crate::kinematics::Kinematics;
+use crate::nlp::{IpoptSolver, NlpSolver, SlsqpSolver, SolveStatus, SolverSettings};
+use crate::output::{base_motion_metrics, PlanMetrics};
+use crate::parametrisation::{
+    DecisionLayout, Interval, PolynomialTrajectory, ALL_INTERVALS, DEGREES, DOF,
+};
+use crate::probability::SuccessProbability;
+use crate::program::{TrajectoryProgram, VariableBounds};
+use crate::scenario::{Scenario, SolverBackend, GRIPPER_FULL_OPENING_M};
+
+/// One refinement stage of the paper.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Stage {
+    BasePath,
+    GraspPose,
+    GraspVelocity,
+    Uncertainty,
+    Collision,
+}
+
+impl Stage {
+    pub const SEQUENCE: [Stage; 5] =
+        [Stage::BasePath, Stage::GraspPose, Stage::GraspVelocity, Stage::Uncertainty, Stage::Collision];
+
+    pub fn number(self) -> usize {
+        Self::SEQUENCE.iter().position(|s| *s == self).unwrap_or(0) + 1
+    }
+}
+
+/// Every group of the formulation, built once per scenario and shared by the stages.
+pub struct GroupCatalogue {
+    pub timing: Arc<dyn ConstraintGroup>,
+    pub start: Arc<dyn ConstraintGroup>,
+    pub goal: Arc<dyn ConstraintGroup>,
+    pub nonholonomic: Arc<dyn ConstraintGroup>,
+    pub base_speed: Arc<dyn ConstraintGroup>,
+    pub grasp_area: Arc<dyn ConstraintGroup>,
+    pub joint_limits: Arc<dyn ConstraintGroup>,
+    pub joint_rates: Arc<dyn ConstraintGroup>,
+    pub grasp_pose: Arc<GraspPose>,
+    pub grasp_velocity: Arc<dyn ConstraintGroup>,
+    pub uncertainty: Arc<dyn ConstraintGroup>,
+    pub collision: Arc<dyn ConstraintGroup>,
+}
+
+impl GroupCatalogue {
+    /// The groups of one stage, in a fixed order.
+    pub fn stage(&self, stage: Stage) -> Vec<Arc<dyn ConstraintGroup>> {
+        let mut g: Vec<Arc<dyn ConstraintGroup>> = vec![
+            self.timing.clone(),
+            self.nonholonomic.clone(),
+            self.base_speed.clone(),
+            self.grasp_area.clone(),
+            self.start.clone(),
+            self.goal.clone(),
+            self.joint_limits.clone(),
+            self.joint_rates.clone(),
+        ];
+        let n = stage.number();
+        if n >= 2 {
+            g.push(self.grasp_pose.clone());
+        }
+        if n >= 3 {
+            g.push(self.grasp_velocity.clone());
+        }
+        if n >= 4 {
+            g.push(self.uncertainty.clone());
+        }
+        if n >= 5 {
+            g.push(self.collision.clone());
+        }
+        g
+    }
+
+    pub fn all(&self) -> Vec<Arc<dyn ConstraintGroup>> {
+        self.stage(Stage::Collision)
+    }
+}
+
+/// One solver call of a stage.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Attempt {
+    pub backend: String,
+    pub status: SolveStatus,
+    pub iterations: usize,
+    pub solve_time_s: f64,
+    #[serde(rename = "T_s")]
+    pub duration_s: f64,
+    pub max_violation: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct StageRecord {
+    /// 1..=5 in the sequential method; 0 for the no-sequencing baseline's single solve.
+    pub stage: usize,
+    pub name: String,
+    pub groups: Vec<String>,
+    pub converged: bool,
+    pub attempts: Vec<Attempt>,
+    /// Largest row violation of each of this stage's groups at the stage's result.
+    pub group_violations: Vec<(String, f64)>,
+    pub solve_time_s: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct PlanOutcome {
+    pub method: String,
+    pub stages: Vec<StageRecord>,
+    /// The last stage's result (present even when it failed, for diagnosis).
+    pub trajectory: Option<PolynomialTrajectory>,
+    pub check: Option<CheckReport>,
+    pub metrics: Option<PlanMetrics>,
+    pub solve_time_s: f64,
+    /// Every stage converged and the independent check passed.
+    pub succeeded: bool,
+}
+
+pub struct PlanningProblem {
+    pub scenario: Scenario,
+    pub kinematics: Kinematics,
+    pub probability: Arc<dyn SuccessProbability>,
+    pub grasp_area: Arc<ArmReachArea>,
+    pub groups: GroupCatalogue,
+    pub bounds: VariableBounds,
+    pub start: [f64; DOF],
+    layout: DecisionLayout,
+}
+
+fn solver_for(backend: SolverBackend) -> Box<dyn NlpSolver> {
+    match backend {
+        SolverBackend::Ipopt => Box::new(IpoptSolver),
+        SolverBackend::Slsqp => Box::new(SlsqpSolver),
+    }
+}
+
+fn other(backend: SolverBackend) -> SolverBackend {
+    match backend {
+        SolverBackend::Ipopt => SolverBackend::Slsqp,
+        SolverBackend::Slsqp => SolverBackend::Ipopt,
+    }
+}
+
+impl PlanningProblem {
+    /// Build every group and refuse, with a reason, a scenario that no trajectory can satisfy:
+    /// gamma above the best probability any admissible (S_g, S_c) gives.
+    pub fn new(
+        scenario: Scenario,
+        kinematics: Kinematics,
+        probability: Arc<dyn SuccessProbability>,
+    ) -> Result<Self, PlanError> {
+        scenario.validate()?;
+        robot::validate_obstacles(&scenario.obstacles).map_err(PlanError::Robot)?;
+        let limits = &scenario.limits;
+        let best = probability.best_probability(limits.sg_range_mps, limits.sc_range_mps);
+        let gamma = scenario.uncertainty.gamma;
+        if gamma > best {
+            return Err(PlanError::Infeasible(format!(
+                "gamma = {gamma} is above the best success probability {best:.4} that any S_g in {:?} m/s and S_c in {:?} m/s reach ({})",
+                limits.sg_range_mps,
+                limits.sc_range_mps,
+                probability.describe()
+            )));
+        }
+        let joints = kinematics.model().joints();
+        let mut limits_rad = [(0.0, 0.0); 6];
+        for (k, l) in limits_rad.iter_mut().enumerate() {
+            let j = &joints[robot::ARM_START + k];
+            *l = (j.lower, j.upper);
+        }
+        let s = &scenario.start;
+        let mut start = [0.0; DOF];
+        start[0] = s.base_xy_m[0];
+        start[1] = s.base_xy_m[1];
+        start[2] = s.base_yaw_rad;
+        start[3..].copy_from_slice(&s.arm_rad);
+        for (k, (lo, hi)) in limits_rad.iter().enumerate() {
+            if s.arm_rad[k] < *lo || s.arm_rad[k] > *hi {
+                return Err(PlanError::InvalidField {
+                    field: format!("start.arm_rad[{k}]"),
+                    value: s.arm_rad[k].to_string(),
+                    allowed: format!("[{lo}, {hi}] (the model's joint limits)"),
+                });
+            }
+        }
+        let m = scenario.discretisation.samples_per_interval;
+        let tol = &scenario.tolerances;
+        let grasp_pose_world = scenario.grasp_pose_world();
+        let grasp_area = Arc::new(ArmReachArea::compute(&kinematics, &grasp_pose_world, 0.95));
+        let closing = GRIPPER_FULL_OPENING_M - scenario.part.kind.width_at_grasp_m();
+        let g = &scenario.goal;
+        let groups = GroupCatalogue {
+            timing: Arc::new(TimingOrder::new(scenario.grasp_duration_range_s())),
+            start: Arc::new(StartState::new(start)),
+            goal: Arc::new(GoalRegionGroup::new(
+                g.base_xy_m,
+                g.base_yaw_rad,
+                g.position_tolerance_m,
+                g.yaw_tolerance_rad,
+                g.at_rest,
+            )),
+            nonholonomic: Arc::new(SampledGroup::new(
+                NonHolonomic { band_mps: tol.nonholonomic_band_mps, check_slack: tol.check_slack },
+                &ALL_INTERVALS,
+                m,
+            )),
+            base_speed: Arc::new(SampledGroup::new(
+                BaseSpeed { limit_mps: limits.base_speed_mps },
+                &ALL_INTERVALS,
+                m,
+            )),
+            grasp_area: Arc::new(SampledGroup::new(
+                GraspAreaMembership { region: grasp_area.clone() },
+                &[Interval::Grasp],
+                m,
+            )),
+            joint_limits: Arc::new(SampledGroup::new(JointLimits { limits_rad }, &ALL_INTERVALS, m)),
+            joint_rates: Arc::new(SampledGroup::new(
+                JointRates { limit_radps: limits.joint_rate_radps },
+                &ALL_INTERVALS,
+                m,
+            )),
+            grasp_pose: Arc::new(GraspPose::new(grasp_pose_world, kinematics.clone())),
+            grasp_velocity: Arc::new(SampledGroup::new(
+                GraspVelocity::new(
+                    scenario.approach_vector(),
+                    tol.grasp_linear_band_mps,
+                    tol.grasp_angular_band_radps,
+                    tol.check_slack,
+                    kinematics.clone(),
+                ),
+                &[Interval::Grasp],
+                m,
+            )),
+            uncertainty: Arc::new(UncertaintyThreshold::new(gamma, closing, probability.clone())),
+            collision: Arc::new(SampledGroup::new(
+                CollisionAvoidance::new(
+                    scenario.obstacles.clone(),
+                    limits.collision_margin_m,
+                    kinematics.clone(),
+                ),
+                &ALL_INTERVALS,
+                m,
+            )),
+        };
+        let bounds = VariableBounds {
+            coefficient_abs: 200.0,
+            duration_s: [0.5, limits.max_duration_s],
+            sg_mps: limits.sg_range_mps,
+        };
+        Ok(Self {
+            scenario,
+            kinematics,
+            probability,
+            grasp_area,
+            groups,
+            bounds,
+            start,
+            layout: DecisionLayout::default(),
+        })
+    }
+
+    pub fn program(&self, groups: Vec<Arc<dyn ConstraintGroup>>) -> TrajectoryProgram {
+        TrajectoryProgram::new(groups, self.bounds.clone())
+    }
+
+    fn settings(&self) -> SolverSettings {
+        let s = &self.scenario.solver;
+        SolverSettings {
+            max_iterations: s.max_iterations,
+            constraint_tolerance: s.constraint_tolerance,
+            objective_tolerance: 1e-8,
+            max_time_s: s.max_time_per_stage_s,
+        }
+    }
+
+    /// One NLP with the scenario's backend, retried with the other on failure if allowed.
+    fn solve_groups(
+        &self,
+        stage: usize,
+        name: &str,
+        groups: Vec<Arc<dyn ConstraintGroup>>,
+        x0: &[f64],
+    ) -> (StageRecord, Vec<f64>) {
+        let started = Instant::now();
+        let program = self.program(groups);
+        let settings = self.settings();
+        let mut backends = vec![self.scenario.solver.backend];
+        if self.scenario.solver.fallback {
+            backends.push(other(self.scenario.solver.backend));
+        }
+        let mut attempts = Vec::new();
+        let mut best = x0.to_vec();
+        let mut converged = false;
+        for backend in backends {
+            let solver = solver_for(backend);
+            let sol = solver.solve(&program, x0, &settings);
+            tracing::debug!(stage, backend = solver.name(), status = ?sol.status, t = sol.objective, "stage solve");
+            attempts.push(Attempt {
+                backend: solver.name().to_string(),
+                status: sol.status.clone(),
+                iterations: sol.iterations,
+                solve_time_s: sol.solve_time_s,
+                duration_s: sol.objective,
+                max_violation: sol.max_violation,
+            });
+            converged = sol.converged();
+            best = sol.x;
+            if converged {
+                break;
+            }
+        }
+        let record = StageRecord {
+            stage,
+            name: name.to_string(),
+            groups: program.group_names(),
+            converged,
+            attempts,
+            group_violations: program.group_violations(&best),
+            solve_time_s: started.elapsed().as_secs_f64(),
+        };
+        (record, best)
+    }
+
+    /// The paper's successive refinement from the IK-based first seed.
+    pub fn solve_sequential(&self) -> Result<PlanOutcome, PlanError> {
+        let started = Instant::now();
+        let mut x = self.initial_seed()?;
+        let mut stages = Vec::new();
+        for stage in Stage::SEQUENCE {
+            let name = format!("{stage:?}");
+            let (record, next) = self.solve_groups(stage.number(), &name, self.groups.stage(stage), &x);
+            let ok = record.converged;
+            stages.push(record);
+            x = next;
+            if !ok {
+                break;
+            }
+        }
+        Ok(self.finish("sequential", stages, &x, started))
+    }
+
+    /// Every group at once from `x0` (the no-sequencing baseline's single solve).
+    pub fn solve_all_at_once(&self, x0: &[f64]) -> PlanOutcome {
+        let started = Instant::now();
+        let (record, x) = self.solve_groups(0, "all_at_once", self.groups.all(), x0);
+        self.finish("no_sequencing", vec![record], &x, started)
+    }
+
+    fn finish(&self, method: &str, stages: Vec<StageRecord>, x: &[f64], started: Instant) -> PlanOutcome {
+        let all_converged = stages.len() == if method == "sequential" { 5 } else { 1 }
+            && stages.iter().all(|s| s.converged);
+        let trajectory = PolynomialTrajectory::from_decision(&self.layout, x);
+        let (check, metrics) = if trajectory.timing.duration_s > 0.0 && x.iter().all(|v| v.is_finite()) {
+            (Some(self.check(&trajectory)), Some(self.metrics(&trajectory)))
+        } else {
+            (None, None)
+        };
+        let succeeded = all_converged && check.as_ref().is_some_and(|c| c.passed);
+        PlanOutcome {
+            method: method.to_string(),
+            stages,
+            trajectory: Some(trajectory),
+            check,
+            metrics,
+            solve_time_s: started.elapsed().as_secs_f64(),
+            succeeded,
+        }
+    }
+
+    /// The independent dense check of every group.
+    pub fn check(&self, trajectory: &PolynomialTrajectory) -> CheckReport {
+        check_trajectory(&self.groups.all(), trajectory, self.scenario.discretisation.check_rate_hz)
+    }
+
+    pub fn metrics(&self, trajectory: &PolynomialTrajectory) -> PlanMetrics {
+        let t = &trajectory.timing;
+        let closing = GRIPPER_FULL_OPENING_M - self.scenario.part.kind.width_at_grasp_m();
+        let grasp_time = t.t2_s - t.t1_s;
+        let sc = if grasp_time > 0.0 { closing / grasp_time } else { f64::INFINITY };
+        let (avg, slip, mean, worst) =
+            base_motion_metrics(trajectory, self.scenario.discretisation.check_rate_hz);
+        let (dp, dr) = self.groups.grasp_pose.pose_error(trajectory);
+        PlanMetrics {
+            duration_s: t.duration_s,
+            t1_s: t.t1_s,
+            t2_s: t.t2_s,
+            grasp_time_s: grasp_time,
+            full_closure_time_s: GRIPPER_FULL_OPENING_M / sc,
+            avg_base_speed_mps: avg,
+            sg_mps: t.sg_mps,
+            sc_mps: sc,
+            rho: self.probability.evaluate(t.sg_mps, sc).0,
+            pose_error_mm: dp * 1e3,
+            orientation_error_rad: dr,
+            nonholonomic_violation_m: slip,
+            nonholonomic_mean_mps: mean,
+            nonholonomic_max_mps: worst,
+        }
+    }
+
+    /// The first seed: base on a cubic path from the start through a base pose of A_g (at T2)
+    /// to the goal, arm from IK at the grasp pose with the joint rates that give the TCP twist
+    /// (S_g n_g, 0) there, times from the speed limits. Fails with `Infeasible` when no base
+    /// pose around the part lets IK reach the grasp pose collision-free.
+    pub fn initial_seed(&self) -> Result<Vec<f64>, PlanError> {
+        let sc = &self.scenario;
+        let start_xy = sc.start.base_xy_m;
+        let goal_xy = sc.goal.base_xy_m;
+        let grasp = sc.grasp_pose_world();
+        let gp = grasp.translation.vector;
+        let ik_settings = robot::IkSettings { restarts: 8, ..Default::default() };
+        let mut candidates = Vec::new();
+        for ri in 0..5 {
+            let radius = 0.45 + 0.1 * ri as f64;
+            for ai in 0..36 {
+                let a = std::f64::consts::TAU * ai as f64 / 36.0;
+                let b = [gp.x + radius * a.cos(), gp.y + radius * a.sin()];
+                let detour = dist(start_xy, b) + dist(b, goal_xy);
+                candidates.push((detour, b));
+            }
+        }
+        candidates.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut obstacle = Vec::new();
+        let mut own = Vec::new();
+        let margin = sc.limits.collision_margin_m;
+        for (_, b) in candidates {
+            let tau_g = dist(start_xy, b) / (dist(start_xy, b) + dist(b, goal_xy));
+            let base = self.seed_base_path(b, tau_g);
+            let heading = base_heading(&base, tau_g);
+            let base_pose = [b[0], b[1], heading];
+            let mut area = [0.0; 2];
+            let mut grads = [[0.0; 3]; 2];
+            crate::groups::BaseRegion::evaluate(&*self.grasp_area, base_pose, &mut area, &mut grads);
+            if area.iter().any(|v| *v > 0.0) {
+                continue;
+            }
+            let Ok(q) = self.kinematics.model().solve_arm_ik(base_pose, &grasp, &sc.start.arm_rad, &ik_settings)
+            else {
+                continue;
+            };
+            let mut qa = [0.0; DOF];
+            qa.copy_from_slice(q.as_slice());
+            self.kinematics.distances(&qa, &sc.obstacles, &mut obstacle, &mut own);
+            if obstacle.iter().chain(&own).any(|d| d.value_m < margin) {
+                continue;
+            }
+            return Ok(self.assemble_seed(base, tau_g, &qa));
+        }
+        Err(PlanError::Infeasible(format!(
+            "part out of reach: no base pose 0.45-0.85 m around the grasp point {:.3?} lets the arm reach the grasp pose inside the grasping area without collision",
+            [gp.x, gp.y, gp.z]
+        )))
+    }
+
+    /// Base path x(tau), y(tau), at rest at the start, by weighted least squares: through `b`
+    /// at tau_g and the goal at tau = 1, leaving along the start heading and arriving along the
+    /// goal heading, with a small penalty on the coefficients to make it unique.
+    fn seed_base_path(&self, b: [f64; 2], tau_g: f64) -> BasePath {
+        let s = self.scenario.start.base_xy_m;
+        let g = self.scenario.goal.base_xy_m;
+        let deg = DEGREES[0];
+        let u = deg - 1; // unknowns per coordinate: c_2..c_deg
+        let (phi0, phig) = (self.scenario.start.base_yaw_rad, self.scenario.goal.base_yaw_rad);
+        let mut rows: Vec<(Vec<f64>, f64)> = Vec::new();
+        let pow = |tau: f64, k: usize| tau.powi(k as i32);
+        let dpow = |tau: f64, k: usize| k as f64 * tau.powi(k as i32 - 1);
+        for (tau, target, w) in [(tau_g, b, 100.0), (1.0, g, 100.0)] {
+            for c in 0..2 {
+                let mut a = vec![0.0; 2 * u];
+                for k in 2..=deg {
+                    a[c * u + k - 2] = w * pow(tau, k);
+                }
+                rows.push((a, w * (target[c] - s[c])));
+            }
+        }
+        // Direction conditions on the velocity (in tau units) at tau: lateral part zero with
+        // weight `wl`, forward part equal to `forward` with weight `wf`.
+        let length = dist(s, b) + dist(b, g);
+        let mut direction = |tau: f64, heading: f64, forward: f64, wl: f64, wf: f64| {
+            let (sn, cs) = heading.sin_cos();
+            let d = |k: usize| if tau == 0.0 { if k == 2 { 1.0 } else { 0.0 } } else { dpow(tau, k) };
+            let mut lat = vec![0.0; 2 * u];
+            let mut fwd = vec![0.0; 2 * u];
+            for k in 2..=deg {
+                lat[k - 2] = -wl * sn * d(k);
+                lat[u + k - 2] = wl * cs * d(k);
+                fwd[k - 2] = wf * cs * d(k);
+                fwd[u + k - 2] = wf * sn * d(k);
+            }
+            rows.push((lat, 0.0));
+            rows.push((fwd, wf * forward));
+        };
+        // At tau -> 0 only c_2 acts: leave along the start heading.
+        direction(0.0, phi0, 0.5 * length, 100.0, 1.0);
+        let to_b = (b[1] - s[1]).atan2(b[0] - s[0]);
+        let from_b = (g[1] - b[1]).atan2(g[0] - b[0]);
+        let bisector = to_b + 0.5 * wrap_pi(from_b - to_b);
+        direction(tau_g, bisector, length, 100.0, 10.0);
+        direction(1.0, phig, length, 10.0, 1.0);
+        for k in 0..2 * u {
+            let mut a = vec![0.0; 2 * u];
+            a[k] = 0.01;
+            rows.push((a, 0.0));
+        }
+        let m = DMatrix::from_fn(rows.len(), 2 * u, |r, c| rows[r].0[c]);
+        let rhs = DVector::from_iterator(rows.len(), rows.iter().map(|r| r.1));
+        let sol = m.svd(true, true).solve(&rhs, 1e-12).unwrap_or_else(|_| DVector::zeros(2 * u));
+        let mut out = [vec![0.0; deg + 1], vec![0.0; deg + 1]];
+        for c in 0..2 {
+            out[c][0] = s[c];
+            for k in 2..=deg {
+                out[c][k] = sol[c * u + k - 2];
+            }
+        }
+        out
+    }
+
+    fn assemble_seed(&self, base: BasePath, tau_g: f64, q_grasp: &[f64; DOF]) -> Vec<f64> {
+        let l = &self.layout;
+        let sc = &self.scenario;
+        let mut x = vec![0.0; l.len()];
+        x[l.coefficients(0)].copy_from_slice(&base[0]);
+        x[l.coefficients(1)].copy_from_slice(&base[1]);
+        // Heading: least-squares cubic (at rest at the start) through the path's headings.
+        let mut headings = Vec::new();
+        let mut prev = sc.start.base_yaw_rad;
+        for k in 1..=40 {
+            let tau = k as f64 / 40.0;
+            let mut h = base_heading(&base, tau);
+            h = prev + wrap_pi(h - prev);
+            prev = h;
+            headings.push((tau, 0, h, 1.0));
+        }
+        headings.push((tau_g, 0, q_grasp[2], 20.0));
+        let phi = fit_polynomial(DEGREES[2], sc.start.base_yaw_rad, &headings);
+        x[l.coefficients(2)].copy_from_slice(&phi);
+
+        // Timing: the base at 60% of its speed limit at its fastest.
+        let mut max_speed_tau: f64 = 0.0;
+        for k in 0..=100 {
+            let tau = k as f64 / 100.0;
+            max_speed_tau = max_speed_tau.max(derivative(&base[0], tau).hypot(derivative(&base[1], tau)));
+        }
+        let mut big_t = (max_speed_tau / (0.6 * sc.limits.base_speed_mps)).max(2.0);
+        let [dmin, dmax] = sc.grasp_duration_range_s();
+        let grasp_duration = 0.5 * (dmin + dmax).min(2.0 * dmin);
+        let closing = GRIPPER_FULL_OPENING_M - sc.part.kind.width_at_grasp_m();
+        let sg = self.seed_gripper_speed(closing / grasp_duration);
+
+        // Arm: the joint rates at the grasp that give the TCP twist (S_g n_g, 0).
+        let state_at = |big_t: f64| {
+            let mut qd_base = [0.0; DOF];
+            for k in 0..2 {
+                qd_base[k] = derivative(&base[k], tau_g) / big_t;
+            }
+            qd_base[2] = derivative(&phi, tau_g) / big_t;
+            qd_base
+        };
+        let mut arm_rates = [0.0; 6];
+        for _ in 0..3 {
+            let qd_base = state_at(big_t);
+            arm_rates = self.arm_rates_for_twist(q_grasp, &qd_base, sg);
+            let worst = arm_rates.iter().fold(0.0f64, |w, v| w.max(v.abs()));
+            if worst > 0.6 * sc.limits.joint_rate_radps {
+                big_t *= worst / (0.6 * sc.limits.joint_rate_radps);
+            } else {
+                break;
+            }
+        }
+        for j in 0..6 {
+            let dof = 3 + j;
+            // Quintic joints also match the rate at the grasp; a cubic cannot without swinging
+            // far after it, so it only holds the grasp configuration to the end.
+            let rate_weight = if DEGREES[dof] >= 5 { 10.0 } else { 0.0 };
+            let conditions = [
+                (tau_g, 0, q_grasp[dof], 100.0),
+                (tau_g, 1, arm_rates[j] * big_t, rate_weight),
+                (1.0, 0, q_grasp[dof], 10.0),
+                (1.0, 1, 0.0, 1.0),
+            ];
+            let c = fit_polynomial(DEGREES[dof], self.start[dof], &conditions);
+            x[l.coefficients(dof)].copy_from_slice(&c);
+        }
+        let t2 = tau_g * big_t;
+        x[l.duration()] = big_t;
+        x[l.t2()] = t2.max(grasp_duration + 1e-3);
+        x[l.t1()] = x[l.t2()] - grasp_duration;
+        x[l.sg()] = sg;
+        x
+    }
+
+    /// Arm joint rates that, with the base moving at `qd_base`, give the TCP twist
+    /// (S_g n_g, 0): a least-squares solve on the 6x6 arm Jacobian.
+    fn arm_rates_for_twist(&self, q: &[f64; DOF], qd_base: &[f64; DOF], sg: f64) -> [f64; 6] {
+        let tj = self.kinematics.tcp_pose_and_jacobian(q);
+        let n = self.scenario.approach_vector() * sg;
+        let target = Vector6::new(n.x, n.y, n.z, 0.0, 0.0, 0.0);
+        let base_part = tj.jacobian * SVector::<f64, DOF>::from_column_slice(qd_base);
+        let arm: Matrix6<f64> = tj.jacobian.fixed_columns::<6>(3).into_owned();
+        let rhs = target - base_part;
+        let svd = arm.svd(true, true);
+        let sol = svd.solve(&rhs, 1e-6).unwrap_or_else(|_| Vector6::zeros());
+        [sol[0], sol[1], sol[2], sol[3], sol[4], sol[5]]
+    }
+
+    /// The fastest S_g whose probability clears gamma by 0.005 at the seed's S_c (bisection on
+    /// the monotone surface), or the slowest admissible speed when none does.
+    fn seed_gripper_speed(&self, sc_mps: f64) -> f64 {
+        let [lo, hi] = self.scenario.limits.sg_range_mps;
+        let target = self.scenario.uncertainty.gamma + 0.005;
+        let rho = |s: f64| self.probability.evaluate(s, sc_mps).0;
+        if rho(lo) < target {
+            return lo;
+        }
+        if rho(hi) >= target {
+            return hi;
+        }
+        let (mut a, mut b) = (lo, hi);
+        for _ in 0..60 {
+            let m = 0.5 * (a + b);
+            if rho(m) >= target {
+                a = m;
+            } else {
+                b = m;
+            }
+        }
+        a
+    }
+
+    /// A random seed for the no-sequencing baseline: start coefficients from the start state
+    /// (c_0 = start, c_1 = 0), every other coefficient uniform (+-10 m for x, y; +-1 rad for
+    /// the angles), T uniform in [5, 40] s, then T1 < T2 <= T uniform within the closing-time
+    /// range, S_g uniform in its range.
+    pub fn random_seed(&self, rng: &mut ChaCha8Rng) -> Vec<f64> {
+        let l = &self.layout;
+        let mut x = vec![0.0; l.len()];
+        for dof in 0..DOF {
+            let range = l.coefficients(dof);
+            let scale = if dof < 2 { 10.0 } else { 1.0 };
+            for (k, col) in range.enumerate() {
+                x[col] = match k {
+                    0 => self.start[dof],
+                    1 => 0.0,
+                    _ => rng.gen_range(-scale..scale),
+                };
+            }
+        }
+        let big_t = rng.gen_range(5.0..40.0);
+        let [dmin, dmax] = self.scenario.grasp_duration_range_s();
+        let d = rng.gen_range(dmin..dmax.min(0.5 * big_t));
+        let t1 = rng.gen_range(0.0..big_t - d);
+        x[l.duration()] = big_t;
+        x[l.t1()] = t1;
+        x[l.t2()] = t1 + d;
+        let [slo, shi] = self.scenario.limits.sg_range_mps;
+        x[l.sg()] = rng.gen_range(slo..shi);
+        x
+    }
+
+    /// The no-sequencing baseline over `seeds` random seeds (seed k uses ChaCha8 seeded with
+    /// solver.seed + k), run in parallel; the result is independent of the thread count.
+    pub fn solve_no_sequencing(&self, seeds: usize) -> Vec<PlanOutcome> {
+        use rayon::prelude::*;
+        let base = self.scenario.solver.seed;
+        (0..seeds as u64)
+            .into_par_iter()
+            .map(|k| {
+                let mut rng = ChaCha8Rng::seed_from_u64(base.wrapping_add(k));
+                let x0 = self.random_seed(&mut rng);
+                self.solve_all_at_once(&x0)
+            })
+            .collect()
+    }
+}
+
+fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
+    (a[0] - b[0]).hypot(a[1] - b[1])
+}
+
+fn wrap_pi(a: f64) -> f64 {
+    let t = std::f64::consts::TAU;
+    a - t * ((a + std::f64::consts::PI) / t).floor()
+}
+
+/// Coefficients in tau of the base x and y polynomials of a seed.
+type BasePath = [Vec<f64>; 2];
+
+/// d/dtau of a polynomial in tau.
+fn derivative(c: &[f64], tau: f64) -> f64 {
+    c.iter().enumerate().skip(1).map(|(k, ck)| k as f64 * ck * tau.powi(k as i32 - 1)).sum()
+}
+
+/// Direction of travel of the seed's base path at tau.
+fn base_heading(base: &BasePath, tau: f64) -> f64 {
+    derivative(&base[1], tau).atan2(derivative(&base[0], tau))
+}
+
+/// Coefficients (in tau) of a polynomial of `degree` with c_0 = `value_at_0`, c_1 = 0 (at
+/// rest), and the rest by weighted least squares on conditions (tau, derivative order 0 or 1,
+/// value, weight).
+fn fit_polynomial(degree: usize, value_at_0: f64, conditions: &[(f64, usize, f64, f64)]) -> Vec<f64> {
+    let unknowns = degree - 1;
+    let mut a = DMatrix::zeros(conditions.len(), unknowns);
+    let mut b = DVector::zeros(conditions.len());
+    for (r, &(tau, order, value, weight)) in conditions.iter().enumerate() {
+        for u in 0..unknowns {
+            let k = u + 2;
+            a[(r, u)] = weight
+                * if order == 0 { tau.powi(k as i32) } else { k as f64 * tau.powi(k as i32 - 1) };
+        }
+        b[r] = weight * (value - if order == 0 { value_at_0 } else { 0.0 });
+    }
+    let sol = a.svd(true, true).solve(&b, 1e-12).unwrap_or_else(|_| DVector::zeros(unknowns));
+    let mut c = vec![0.0; degree + 1];
+    c[0] = value_at_0;
+    for u in 0..unknowns {
+        c[u + 2] = sol[u];
+    }
+    c
+}
