@@ -8,8 +8,11 @@
 //! 2. + C_gT2 (grasp pose at T2); 3. + C_jacobian (TCP twist (S_g n_g, 0) on [T1,T2]);
 //! 4. + C_uncertainty (gamma <= rho_sigma(S_g, S_c)); 5. + C_coll (self and external).
 //!
-//! A stage that does not converge with the scenario's backend is retried once with the other
-//! backend from the same seed when `solver.fallback` is set; both attempts are recorded.
+//! A stage that does not converge with the scenario's backend is retried with the other backend
+//! when `solver.fallback` is set: from the failed attempt's point when that is nearly feasible
+//! (violation <= 1e-3, a polish), else from the stage's seed; an Ipopt attempt that ends nearly
+//! feasible without passing its optimality test is then polished by SLSQP. Every attempt is
+//! recorded in the stage record and counted in the benchmark figures.
 
 use std::sync::Arc;
 use std::time::Instant;
@@ -151,6 +154,10 @@ pub struct PlanningProblem {
     pub start: [f64; DOF],
     layout: DecisionLayout,
 }
+
+/// Row violation below which a failed attempt's point seeds the other backend (a polish)
+/// instead of the stage's seed.
+const NEAR_FEASIBLE: f64 = 1e-3;
 
 fn solver_for(backend: SolverBackend) -> Box<dyn NlpSolver> {
     match backend {
@@ -310,16 +317,11 @@ impl PlanningProblem {
         let started = Instant::now();
         let program = self.program(groups);
         let settings = self.settings();
-        let mut backends = vec![self.scenario.solver.backend];
-        if self.scenario.solver.fallback {
-            backends.push(other(self.scenario.solver.backend));
-        }
+        let primary = self.scenario.solver.backend;
         let mut attempts = Vec::new();
-        let mut best = x0.to_vec();
-        let mut converged = false;
-        for backend in backends {
+        let run = |backend: SolverBackend, start: &[f64], attempts: &mut Vec<Attempt>| {
             let solver = solver_for(backend);
-            let sol = solver.solve(&program, x0, &settings);
+            let sol = solver.solve(&program, start, &settings);
             tracing::debug!(stage, backend = solver.name(), status = ?sol.status, t = sol.objective, "stage solve");
             attempts.push(Attempt {
                 backend: solver.name().to_string(),
@@ -329,12 +331,26 @@ impl PlanningProblem {
                 duration_s: sol.objective,
                 max_violation: sol.max_violation,
             });
-            converged = sol.converged();
-            best = sol.x;
-            if converged {
-                break;
+            sol
+        };
+        let mut sol = run(primary, x0, &mut attempts);
+        if !sol.converged() && self.scenario.solver.fallback {
+            // The other backend: from this result when it is nearly feasible (a polish), else
+            // from the stage's seed.
+            let near = sol.max_violation <= NEAR_FEASIBLE;
+            let start = if near { sol.x.clone() } else { x0.to_vec() };
+            let second = run(other(primary), &start, &mut attempts);
+            let second_near = second.max_violation <= NEAR_FEASIBLE;
+            let second_backend = other(primary);
+            sol = second;
+            if !sol.converged() && second_backend == SolverBackend::Ipopt && second_near {
+                // Ipopt reached the feasible region but not its optimality test: SLSQP polishes.
+                let start = sol.x.clone();
+                sol = run(SolverBackend::Slsqp, &start, &mut attempts);
             }
         }
+        let converged = sol.converged();
+        let best = sol.x;
         let record = StageRecord {
             stage,
             name: name.to_string(),

@@ -23,7 +23,10 @@ fn orientation_error(r: &Matrix3<f64>, rd: &Matrix3<f64>) -> (Vector3<f64>, Matr
 }
 
 /// FK(Theta(T2)) = grasp pose: three position rows (m) and three orientation-error rows, all
-/// equalities (nine DOF against six rows: the parametrisation can meet them exactly).
+/// equalities (nine DOF against six rows: the parametrisation can meet them exactly), and one
+/// inequality tr(R_d^T R) >= 2 (rotation error <= 60 deg): the orientation error vector is
+/// sin(angle) times the axis, zero also at a half turn, and without this row a solver can
+/// "meet" the grasp pose with the gripper pointing backwards.
 pub struct GraspPose {
     pub target: Isometry3<f64>,
     kinematics: Kinematics,
@@ -54,14 +57,16 @@ impl ConstraintGroup for GraspPose {
         "grasp_pose"
     }
     fn num_rows(&self) -> usize {
-        6
+        7
     }
     fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
-        lower.fill(0.0);
-        upper.fill(0.0);
+        lower[..6].fill(0.0);
+        upper[..6].fill(0.0);
+        lower[6] = 2.0;
+        upper[6] = f64::INFINITY;
     }
     fn sparsity(&self) -> Vec<Vec<usize>> {
-        vec![(0..self.layout.len()).collect(); 6]
+        vec![(0..self.layout.len()).collect(); 7]
     }
     fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>) {
         let state = SampleState::evaluate(&self.layout, x, &SampleTime::at_t2());
@@ -77,14 +82,21 @@ impl ConstraintGroup for GraspPose {
             values[k] = dp[k];
             values[3 + k] = e[k];
         }
+        // d tr(R_d^T R)/dt = sum_k r_dk . (omega x r_k) = 2 e . omega.
+        values[6] = (rd.transpose() * r).trace();
         if let Some(j) = jacobian {
             let n = self.layout.len();
             j.fill(0.0);
             let lw = l * jac.fixed_rows::<3>(3);
-            for k in 0..6 {
+            let tw = 2.0 * e.transpose() * jac.fixed_rows::<3>(3);
+            for k in 0..7 {
                 let mut dr_dq = [0.0; DOF];
                 for c in 0..DOF {
-                    dr_dq[c] = if k < 3 { jac[(k, c)] } else { lw[(k - 3, c)] };
+                    dr_dq[c] = match k {
+                        0..=2 => jac[(k, c)],
+                        3..=5 => lw[(k - 3, c)],
+                        _ => tw[c],
+                    };
                 }
                 state.accumulate(
                     &self.layout,

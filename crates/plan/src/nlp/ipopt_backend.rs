@@ -165,6 +165,12 @@ impl NlpSolver for IpoptSolver {
                 );
             }
         }
+        if let Ok(extra) = std::env::var("IPOPT_EXTRA") {
+            for kv in extra.split(',').filter(|s| !s.is_empty()) {
+                let (k, v) = kv.split_once('=').unwrap();
+                if let Ok(f) = v.parse::<i32>() { ipopt.set_option(k, f); } else if let Ok(f) = v.parse::<f64>() { ipopt.set_option(k, f); } else { ipopt.set_option(k, v); }
+            }
+        }
         ipopt.set_intermediate_callback(Some(|p: &mut Adapter, data| {
             p.iterations.set(data.iter_count.max(0) as usize);
             true

@@ -121,7 +121,8 @@ impl NlpSolver for SlsqpSolver {
         let setup = (|| {
             opt.set_lower_bounds(&xl)?;
             opt.set_upper_bounds(&xu)?;
-            opt.set_maxeval(settings.max_iterations as u32)?;
+            // SLSQP counts function evaluations, several per iteration.
+            opt.set_maxeval(3 * settings.max_iterations as u32)?;
             opt.set_maxtime(settings.max_time_s)?;
             opt.set_ftol_rel(settings.objective_tolerance)?;
             opt.set_xtol_rel(1e-10)?;
