@@ -47,15 +47,8 @@ pub fn run(args: PlanArgs) -> Result<()> {
     if args.no_sequencing && args.seeds == 0 {
         bail!("--seeds = 0 is out of range: allowed >= 1");
     }
-    let kinematics = match &scenario.robot.urdf {
-        None => Kinematics::builtin(),
-        Some(path) => {
-            let model = robot::RobotModel::from_urdf_file(path)
-                .with_context(|| format!("loading robot.urdf {}", path.display()))?;
-            let collision = robot::CollisionModel::builtin(&model);
-            Kinematics::new(model, collision)
-        }
-    };
+    let kinematics =
+        Kinematics::for_scenario(&scenario.robot).context("loading the robot (scenario field robot)")?;
     // The learned meta-model is not wired yet; the analytic stand-in is labelled as such.
     let probability: Arc<dyn SuccessProbability> = Arc::new(LogisticStandIn::for_uncertainty(&scenario.uncertainty));
     let model_name = probability.describe();

@@ -38,6 +38,20 @@ impl Kinematics {
         Self::new(model, collision)
     }
 
+    /// The robot and collision files a scenario names (built-ins where it names none).
+    pub fn for_scenario(robot: &crate::scenario::RobotSource) -> Result<Self, crate::PlanError> {
+        let err = |e: robot::RobotError| crate::PlanError::Robot(e.to_string());
+        let model = match &robot.urdf {
+            None => RobotModel::builtin(),
+            Some(p) => RobotModel::from_urdf_file(p).map_err(err)?,
+        };
+        let collision = match &robot.collision {
+            None => CollisionModel::builtin(&model),
+            Some(p) => CollisionModel::from_file(p, &model).map_err(err)?,
+        };
+        Ok(Self::new(model, collision))
+    }
+
     pub fn model(&self) -> &RobotModel {
         &self.model
     }

@@ -129,6 +129,9 @@ pub struct StageRecord {
     /// Largest row violation of each of this stage's groups at the stage's result.
     pub group_violations: Vec<(String, f64)>,
     pub solve_time_s: f64,
+    /// The stage's result (not serialised: the summary carries the final one).
+    #[serde(skip)]
+    pub trajectory: Option<PolynomialTrajectory>,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -359,16 +362,23 @@ impl PlanningProblem {
             attempts,
             group_violations: program.group_violations(&best),
             solve_time_s: started.elapsed().as_secs_f64(),
+            trajectory: Some(PolynomialTrajectory::from_decision(&self.layout, &best)),
         };
         (record, best)
     }
 
     /// The paper's successive refinement from the IK-based first seed.
     pub fn solve_sequential(&self) -> Result<PlanOutcome, PlanError> {
+        self.solve_sequential_until(Stage::Collision)
+    }
+
+    /// The refinement up to and including `last` (a plan needs all five; fewer for diagnosis
+    /// and tests).
+    pub fn solve_sequential_until(&self, last: Stage) -> Result<PlanOutcome, PlanError> {
         let started = Instant::now();
         let mut x = self.initial_seed()?;
         let mut stages = Vec::new();
-        for stage in Stage::SEQUENCE {
+        for stage in Stage::SEQUENCE.into_iter().take(last.number()) {
             let name = format!("{stage:?}");
             let (record, next) = self.solve_groups(stage.number(), &name, self.groups.stage(stage), &x);
             let ok = record.converged;

@@ -48,6 +48,9 @@ pub struct RobotSource {
     /// `None`: the robot crate's built-in mobile UR5.
     #[serde(default)]
     pub urdf: Option<PathBuf>,
+    /// Collision spheres in the robot crate's format; `None`: the robot crate's built-in file.
+    #[serde(default)]
+    pub collision: Option<PathBuf>,
 }
 
 /// The robot is at rest at t = 0 in this configuration.
@@ -296,10 +299,10 @@ impl Scenario {
             message: e.to_string(),
         })?;
         let mut scenario = Self::from_toml_str(&text)?;
-        if let Some(urdf) = &scenario.robot.urdf {
-            if urdf.is_relative() {
-                let base = path.parent().unwrap_or(Path::new("."));
-                scenario.robot.urdf = Some(base.join(urdf));
+        let base = path.parent().unwrap_or(Path::new("."));
+        for file in [&mut scenario.robot.urdf, &mut scenario.robot.collision].into_iter().flatten() {
+            if file.is_relative() {
+                *file = base.join(&*file);
             }
         }
         Ok(scenario)
