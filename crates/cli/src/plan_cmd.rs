@@ -5,7 +5,9 @@ use std::sync::Arc;
 
 use anyhow::{bail, Context, Result};
 use plan::kinematics::Kinematics;
-use plan::output::{write_atomically, PlanSummary, SampledTrajectory, TrajectoryFile, TRAJECTORY_FILE_VERSION};
+use plan::output::{
+    write_atomically, PlanSummary, SampledTrajectory, TrajectoryFile, TRAJECTORY_FILE_VERSION,
+};
 use plan::probability::{LogisticStandIn, SuccessProbability};
 use plan::scenario::SolverBackend;
 use plan::{PlanError, PlanningProblem, Scenario};
@@ -39,7 +41,11 @@ pub fn run(args: PlanArgs) -> Result<()> {
     let mut scenario = Scenario::from_file(&args.scenario)
         .with_context(|| format!("loading scenario {}", args.scenario.display()))?;
     if let Some(b) = &args.backend {
-        scenario.solver.backend = if b == "slsqp" { SolverBackend::Slsqp } else { SolverBackend::Ipopt };
+        scenario.solver.backend = if b == "slsqp" {
+            SolverBackend::Slsqp
+        } else {
+            SolverBackend::Ipopt
+        };
     }
     if args.no_fallback {
         scenario.solver.fallback = false;
@@ -47,10 +53,11 @@ pub fn run(args: PlanArgs) -> Result<()> {
     if args.no_sequencing && args.seeds == 0 {
         bail!("--seeds = 0 is out of range: allowed >= 1");
     }
-    let kinematics =
-        Kinematics::for_scenario(&scenario.robot).context("loading the robot (scenario field robot)")?;
+    let kinematics = Kinematics::for_scenario(&scenario.robot)
+        .context("loading the robot (scenario field robot)")?;
     // The learned meta-model is not wired yet; the analytic stand-in is labelled as such.
-    let probability: Arc<dyn SuccessProbability> = Arc::new(LogisticStandIn::for_uncertainty(&scenario.uncertainty));
+    let probability: Arc<dyn SuccessProbability> =
+        Arc::new(LogisticStandIn::for_uncertainty(&scenario.uncertainty));
     let model_name = probability.describe();
     let name = scenario.name.clone();
     let width = scenario.part.kind.width_at_grasp_m();
@@ -67,7 +74,13 @@ pub fn run(args: PlanArgs) -> Result<()> {
         let best = runs
             .iter()
             .filter(|r| r.succeeded)
-            .min_by(|a, b| a.metrics.as_ref().map(|m| m.duration_s).unwrap_or(f64::MAX).total_cmp(&b.metrics.as_ref().map(|m| m.duration_s).unwrap_or(f64::MAX)))
+            .min_by(|a, b| {
+                a.metrics
+                    .as_ref()
+                    .map(|m| m.duration_s)
+                    .unwrap_or(f64::MAX)
+                    .total_cmp(&b.metrics.as_ref().map(|m| m.duration_s).unwrap_or(f64::MAX))
+            })
             .or(runs.first())
             .cloned()
             .context("no run")?;
@@ -112,7 +125,10 @@ pub fn run(args: PlanArgs) -> Result<()> {
             if summary.failed_groups.is_empty() {
                 "a stage did not converge".to_string()
             } else {
-                format!("independent check failed for {}", summary.failed_groups.join(", "))
+                format!(
+                    "independent check failed for {}",
+                    summary.failed_groups.join(", ")
+                )
             }
         );
     }
@@ -123,7 +139,9 @@ fn report_infeasible(name: &str, e: &PlanError, json: bool) -> Result<()> {
     if json {
         println!(
             "{}",
-            serde_json::to_string_pretty(&serde_json::json!({"scenario": name, "status": "infeasible", "reason": e.to_string()}))?
+            serde_json::to_string_pretty(
+                &serde_json::json!({"scenario": name, "status": "infeasible", "reason": e.to_string()})
+            )?
         );
     }
     bail!("{e}")
@@ -133,13 +151,21 @@ fn report_infeasible(name: &str, e: &PlanError, json: bool) -> Result<()> {
 fn baseline_stats(runs: &[plan::PlanOutcome]) -> serde_json::Value {
     let ok: Vec<&plan::PlanOutcome> = runs.iter().filter(|r| r.succeeded).collect();
     let pick = |f: &dyn Fn(&plan::output::PlanMetrics) -> f64| -> Vec<f64> {
-        let mut v: Vec<f64> = ok.iter().filter_map(|r| r.metrics.as_ref().map(f)).collect();
+        let mut v: Vec<f64> = ok
+            .iter()
+            .filter_map(|r| r.metrics.as_ref().map(f))
+            .collect();
         v.sort_by(f64::total_cmp);
         v
     };
     let worst: Vec<f64> = runs
         .iter()
-        .map(|r| r.check.as_ref().map(|c| c.groups.iter().map(|g| g.max_violation).fold(0.0, f64::max)).unwrap_or(f64::INFINITY))
+        .map(|r| {
+            r.check
+                .as_ref()
+                .map(|c| c.groups.iter().map(|g| g.max_violation).fold(0.0, f64::max))
+                .unwrap_or(f64::INFINITY)
+        })
         .collect();
     let times: Vec<f64> = runs.iter().map(|r| r.solve_time_s).collect();
     serde_json::json!({
@@ -179,7 +205,10 @@ fn print_human(s: &PlanSummary) {
             m.avg_base_speed_mps, m.pose_error_mm, m.orientation_error_rad, m.nonholonomic_violation_m, m.nonholonomic_max_mps
         );
     }
-    println!("  independent check: {}", if s.check_passed { "passed" } else { "FAILED" });
+    println!(
+        "  independent check: {}",
+        if s.check_passed { "passed" } else { "FAILED" }
+    );
     for (g, v) in &s.max_violation {
         println!("    {g:<16} worst violation {v:.3e}");
     }

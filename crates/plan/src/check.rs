@@ -28,7 +28,11 @@ pub struct CheckReport {
 
 impl CheckReport {
     pub fn failed_groups(&self) -> Vec<&str> {
-        self.groups.iter().filter(|g| !g.passed).map(|g| g.group.as_str()).collect()
+        self.groups
+            .iter()
+            .filter(|g| !g.passed)
+            .map(|g| g.group.as_str())
+            .collect()
     }
 }
 
@@ -42,9 +46,18 @@ pub fn check_trajectory(
         .map(|g| {
             let v = g.dense_violation(trajectory, rate_hz);
             let tolerance = g.check_tolerance();
-            GroupCheck { group: g.name().to_string(), max_violation: v, tolerance, passed: v <= tolerance }
+            GroupCheck {
+                group: g.name().to_string(),
+                max_violation: v,
+                tolerance,
+                passed: v <= tolerance,
+            }
         })
         .collect();
     let passed = groups.iter().all(|g| g.passed);
-    CheckReport { rate_hz, groups, passed }
+    CheckReport {
+        rate_hz,
+        groups,
+        passed,
+    }
 }

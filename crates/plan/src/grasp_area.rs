@@ -22,7 +22,11 @@ pub struct ArmReachArea {
 impl ArmReachArea {
     /// `reach_fraction` of the upper-arm plus forearm length bounds the shoulder-to-wrist
     /// distance from above (0.95 keeps the elbow off its singular stretch); 0.2 m from below.
-    pub fn compute(kinematics: &Kinematics, grasp_pose: &Isometry3<f64>, reach_fraction: f64) -> Self {
+    pub fn compute(
+        kinematics: &Kinematics,
+        grasp_pose: &Isometry3<f64>,
+        reach_fraction: f64,
+    ) -> Self {
         // Any configuration: the offsets are fixed transforms of the chain.
         let q = [0.0; DOF];
         let qv = robot::JointVector::from_column_slice(&q);
@@ -37,14 +41,23 @@ impl ArmReachArea {
         let p = |i: usize| data.joint_frames[i].translation;
         let links = (p(robot::ARM_START + 2) - p(robot::ARM_START + 1)).norm()
             + (p(robot::ARM_START + 3) - p(robot::ARM_START + 2)).norm();
-        Self { shoulder_in_base, wrist_world, min_reach_m: 0.2, max_reach_m: reach_fraction * links }
+        Self {
+            shoulder_in_base,
+            wrist_world,
+            min_reach_m: 0.2,
+            max_reach_m: reach_fraction * links,
+        }
     }
 
     /// Shoulder position in the world for a base pose.
     fn shoulder(&self, base: [f64; 3]) -> (Vector3<f64>, Vector3<f64>) {
         let (s, c) = base[2].sin_cos();
         let l = self.shoulder_in_base;
-        let p = Vector3::new(base[0] + c * l.x - s * l.y, base[1] + s * l.x + c * l.y, l.z);
+        let p = Vector3::new(
+            base[0] + c * l.x - s * l.y,
+            base[1] + s * l.x + c * l.y,
+            l.z,
+        );
         let dp_dyaw = Vector3::new(-s * l.x - c * l.y, c * l.x - s * l.y, 0.0);
         (p, dp_dyaw)
     }
@@ -98,13 +111,20 @@ mod tests {
             area.evaluate(bm, &mut vm, &mut gg);
             for r in 0..2 {
                 let fd = (vp[r] - vm[r]) / (2.0 * h);
-                assert!((g[r][k] - fd).abs() < 1e-6, "row {r} var {k}: {} vs {fd}", g[r][k]);
+                assert!(
+                    (g[r][k] - fd).abs() < 1e-6,
+                    "row {r} var {k}: {} vs {fd}",
+                    g[r][k]
+                );
             }
         }
         // The wrist point is where FK of an IK solution puts the wrist-3 origin.
-        let ik = kin
-            .model()
-            .solve_arm_ik(base, &grasp, &[0.0, -1.2, 1.6, -0.4, 1.57, 0.0], &robot::IkSettings::default());
+        let ik = kin.model().solve_arm_ik(
+            base,
+            &grasp,
+            &[0.0, -1.2, 1.6, -0.4, 1.57, 0.0],
+            &robot::IkSettings::default(),
+        );
         if let Ok(q) = ik {
             let mut data = kin.model().data::<f64>();
             kin.model().forward_kinematics(&q, &mut data);

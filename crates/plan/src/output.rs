@@ -61,11 +61,16 @@ impl SampledTrajectory {
                 }
             })
             .collect();
-        Self { control_rate_hz: rate_hz, samples }
+        Self {
+            control_rate_hz: rate_hz,
+            samples,
+        }
     }
 
     pub fn to_csv(&self) -> String {
-        const NAMES: [&str; DOF] = ["x", "y", "phi", "theta1", "theta2", "theta3", "theta4", "theta5", "theta6"];
+        const NAMES: [&str; DOF] = [
+            "x", "y", "phi", "theta1", "theta2", "theta3", "theta4", "theta5", "theta6",
+        ];
         let mut s = String::from("t_s");
         for n in NAMES {
             s.push_str(&format!(",{n}"));
@@ -114,7 +119,10 @@ pub struct PlanMetrics {
 }
 
 /// Base-motion metrics on a dense grid at `rate_hz`: (avg speed, slip integral, mean, max).
-pub fn base_motion_metrics(trajectory: &PolynomialTrajectory, rate_hz: f64) -> (f64, f64, f64, f64) {
+pub fn base_motion_metrics(
+    trajectory: &PolynomialTrajectory,
+    rate_hz: f64,
+) -> (f64, f64, f64, f64) {
     let big_t = trajectory.timing.duration_s;
     let steps = ((big_t * rate_hz).ceil() as usize).max(1);
     let dt = big_t / steps as f64;
@@ -132,9 +140,18 @@ pub fn base_motion_metrics(trajectory: &PolynomialTrajectory, rate_hz: f64) -> (
 
 /// Write `contents` to `path` atomically (temporary file in the same directory, then rename).
 pub fn write_atomically(path: &Path, contents: &[u8]) -> Result<(), PlanError> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let io = |e: std::io::Error| PlanError::Io { path: path.to_path_buf(), message: e.to_string() };
-    let file_name = path.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default();
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let io = |e: std::io::Error| PlanError::Io {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    };
+    let file_name = path
+        .file_name()
+        .map(|f| f.to_string_lossy().into_owned())
+        .unwrap_or_default();
     let tmp = dir.join(format!(".{file_name}.tmp{}", std::process::id()));
     {
         let mut f = std::fs::File::create(&tmp).map_err(io)?;
@@ -154,7 +171,15 @@ mod tests {
         coefficients[0][1] = speed * heading.cos() * big_t;
         coefficients[1][1] = speed * heading.sin() * big_t;
         coefficients[2][0] = heading;
-        PolynomialTrajectory { coefficients, timing: Timing { duration_s: big_t, t1_s: 1.0, t2_s: 2.0, sg_mps: 0.1 } }
+        PolynomialTrajectory {
+            coefficients,
+            timing: Timing {
+                duration_s: big_t,
+                t1_s: 1.0,
+                t2_s: 2.0,
+                sg_mps: 0.1,
+            },
+        }
     }
 
     #[test]
@@ -208,10 +233,17 @@ pub struct PlanSummary {
 }
 
 impl PlanSummary {
-    pub fn from_outcome(scenario: &str, outcome: &crate::planner::PlanOutcome, model: &str) -> Self {
+    pub fn from_outcome(
+        scenario: &str,
+        outcome: &crate::planner::PlanOutcome,
+        model: &str,
+    ) -> Self {
         let (max_violation, failed_groups, check_passed) = match &outcome.check {
             Some(c) => (
-                c.groups.iter().map(|g| (g.group.clone(), g.max_violation)).collect(),
+                c.groups
+                    .iter()
+                    .map(|g| (g.group.clone(), g.max_violation))
+                    .collect(),
                 c.failed_groups().into_iter().map(String::from).collect(),
                 c.passed,
             ),
@@ -220,7 +252,12 @@ impl PlanSummary {
         Self {
             scenario: scenario.to_string(),
             method: outcome.method.clone(),
-            status: if outcome.succeeded { "planned" } else { "failed" }.to_string(),
+            status: if outcome.succeeded {
+                "planned"
+            } else {
+                "failed"
+            }
+            .to_string(),
             metrics: outcome.metrics.clone(),
             max_violation,
             check_passed,

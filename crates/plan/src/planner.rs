@@ -48,8 +48,13 @@ pub enum Stage {
 }
 
 impl Stage {
-    pub const SEQUENCE: [Stage; 5] =
-        [Stage::BasePath, Stage::GraspPose, Stage::GraspVelocity, Stage::Uncertainty, Stage::Collision];
+    pub const SEQUENCE: [Stage; 5] = [
+        Stage::BasePath,
+        Stage::GraspPose,
+        Stage::GraspVelocity,
+        Stage::Uncertainty,
+        Stage::Collision,
+    ];
 
     pub fn number(self) -> usize {
         Self::SEQUENCE.iter().position(|s| *s == self).unwrap_or(0) + 1
@@ -235,23 +240,36 @@ impl PlanningProblem {
                 g.at_rest,
             )),
             nonholonomic: Arc::new(SampledGroup::new(
-                NonHolonomic { band_mps: tol.nonholonomic_band_mps, check_slack: tol.check_slack },
+                NonHolonomic {
+                    band_mps: tol.nonholonomic_band_mps,
+                    check_slack: tol.check_slack,
+                },
                 &ALL_INTERVALS,
                 m,
             )),
             base_speed: Arc::new(SampledGroup::new(
-                BaseSpeed { limit_mps: limits.base_speed_mps },
+                BaseSpeed {
+                    limit_mps: limits.base_speed_mps,
+                },
                 &ALL_INTERVALS,
                 m,
             )),
             grasp_area: Arc::new(SampledGroup::new(
-                GraspAreaMembership { region: grasp_area.clone() },
+                GraspAreaMembership {
+                    region: grasp_area.clone(),
+                },
                 &[Interval::Grasp],
                 m,
             )),
-            joint_limits: Arc::new(SampledGroup::new(JointLimits { limits_rad }, &ALL_INTERVALS, m)),
+            joint_limits: Arc::new(SampledGroup::new(
+                JointLimits { limits_rad },
+                &ALL_INTERVALS,
+                m,
+            )),
             joint_rates: Arc::new(SampledGroup::new(
-                JointRates { limit_radps: limits.joint_rate_radps },
+                JointRates {
+                    limit_radps: limits.joint_rate_radps,
+                },
                 &ALL_INTERVALS,
                 m,
             )),
@@ -267,7 +285,11 @@ impl PlanningProblem {
                 &[Interval::Grasp],
                 m,
             )),
-            uncertainty: Arc::new(UncertaintyThreshold::new(gamma, closing, probability.clone())),
+            uncertainty: Arc::new(UncertaintyThreshold::new(
+                gamma,
+                closing,
+                probability.clone(),
+            )),
             collision: Arc::new(SampledGroup::new(
                 CollisionAvoidance::new(
                     scenario.obstacles.clone(),
@@ -380,7 +402,8 @@ impl PlanningProblem {
         let mut stages = Vec::new();
         for stage in Stage::SEQUENCE.into_iter().take(last.number()) {
             let name = format!("{stage:?}");
-            let (record, next) = self.solve_groups(stage.number(), &name, self.groups.stage(stage), &x);
+            let (record, next) =
+                self.solve_groups(stage.number(), &name, self.groups.stage(stage), &x);
             let ok = record.converged;
             stages.push(record);
             x = next;
@@ -398,15 +421,25 @@ impl PlanningProblem {
         self.finish("no_sequencing", vec![record], &x, started)
     }
 
-    fn finish(&self, method: &str, stages: Vec<StageRecord>, x: &[f64], started: Instant) -> PlanOutcome {
+    fn finish(
+        &self,
+        method: &str,
+        stages: Vec<StageRecord>,
+        x: &[f64],
+        started: Instant,
+    ) -> PlanOutcome {
         let all_converged = stages.len() == if method == "sequential" { 5 } else { 1 }
             && stages.iter().all(|s| s.converged);
         let trajectory = PolynomialTrajectory::from_decision(&self.layout, x);
-        let (check, metrics) = if trajectory.timing.duration_s > 0.0 && x.iter().all(|v| v.is_finite()) {
-            (Some(self.check(&trajectory)), Some(self.metrics(&trajectory)))
-        } else {
-            (None, None)
-        };
+        let (check, metrics) =
+            if trajectory.timing.duration_s > 0.0 && x.iter().all(|v| v.is_finite()) {
+                (
+                    Some(self.check(&trajectory)),
+                    Some(self.metrics(&trajectory)),
+                )
+            } else {
+                (None, None)
+            };
         let succeeded = all_converged && check.as_ref().is_some_and(|c| c.passed);
         PlanOutcome {
             method: method.to_string(),
@@ -421,14 +454,22 @@ impl PlanningProblem {
 
     /// The independent dense check of every group.
     pub fn check(&self, trajectory: &PolynomialTrajectory) -> CheckReport {
-        check_trajectory(&self.groups.all(), trajectory, self.scenario.discretisation.check_rate_hz)
+        check_trajectory(
+            &self.groups.all(),
+            trajectory,
+            self.scenario.discretisation.check_rate_hz,
+        )
     }
 
     pub fn metrics(&self, trajectory: &PolynomialTrajectory) -> PlanMetrics {
         let t = &trajectory.timing;
         let closing = GRIPPER_FULL_OPENING_M - self.scenario.part.kind.width_at_grasp_m();
         let grasp_time = t.t2_s - t.t1_s;
-        let sc = if grasp_time > 0.0 { closing / grasp_time } else { f64::INFINITY };
+        let sc = if grasp_time > 0.0 {
+            closing / grasp_time
+        } else {
+            f64::INFINITY
+        };
         let (avg, slip, mean, worst) =
             base_motion_metrics(trajectory, self.scenario.discretisation.check_rate_hz);
         let (dp, dr) = self.groups.grasp_pose.pose_error(trajectory);
@@ -460,7 +501,10 @@ impl PlanningProblem {
         let goal_xy = sc.goal.base_xy_m;
         let grasp = sc.grasp_pose_world();
         let gp = grasp.translation.vector;
-        let ik_settings = robot::IkSettings { restarts: 8, ..Default::default() };
+        let ik_settings = robot::IkSettings {
+            restarts: 8,
+            ..Default::default()
+        };
         let mut candidates = Vec::new();
         for ri in 0..5 {
             let radius = 0.45 + 0.1 * ri as f64;
@@ -482,17 +526,27 @@ impl PlanningProblem {
             let base_pose = [b[0], b[1], heading];
             let mut area = [0.0; 2];
             let mut grads = [[0.0; 3]; 2];
-            crate::groups::BaseRegion::evaluate(&*self.grasp_area, base_pose, &mut area, &mut grads);
+            crate::groups::BaseRegion::evaluate(
+                &*self.grasp_area,
+                base_pose,
+                &mut area,
+                &mut grads,
+            );
             if area.iter().any(|v| *v > 0.0) {
                 continue;
             }
-            let Ok(q) = self.kinematics.model().solve_arm_ik(base_pose, &grasp, &sc.start.arm_rad, &ik_settings)
-            else {
+            let Ok(q) = self.kinematics.model().solve_arm_ik(
+                base_pose,
+                &grasp,
+                &sc.start.arm_rad,
+                &ik_settings,
+            ) else {
                 continue;
             };
             let mut qa = [0.0; DOF];
             qa.copy_from_slice(q.as_slice());
-            self.kinematics.distances(&qa, &sc.obstacles, &mut obstacle, &mut own);
+            self.kinematics
+                .distances(&qa, &sc.obstacles, &mut obstacle, &mut own);
             if obstacle.iter().chain(&own).any(|d| d.value_m < margin) {
                 continue;
             }
@@ -512,7 +566,10 @@ impl PlanningProblem {
         let g = self.scenario.goal.base_xy_m;
         let deg = DEGREES[0];
         let u = deg - 1; // unknowns per coordinate: c_2..c_deg
-        let (phi0, phig) = (self.scenario.start.base_yaw_rad, self.scenario.goal.base_yaw_rad);
+        let (phi0, phig) = (
+            self.scenario.start.base_yaw_rad,
+            self.scenario.goal.base_yaw_rad,
+        );
         let mut rows: Vec<(Vec<f64>, f64)> = Vec::new();
         let pow = |tau: f64, k: usize| tau.powi(k as i32);
         let dpow = |tau: f64, k: usize| k as f64 * tau.powi(k as i32 - 1);
@@ -530,7 +587,17 @@ impl PlanningProblem {
         let length = dist(s, b) + dist(b, g);
         let mut direction = |tau: f64, heading: f64, forward: f64, wl: f64, wf: f64| {
             let (sn, cs) = heading.sin_cos();
-            let d = |k: usize| if tau == 0.0 { if k == 2 { 1.0 } else { 0.0 } } else { dpow(tau, k) };
+            let d = |k: usize| {
+                if tau == 0.0 {
+                    if k == 2 {
+                        1.0
+                    } else {
+                        0.0
+                    }
+                } else {
+                    dpow(tau, k)
+                }
+            };
             let mut lat = vec![0.0; 2 * u];
             let mut fwd = vec![0.0; 2 * u];
             for k in 2..=deg {
@@ -556,7 +623,10 @@ impl PlanningProblem {
         }
         let m = DMatrix::from_fn(rows.len(), 2 * u, |r, c| rows[r].0[c]);
         let rhs = DVector::from_iterator(rows.len(), rows.iter().map(|r| r.1));
-        let sol = m.svd(true, true).solve(&rhs, 1e-12).unwrap_or_else(|_| DVector::zeros(2 * u));
+        let sol = m
+            .svd(true, true)
+            .solve(&rhs, 1e-12)
+            .unwrap_or_else(|_| DVector::zeros(2 * u));
         let mut out = [vec![0.0; deg + 1], vec![0.0; deg + 1]];
         for c in 0..2 {
             out[c][0] = s[c];
@@ -591,7 +661,8 @@ impl PlanningProblem {
         let mut max_speed_tau: f64 = 0.0;
         for k in 0..=100 {
             let tau = k as f64 / 100.0;
-            max_speed_tau = max_speed_tau.max(derivative(&base[0], tau).hypot(derivative(&base[1], tau)));
+            max_speed_tau =
+                max_speed_tau.max(derivative(&base[0], tau).hypot(derivative(&base[1], tau)));
         }
         let mut big_t = (max_speed_tau / (0.6 * sc.limits.base_speed_mps)).max(2.0);
         let [dmin, dmax] = sc.grasp_duration_range_s();
@@ -739,7 +810,11 @@ type BasePath = [Vec<f64>; 2];
 
 /// d/dtau of a polynomial in tau.
 fn derivative(c: &[f64], tau: f64) -> f64 {
-    c.iter().enumerate().skip(1).map(|(k, ck)| k as f64 * ck * tau.powi(k as i32 - 1)).sum()
+    c.iter()
+        .enumerate()
+        .skip(1)
+        .map(|(k, ck)| k as f64 * ck * tau.powi(k as i32 - 1))
+        .sum()
 }
 
 /// Direction of travel of the seed's base path at tau.
@@ -750,7 +825,11 @@ fn base_heading(base: &BasePath, tau: f64) -> f64 {
 /// Coefficients (in tau) of a polynomial of `degree` with c_0 = `value_at_0`, c_1 = 0 (at
 /// rest), and the rest by weighted least squares on conditions (tau, derivative order 0 or 1,
 /// value, weight).
-fn fit_polynomial(degree: usize, value_at_0: f64, conditions: &[(f64, usize, f64, f64)]) -> Vec<f64> {
+fn fit_polynomial(
+    degree: usize,
+    value_at_0: f64,
+    conditions: &[(f64, usize, f64, f64)],
+) -> Vec<f64> {
     let unknowns = degree - 1;
     let mut a = DMatrix::zeros(conditions.len(), unknowns);
     let mut b = DVector::zeros(conditions.len());
@@ -758,11 +837,18 @@ fn fit_polynomial(degree: usize, value_at_0: f64, conditions: &[(f64, usize, f64
         for u in 0..unknowns {
             let k = u + 2;
             a[(r, u)] = weight
-                * if order == 0 { tau.powi(k as i32) } else { k as f64 * tau.powi(k as i32 - 1) };
+                * if order == 0 {
+                    tau.powi(k as i32)
+                } else {
+                    k as f64 * tau.powi(k as i32 - 1)
+                };
         }
         b[r] = weight * (value - if order == 0 { value_at_0 } else { 0.0 });
     }
-    let sol = a.svd(true, true).solve(&b, 1e-12).unwrap_or_else(|_| DVector::zeros(unknowns));
+    let sol = a
+        .svd(true, true)
+        .solve(&b, 1e-12)
+        .unwrap_or_else(|_| DVector::zeros(unknowns));
     let mut c = vec![0.0; degree + 1];
     c[0] = value_at_0;
     for u in 0..unknowns {

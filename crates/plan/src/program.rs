@@ -32,7 +32,13 @@ impl TrajectoryProgram {
             row_offsets.push(row_offsets.last().unwrap() + g.num_rows());
         }
         let sparsity = groups.iter().map(|g| g.sparsity()).collect();
-        Self { layout: DecisionLayout::default(), groups, bounds, row_offsets, sparsity }
+        Self {
+            layout: DecisionLayout::default(),
+            groups,
+            bounds,
+            row_offsets,
+            sparsity,
+        }
     }
 
     pub fn group_names(&self) -> Vec<String> {
@@ -48,7 +54,10 @@ impl TrajectoryProgram {
                 let (mut lo, mut hi, mut v) = (vec![0.0; m], vec![0.0; m], vec![0.0; m]);
                 g.bounds(&mut lo, &mut hi);
                 g.evaluate(x, &mut v, None);
-                (g.name().to_string(), crate::groups::bound_violation(&v, &lo, &hi))
+                (
+                    g.name().to_string(),
+                    crate::groups::bound_violation(&v, &lo, &hi),
+                )
             })
             .collect()
     }

@@ -300,7 +300,10 @@ impl Scenario {
         })?;
         let mut scenario = Self::from_toml_str(&text)?;
         let base = path.parent().unwrap_or(Path::new("."));
-        for file in [&mut scenario.robot.urdf, &mut scenario.robot.collision].into_iter().flatten() {
+        for file in [&mut scenario.robot.urdf, &mut scenario.robot.collision]
+            .into_iter()
+            .flatten()
+        {
             if file.is_relative() {
                 *file = base.join(&*file);
             }

@@ -53,7 +53,12 @@ fn jacobian_error(group: &dyn ConstraintGroup, x: &[f64], h: f64) -> f64 {
     let mut jac = vec![0.0; m * n];
     group.evaluate(x, &mut values, Some(&mut jac));
     let sparsity = group.sparsity();
-    assert_eq!(sparsity.len(), m, "{}: one sparsity row per constraint row", group.name());
+    assert_eq!(
+        sparsity.len(),
+        m,
+        "{}: one sparsity row per constraint row",
+        group.name()
+    );
     let mut worst = 0.0f64;
     for c in 0..n {
         let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
@@ -64,10 +69,10 @@ fn jacobian_error(group: &dyn ConstraintGroup, x: &[f64], h: f64) -> f64 {
         group.evaluate(&xm, &mut vm, None);
         for r in 0..m {
             let fd = (vp[r] - vm[r]) / (2.0 * h);
-            if !columns.contains(&c) {
+            if !sparsity[r].contains(&c) {
                 assert!(
                     fd.abs() < 1e-9,
-                    "{}: column {c} missing from the structure",
+                    "{}: row {r} column {c} missing from the structure",
                     group.name()
                 );
             }

@@ -174,7 +174,9 @@ impl<C: PointConstraint> ConstraintGroup for SampledGroup<C> {
                 cols
             })
             .collect();
-        (0..self.samples.len()).flat_map(|_| per_row.iter().cloned()).collect()
+        (0..self.samples.len())
+            .flat_map(|_| per_row.iter().cloned())
+            .collect()
     }
 
     fn evaluate(&self, x: &[f64], values: &mut [f64], mut jacobian: Option<&mut [f64]>) {

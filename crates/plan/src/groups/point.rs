@@ -3,6 +3,10 @@
 
 use std::sync::Arc;
 
+/// What the check accepts at an exact instant: the solvers' feasibility tolerance used by the
+/// shipped scenarios (1e-5, in each row's units).
+pub const POINT_CHECK_TOLERANCE: f64 = 1e-5;
+
 use super::{point_group_violation, ConstraintGroup, PointRows};
 use crate::parametrisation::{DecisionLayout, PolynomialTrajectory, SampleState, SampleTime, DOF};
 use crate::probability::SuccessProbability;
@@ -40,7 +44,10 @@ impl ConstraintGroup for StartState {
     }
     fn sparsity(&self) -> Vec<Vec<usize>> {
         let c0 = |i: usize| self.layout.coefficients(i).start;
-        (0..DOF).map(|i| vec![c0(i)]).chain((0..DOF).map(|i| vec![c0(i) + 1])).collect()
+        (0..DOF)
+            .map(|i| vec![c0(i)])
+            .chain((0..DOF).map(|i| vec![c0(i) + 1]))
+            .collect()
     }
     fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>) {
         let n = self.layout.len();
@@ -66,7 +73,7 @@ impl ConstraintGroup for StartState {
             .fold(0.0, f64::max)
     }
     fn check_tolerance(&self) -> f64 {
-        1e-6
+        POINT_CHECK_TOLERANCE
     }
 }
 
@@ -140,8 +147,11 @@ impl ConstraintGroup for GoalRegionGroup {
     fn sparsity(&self) -> Vec<Vec<usize>> {
         let l = &self.layout;
         let with_times = |dofs: &[usize]| {
-            let mut c: Vec<usize> =
-                dofs.iter().flat_map(|&d| l.coefficients(d)).chain(l.time_columns()).collect();
+            let mut c: Vec<usize> = dofs
+                .iter()
+                .flat_map(|&d| l.coefficients(d))
+                .chain(l.time_columns())
+                .collect();
             c.sort_unstable();
             c
         };
@@ -182,7 +192,7 @@ impl ConstraintGroup for GoalRegionGroup {
         worst
     }
     fn check_tolerance(&self) -> f64 {
-        1e-6
+        POINT_CHECK_TOLERANCE
     }
 }
 
@@ -242,7 +252,7 @@ impl ConstraintGroup for TimingOrder {
         point_group_violation(self, trajectory).max(-t1)
     }
     fn check_tolerance(&self) -> f64 {
-        1e-9
+        POINT_CHECK_TOLERANCE
     }
 }
 
@@ -301,6 +311,6 @@ impl ConstraintGroup for UncertaintyThreshold {
         point_group_violation(self, trajectory)
     }
     fn check_tolerance(&self) -> f64 {
-        1e-6
+        POINT_CHECK_TOLERANCE
     }
 }

@@ -13,6 +13,11 @@ use super::{finish, NlpProblem, NlpSolution, NlpSolver, SolveStatus, SolverSetti
 #[derive(Debug, Clone, Copy, Default)]
 pub struct IpoptSolver;
 
+/// Debian's Ipopt uses the sequential MUMPS, whose global state is not thread-safe: two solves
+/// at once abort the process ("Attempt to DEALLOCATE unallocated 'load_flops'", measured here).
+/// Every Ipopt solve in the process holds this lock.
+static IPOPT_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 struct Adapter<'a> {
     problem: &'a dyn NlpProblem,
     x0: &'a [f64],
@@ -113,6 +118,9 @@ impl NlpSolver for IpoptSolver {
         x0: &[f64],
         settings: &SolverSettings,
     ) -> NlpSolution {
+        let _serial = IPOPT_LOCK
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner());
         let started = Instant::now();
         let adapter = Adapter {
             problem,
@@ -163,12 +171,6 @@ impl NlpSolver for IpoptSolver {
                     started,
                     self.name(),
                 );
-            }
-        }
-        if let Ok(extra) = std::env::var("IPOPT_EXTRA") {
-            for kv in extra.split(',').filter(|s| !s.is_empty()) {
-                let (k, v) = kv.split_once('=').unwrap();
-                if let Ok(f) = v.parse::<i32>() { ipopt.set_option(k, f); } else if let Ok(f) = v.parse::<f64>() { ipopt.set_option(k, f); } else { ipopt.set_option(k, v); }
             }
         }
         ipopt.set_intermediate_callback(Some(|p: &mut Adapter, data| {
