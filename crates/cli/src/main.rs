@@ -1,8 +1,10 @@
 //! `movegrasp`: the command-line entry point. It parses arguments and wires the pipeline crates;
 //! every error is reported once, here, with its context, and exits non-zero.
 
+mod bench_cmd;
 mod plan_cmd;
 mod robot_cmd;
+mod simulate_cmd;
 
 use clap::{Parser, Subcommand};
 
@@ -21,6 +23,10 @@ struct Cli {
 enum Command {
     /// Inspect the robot model: joints, limits, forward kinematics and Jacobian.
     Robot(robot_cmd::RobotArgs),
+    /// Simulate grasp rollouts: one offset, a grid of offsets, or offsets from a CSV.
+    Simulate(Box<simulate_cmd::SimulateArgs>),
+    /// Benchmarks printing JSON-able figures.
+    Bench(bench_cmd::BenchArgs),
     /// Plan a time-optimal pick-up trajectory for a scenario (successive refinement).
     Plan(plan_cmd::PlanArgs),
 }
@@ -36,6 +42,8 @@ fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Robot(args) => robot_cmd::run(args),
+        Command::Simulate(args) => simulate_cmd::run(*args),
+        Command::Bench(args) => bench_cmd::run(args),
         Command::Plan(args) => plan_cmd::run(args),
     };
     if let Err(err) = result {

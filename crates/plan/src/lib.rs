@@ -5,7 +5,6 @@
 
 pub mod check;
 pub mod error;
-pub mod grasp_area;
 pub mod groups;
 pub mod kinematics;
 pub mod nlp;

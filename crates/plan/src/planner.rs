@@ -24,7 +24,6 @@ use serde::{Deserialize, Serialize};
 
 use crate::check::{check_trajectory, CheckReport};
 use crate::error::PlanError;
-use crate::grasp_area::ArmReachArea;
 use crate::groups::*;
 use crate::kinematics::Kinematics;
 use crate::nlp::{IpoptSolver, NlpSolver, SlsqpSolver, SolveStatus, SolverSettings};
@@ -156,7 +155,7 @@ pub struct PlanningProblem {
     pub scenario: Scenario,
     pub kinematics: Kinematics,
     pub probability: Arc<dyn SuccessProbability>,
-    pub grasp_area: Arc<ArmReachArea>,
+    pub grasp_area: Arc<robot::GraspingArea>,
     pub groups: GroupCatalogue,
     pub bounds: VariableBounds,
     pub start: [f64; DOF],
@@ -226,7 +225,17 @@ impl PlanningProblem {
         let m = scenario.discretisation.samples_per_interval;
         let tol = &scenario.tolerances;
         let grasp_pose_world = scenario.grasp_pose_world();
-        let grasp_area = Arc::new(ArmReachArea::compute(&kinematics, &grasp_pose_world, 0.95));
+        let grasp_area = match robot::GraspingArea::compute(
+            kinematics.model(),
+            &grasp_pose_world,
+            &robot::GraspingAreaSettings::default(),
+        ) {
+            Ok(area) => Arc::new(area),
+            Err(e @ robot::GraspingAreaError::Unreachable { .. }) => {
+                return Err(PlanError::Infeasible(format!("part out of reach: {e}")))
+            }
+            Err(e) => return Err(PlanError::Robot(e.to_string())),
+        };
         let closing = GRIPPER_FULL_OPENING_M - scenario.part.kind.width_at_grasp_m();
         let g = &scenario.goal;
         let groups = GroupCatalogue {
@@ -262,7 +271,10 @@ impl PlanningProblem {
                 m,
             )),
             joint_limits: Arc::new(SampledGroup::new(
-                JointLimits { limits_rad },
+                JointLimits {
+                    limits_rad,
+                    sampling_margin_rad: 0.02,
+                },
                 &ALL_INTERVALS,
                 m,
             )),

@@ -108,6 +108,7 @@ fn path_groups_match_finite_differences() {
         &SampledGroup::new(
             JointLimits {
                 limits_rad: [(-6.0, 6.0); 6],
+                sampling_margin_rad: 0.02,
             },
             &ALL_INTERVALS,
             m,

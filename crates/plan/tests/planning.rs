@@ -79,8 +79,9 @@ fn a_part_out_of_reach_is_infeasible() {
         o.center_m[2] = 1.0;
         o.half_extents_m[2] = 1.0;
     }
-    let p = problem(s).expect("the request itself is well formed");
-    match p.initial_seed() {
+    // The grasping area (robot crate) finds no reachable mount position, or failing that the
+    // seed search finds no base pose: either way the report says why.
+    match problem(s).and_then(|p| p.initial_seed()) {
         Err(PlanError::Infeasible(reason)) => assert!(reason.contains("out of reach"), "{reason}"),
         other => panic!("expected out of reach, got {other:?}"),
     }
@@ -120,9 +121,13 @@ fn stages_run_in_order_and_each_satisfies_its_groups() {
         let report = check_trajectory(&p.groups.stage(stage), trajectory, 1000.0);
         assert!(
             report.passed,
-            "stage {}: dense check failed for {:?}",
+            "stage {}: dense check failed: {:?}",
             record.stage,
-            report.failed_groups()
+            report
+                .groups
+                .iter()
+                .filter(|g| !g.passed)
+                .collect::<Vec<_>>()
         );
         if stage.number() >= 2 {
             let (dp, dr) = p.groups.grasp_pose.pose_error(trajectory);

@@ -15,10 +15,11 @@ mod kinematics;
 mod model;
 
 pub use collision::{
-    validate_obstacles, BoxObstacle, CollisionModel, CollisionSphere, SignedDistance,
+    validate_obstacles, BoxObstacle, Clearance, CollisionModel, CollisionSphere, SignedDistance,
 };
 pub use error::RobotError;
 pub use frame::Frame;
+pub use grasping_area::{AreaRow, GraspingArea, GraspingAreaError, GraspingAreaSettings};
 pub use ik::{IkError, IkSettings};
 
 pub use kinematics::KinematicsData;

@@ -356,3 +356,20 @@ impl PointConstraint for GraspAreaMembership {
         1e-3
     }
 }
+
+/// The robot crate's A_g: an annulus sector of arm-mount positions, 2 or 3 rows in metres.
+impl BaseRegion for robot::GraspingArea {
+    fn rows(&self) -> usize {
+        robot::GraspingArea::rows(self, [self.center_m[0], self.center_m[1], 0.0]).len()
+    }
+
+    fn evaluate(&self, base: [f64; 3], values: &mut [f64], gradients: &mut [[f64; 3]]) {
+        for (k, row) in robot::GraspingArea::rows(self, base)
+            .into_iter()
+            .enumerate()
+        {
+            values[k] = row.value_m;
+            gradients[k] = row.gradient;
+        }
+    }
+}

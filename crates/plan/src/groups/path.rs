@@ -38,10 +38,13 @@ impl PointConstraint for NonHolonomic {
     }
 }
 
-/// Arm joint positions within the model's limits.
+/// Arm joint positions within the model's limits. At the samples the rows use the limits
+/// narrowed by `sampling_margin_rad`, so that the polynomial's bulge between samples stays
+/// within the true limits, which is what the dense check compares with.
 pub struct JointLimits {
     /// (lower, upper) for theta_1..theta_6.
     pub limits_rad: [(f64, f64); 6],
+    pub sampling_margin_rad: f64,
 }
 
 impl PointConstraint for JointLimits {
@@ -56,8 +59,8 @@ impl PointConstraint for JointLimits {
     }
     fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
         for k in 0..6 {
-            lower[k] = self.limits_rad[k].0;
-            upper[k] = self.limits_rad[k].1;
+            lower[k] = self.limits_rad[k].0 + self.sampling_margin_rad;
+            upper[k] = self.limits_rad[k].1 - self.sampling_margin_rad;
         }
     }
     fn evaluate(&self, q: &[f64; DOF], _qd: &[f64; DOF], _sg: f64, out: &mut PointRows) {
@@ -66,9 +69,10 @@ impl PointConstraint for JointLimits {
             out.d_q[k][3 + k] = 1.0;
         }
     }
-    /// Polynomials may bulge between samples; 1 mrad beyond a limit is accepted.
+    /// The dense check evaluates the same (narrowed) rows: it gives the margin back, i.e.
+    /// compares with the true limits, plus 1 mrad.
     fn check_tolerance(&self) -> f64 {
-        1e-3
+        self.sampling_margin_rad + 1e-3
     }
 }
 
