@@ -3,6 +3,10 @@
 //! successive refinement and its no-sequencing baseline, two NLP backends behind one trait, an
 //! independent dense check, and the sampled trajectory with the paper's metrics.
 
+// Rows, DOFs and coefficients are indexed in parallel arrays throughout; index loops say which
+// row goes with which DOF more plainly than zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 pub mod check;
 pub mod error;
 pub mod groups;

@@ -117,7 +117,13 @@ fn path_groups_match_finite_differences() {
         1e-6,
     );
     assert_jacobian(
-        &SampledGroup::new(JointRates { limit_radps: 3.14 }, &ALL_INTERVALS, m),
+        &SampledGroup::new(
+            JointRates {
+                limit_radps: std::f64::consts::PI,
+            },
+            &ALL_INTERVALS,
+            m,
+        ),
         3,
         1e-6,
     );

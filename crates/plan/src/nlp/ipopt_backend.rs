@@ -99,11 +99,7 @@ impl ConstrainedProblem for Adapter<'_> {
 /// Ipopt's own infinity is 1e19; pass that rather than IEEE infinity.
 fn clamp_infinite(v: &mut [f64]) {
     for x in v {
-        if *x > 1e19 {
-            *x = 1e19;
-        } else if *x < -1e19 {
-            *x = -1e19;
-        }
+        *x = x.clamp(-1e19, 1e19);
     }
 }
 

@@ -139,7 +139,13 @@ pub(crate) fn finish(
     let violation = max_violation(problem, &x);
     let objective = problem.objective(&x);
     let status = match claimed {
-        SolveStatus::Converged if !(violation <= settings.constraint_tolerance) => {
+        // A NaN violation is not feasible either.
+        SolveStatus::Converged
+            if !matches!(
+                violation.partial_cmp(&settings.constraint_tolerance),
+                Some(std::cmp::Ordering::Less | std::cmp::Ordering::Equal)
+            ) =>
+        {
             SolveStatus::ConvergedInfeasible
         }
         s => s,
