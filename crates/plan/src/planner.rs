@@ -222,6 +222,10 @@ impl PlanningProblem {
                 });
             }
         }
+        let (lo, hi) = limits_rad[1];
+        limits_rad[1] = (lo.max(-std::f64::consts::PI), hi.min(0.0));
+        let (lo, hi) = limits_rad[2];
+        limits_rad[2] = (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI));
         let m = scenario.discretisation.samples_per_interval;
         let tol = &scenario.tolerances;
         let grasp_pose_world = scenario.grasp_pose_world();
@@ -309,7 +313,7 @@ impl PlanningProblem {
                     kinematics.clone(),
                 ),
                 &ALL_INTERVALS,
-                m,
+                scenario.discretisation.collision_samples_per_interval,
             )),
         };
         let bounds = VariableBounds {

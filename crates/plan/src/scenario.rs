@@ -158,6 +158,11 @@ impl Default for Limits {
 pub struct Discretisation {
     /// m: samples in each of [0,T1], [T1,T2], [T2,T] (endpoints included).
     pub samples_per_interval: usize,
+    /// Samples per interval of the collision rows only. Collision distance changes much faster
+    /// along the trajectory than the other path quantities (the arm sweeps past the base and the
+    /// table), and with m = 10 a stage-5 solution of case 1 that met every sample still
+    /// penetrated by 0.13 m between samples on the dense check (measured; see the README).
+    pub collision_samples_per_interval: usize,
     /// Rate of the independent dense check (>= 1000 Hz).
     pub check_rate_hz: f64,
     /// Rate of the emitted trajectory.
@@ -168,6 +173,7 @@ impl Default for Discretisation {
     fn default() -> Self {
         Self {
             samples_per_interval: 10,
+            collision_samples_per_interval: 40,
             check_rate_hz: 1000.0,
             control_rate_hz: 100.0,
         }
@@ -428,6 +434,13 @@ impl Scenario {
                 "discretisation.samples_per_interval",
                 d.samples_per_interval,
                 "3..=100",
+            ));
+        }
+        if !(3..=200).contains(&d.collision_samples_per_interval) {
+            return Err(invalid(
+                "discretisation.collision_samples_per_interval",
+                d.collision_samples_per_interval,
+                "3..=200",
             ));
         }
         in_range(
