@@ -101,6 +101,11 @@ impl SampleTime {
         } else {
             0.0
         };
+        Self::fraction(interval, s)
+    }
+
+    /// The instant at fraction `s` in [0, 1] of an interval.
+    pub fn fraction(interval: Interval, s: f64) -> Self {
         let weights = match interval {
             Interval::Approach => [s, 0.0, 0.0],
             Interval::Grasp => [1.0 - s, s, 0.0],

@@ -29,7 +29,7 @@ use crate::kinematics::Kinematics;
 use crate::nlp::{IpoptSolver, NlpSolver, SlsqpSolver, SolveStatus, SolverSettings};
 use crate::output::{base_motion_metrics, PlanMetrics};
 use crate::parametrisation::{
-    DecisionLayout, Interval, PolynomialTrajectory, ALL_INTERVALS, DEGREES, DOF,
+    DecisionLayout, Interval, PolynomialTrajectory, SampleTime, ALL_INTERVALS, DEGREES, DOF,
 };
 use crate::probability::SuccessProbability;
 use crate::program::{TrajectoryProgram, VariableBounds};
@@ -73,7 +73,7 @@ pub struct GroupCatalogue {
     pub grasp_pose: Arc<GraspPose>,
     pub grasp_velocity: Arc<dyn ConstraintGroup>,
     pub uncertainty: Arc<dyn ConstraintGroup>,
-    pub collision: Arc<dyn ConstraintGroup>,
+    pub collision: Arc<SampledGroup<CollisionAvoidance>>,
 }
 
 impl GroupCatalogue {
@@ -130,6 +130,10 @@ pub struct StageRecord {
     pub groups: Vec<String>,
     pub converged: bool,
     pub attempts: Vec<Attempt>,
+    /// Collision instants added by sample refinement (stage 5 only; see
+    /// [`PlanningProblem::solve_sequential_until`]).
+    #[serde(default)]
+    pub refined_samples: usize,
     /// Largest row violation of each of this stage's groups at the stage's result.
     pub group_violations: Vec<(String, f64)>,
     pub solve_time_s: f64,
@@ -161,6 +165,10 @@ pub struct PlanningProblem {
     pub start: [f64; DOF],
     layout: DecisionLayout,
 }
+
+/// Rounds of collision sample refinement after stage 5 converges (see
+/// [`PlanningProblem::solve_sequential_until`]).
+const MAX_SAMPLE_REFINEMENTS: usize = 4;
 
 /// Row violation below which a failed attempt's point seeds the other backend (a polish)
 /// instead of the stage's seed.
@@ -355,10 +363,20 @@ impl PlanningProblem {
         groups: Vec<Arc<dyn ConstraintGroup>>,
         x0: &[f64],
     ) -> (StageRecord, Vec<f64>) {
+        self.solve_groups_with(self.scenario.solver.backend, stage, name, groups, x0)
+    }
+
+    fn solve_groups_with(
+        &self,
+        primary: SolverBackend,
+        stage: usize,
+        name: &str,
+        groups: Vec<Arc<dyn ConstraintGroup>>,
+        x0: &[f64],
+    ) -> (StageRecord, Vec<f64>) {
         let started = Instant::now();
         let program = self.program(groups);
         let settings = self.settings();
-        let primary = self.scenario.solver.backend;
         let mut attempts = Vec::new();
         let run = |backend: SolverBackend, start: &[f64], attempts: &mut Vec<Attempt>| {
             let solver = solver_for(backend);
@@ -398,6 +416,7 @@ impl PlanningProblem {
             groups: program.group_names(),
             converged,
             attempts,
+            refined_samples: 0,
             group_violations: program.group_violations(&best),
             solve_time_s: started.elapsed().as_secs_f64(),
             trajectory: Some(PolynomialTrajectory::from_decision(&self.layout, &best)),
@@ -412,14 +431,63 @@ impl PlanningProblem {
 
     /// The refinement up to and including `last` (a plan needs all five; fewer for diagnosis
     /// and tests).
+    ///
+    /// Stage 5 refines its samples: the clearance changes much faster along the trajectory
+    /// than the other path quantities, so a solution that meets the collision rows at every
+    /// sample can still penetrate between them. When stage 5 converges but the independent
+    /// check's grid finds the collision rows violated beyond the check's tolerance, the instant
+    /// of worst violation of each such run of grid points is added as a sample, and stage 5 is solved again from its own
+    /// result, up to [`MAX_SAMPLE_REFINEMENTS`] times. The attempts of every round are kept in
+    /// the stage's record.
     pub fn solve_sequential_until(&self, last: Stage) -> Result<PlanOutcome, PlanError> {
         let started = Instant::now();
         let mut x = self.initial_seed()?;
         let mut stages = Vec::new();
         for stage in Stage::SEQUENCE.into_iter().take(last.number()) {
             let name = format!("{stage:?}");
-            let (record, next) =
+            let (mut record, mut next) =
                 self.solve_groups(stage.number(), &name, self.groups.stage(stage), &x);
+            if stage == Stage::Collision {
+                let mut extra = Vec::new();
+                for _ in 0..MAX_SAMPLE_REFINEMENTS {
+                    if !record.converged {
+                        break;
+                    }
+                    let trajectory = PolynomialTrajectory::from_decision(&self.layout, &next);
+                    let instants = self.groups.collision.dense_violation_instants(
+                        &trajectory,
+                        self.scenario.discretisation.check_rate_hz,
+                    );
+                    if instants.is_empty() {
+                        break;
+                    }
+                    extra.extend(instants);
+                    let mut groups = self.groups.stage(Stage::BasePath);
+                    groups.extend([
+                        self.groups.grasp_pose.clone() as Arc<dyn ConstraintGroup>,
+                        self.groups.grasp_velocity.clone(),
+                        self.groups.uncertainty.clone(),
+                        Arc::new(self.collision_group(&extra)),
+                    ]);
+                    // From a converged point with a few rows added SLSQP needs a handful of
+                    // iterations, where Ipopt's barrier restart wanders (measured on cases 1
+                    // and 4: Ipopt at its iteration limit, SLSQP converged in 3-300).
+                    let (round, after) = self.solve_groups_with(
+                        SolverBackend::Slsqp,
+                        stage.number(),
+                        &name,
+                        groups,
+                        &next,
+                    );
+                    record.attempts.extend(round.attempts);
+                    record.converged = round.converged;
+                    record.group_violations = round.group_violations;
+                    record.solve_time_s += round.solve_time_s;
+                    record.trajectory = round.trajectory;
+                    record.refined_samples = extra.len();
+                    next = after;
+                }
+            }
             let ok = record.converged;
             stages.push(record);
             x = next;
@@ -466,6 +534,20 @@ impl PlanningProblem {
             solve_time_s: started.elapsed().as_secs_f64(),
             succeeded,
         }
+    }
+
+    /// The collision rows at the scenario's samples plus `extra` instants.
+    fn collision_group(&self, extra: &[SampleTime]) -> SampledGroup<CollisionAvoidance> {
+        SampledGroup::with_extra_samples(
+            CollisionAvoidance::new(
+                self.scenario.obstacles.clone(),
+                self.scenario.limits.collision_margin_m,
+                self.kinematics.clone(),
+            ),
+            &ALL_INTERVALS,
+            self.scenario.discretisation.collision_samples_per_interval,
+            extra,
+        )
     }
 
     /// The independent dense check of every group.

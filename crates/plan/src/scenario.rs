@@ -173,7 +173,7 @@ impl Default for Discretisation {
     fn default() -> Self {
         Self {
             samples_per_interval: 10,
-            collision_samples_per_interval: 40,
+            collision_samples_per_interval: 30,
             check_rate_hz: 1000.0,
             control_rate_hz: 100.0,
         }

@@ -126,6 +126,58 @@ impl<C: PointConstraint> SampledGroup<C> {
         }
     }
 
+    /// The m uniform samples of each interval plus `extra` instants (sample refinement: the
+    /// planner adds the instants where the dense check found the rows violated between samples).
+    pub fn with_extra_samples(
+        constraint: C,
+        intervals: &[Interval],
+        m: usize,
+        extra: &[SampleTime],
+    ) -> Self {
+        let mut group = Self::new(constraint, intervals, m);
+        group.samples.extend_from_slice(extra);
+        group
+    }
+
+    /// Instants (as interval fractions) of the worst violation of each run of dense-grid
+    /// points at `rate_hz` where the rows are beyond their bounds by more than the check's
+    /// tolerance (so: empty exactly when this group passes the independent check).
+    pub fn dense_violation_instants(
+        &self,
+        trajectory: &PolynomialTrajectory,
+        rate_hz: f64,
+    ) -> Vec<SampleTime> {
+        let r = self.constraint.rows();
+        let (mut lo, mut hi) = (vec![0.0; r], vec![0.0; r]);
+        self.constraint.bounds(&mut lo, &mut hi);
+        let mut rows = PointRows::new(r);
+        let mut out = Vec::new();
+        for &interval in &self.intervals {
+            let (a, b) = self.interval_span(interval, trajectory);
+            let steps = (((b - a) * rate_hz).ceil() as usize).max(1);
+            let mut run: Option<(f64, usize)> = None;
+            for k in 0..=steps {
+                let t = a + (b - a) * k as f64 / steps as f64;
+                let (q, qd) = trajectory.state(t);
+                rows.clear();
+                self.constraint
+                    .evaluate(&q, &qd, trajectory.timing.sg_mps, &mut rows);
+                let v = bound_violation(&rows.values, &lo, &hi);
+                if v > self.constraint.check_tolerance() {
+                    if run.is_none_or(|(w, _)| v > w) {
+                        run = Some((v, k));
+                    }
+                } else if let Some((_, j)) = run.take() {
+                    out.push(SampleTime::fraction(interval, j as f64 / steps as f64));
+                }
+            }
+            if let Some((_, j)) = run {
+                out.push(SampleTime::fraction(interval, j as f64 / steps as f64));
+            }
+        }
+        out
+    }
+
     fn interval_span(&self, interval: Interval, trajectory: &PolynomialTrajectory) -> (f64, f64) {
         let t = &trajectory.timing;
         match interval {
