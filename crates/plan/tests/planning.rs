@@ -154,16 +154,36 @@ fn stages_run_in_order_and_each_satisfies_its_groups() {
     }
 }
 
-/// The full five-stage plan of case 1 passing the independent check. Ignored: today stage 5
-/// (collisions) does not converge from stage 4's result (see the crate README).
+/// The full five-stage plan of case 1 passing the independent check, re-checked here group by
+/// group on the 1 kHz grid, with the grasp happening at the part and rho above gamma.
 #[test]
-#[ignore]
 fn case1_plan_passes_the_independent_check() {
     let p = problem(case(1)).unwrap();
     let outcome = p.solve_sequential().unwrap();
+    assert_eq!(outcome.stages.len(), 5);
+    assert!(outcome.stages.iter().all(|s| s.converged));
     assert!(
         outcome.succeeded,
         "{:?}",
         outcome.check.map(|c| c.failed_groups().join(","))
     );
+    let trajectory = outcome.trajectory.as_ref().unwrap();
+    let report = check_trajectory(&p.groups.all(), trajectory, 1000.0);
+    for g in &report.groups {
+        assert!(
+            g.max_violation <= g.tolerance,
+            "{}: {} > {}",
+            g.group,
+            g.max_violation,
+            g.tolerance
+        );
+    }
+    let m = outcome.metrics.unwrap();
+    assert!(m.pose_error_mm < 1.0, "pose error {} mm", m.pose_error_mm);
+    assert!(
+        m.rho >= p.scenario.uncertainty.gamma - 1e-6,
+        "rho {}",
+        m.rho
+    );
+    assert!(m.duration_s > m.t2_s && m.t2_s > m.t1_s && m.t1_s > 0.0);
 }
