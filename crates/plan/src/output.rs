@@ -228,6 +228,8 @@ pub struct PlanSummary {
     pub check_passed: bool,
     pub failed_groups: Vec<String>,
     pub stages: Vec<crate::planner::StageRecord>,
+    /// Stages of a failed first sequence before the retry (empty when none ran).
+    pub retried_stages: Vec<crate::planner::StageRecord>,
     pub solve_time_s: f64,
     pub probability_model: String,
 }
@@ -263,6 +265,7 @@ impl PlanSummary {
             check_passed,
             failed_groups,
             stages: outcome.stages.clone(),
+            retried_stages: outcome.retried_stages.clone(),
             solve_time_s: outcome.solve_time_s,
             probability_model: model.to_string(),
         }

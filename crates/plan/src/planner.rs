@@ -153,6 +153,10 @@ pub struct PlanOutcome {
     pub solve_time_s: f64,
     /// Every stage converged and the independent check passed.
     pub succeeded: bool,
+    /// The stages of the first sequence when it failed and the retry with the arm re-seeded
+    /// after stage 1 produced this outcome (see [`PlanningProblem::solve_sequential`]).
+    #[serde(default)]
+    pub retried_stages: Vec<StageRecord>,
 }
 
 pub struct PlanningProblem {
@@ -163,6 +167,9 @@ pub struct PlanningProblem {
     pub groups: GroupCatalogue,
     pub bounds: VariableBounds,
     pub start: [f64; DOF],
+    /// Arm joint ranges the plan keeps to: the model's limits, with the shoulder lift in
+    /// [-pi, 0] and the elbow in [-pi, pi] (see [`PlanningProblem::new`]).
+    pub arm_planning_limits_rad: [(f64, f64); 6],
     layout: DecisionLayout,
 }
 
@@ -337,6 +344,7 @@ impl PlanningProblem {
             groups,
             bounds,
             start,
+            arm_planning_limits_rad: limits_rad,
             layout: DecisionLayout::default(),
         })
     }
@@ -424,9 +432,21 @@ impl PlanningProblem {
         (record, best)
     }
 
-    /// The paper's successive refinement from the IK-based first seed.
+    /// The paper's successive refinement from the IK-based first seed. Retry policy: when
+    /// that sequence ends without a plan, it is run once more with the arm re-seeded after
+    /// stage 1 (see [`PlanningProblem::solve_sequential_until_with`]); the outcome then carries
+    /// the first sequence's stages in `retried_stages` and its solve time includes both.
+    /// Neither variant plans every case (measured: the README).
     pub fn solve_sequential(&self) -> Result<PlanOutcome, PlanError> {
-        self.solve_sequential_until(Stage::Collision)
+        let started = Instant::now();
+        let first = self.solve_sequential_until(Stage::Collision)?;
+        if first.succeeded {
+            return Ok(first);
+        }
+        let mut second = self.solve_sequential_until_with(Stage::Collision, true)?;
+        second.retried_stages = first.stages;
+        second.solve_time_s = started.elapsed().as_secs_f64();
+        Ok(second)
     }
 
     /// The refinement up to and including `last` (a plan needs all five; fewer for diagnosis
@@ -440,6 +460,18 @@ impl PlanningProblem {
     /// result, up to [`MAX_SAMPLE_REFINEMENTS`] times. The attempts of every round are kept in
     /// the stage's record.
     pub fn solve_sequential_until(&self, last: Stage) -> Result<PlanOutcome, PlanError> {
+        self.solve_sequential_until_with(last, false)
+    }
+
+    /// As [`PlanningProblem::solve_sequential_until`]; with `reseed_arm` the arm is seeded
+    /// again after stage 1 by IK at the grasp pose from stage 1's base pose at T2
+    /// ([`PlanningProblem::reseed_arm`]), a departure from the paper, which seeds every stage
+    /// with the previous stage's solution unchanged.
+    pub fn solve_sequential_until_with(
+        &self,
+        last: Stage,
+        reseed_arm: bool,
+    ) -> Result<PlanOutcome, PlanError> {
         let started = Instant::now();
         let mut x = self.initial_seed()?;
         let mut stages = Vec::new();
@@ -491,11 +523,21 @@ impl PlanningProblem {
             let ok = record.converged;
             stages.push(record);
             x = next;
+            if reseed_arm && stage == Stage::BasePath {
+                if let Some(reseeded) = self.reseed_arm(&x) {
+                    x = reseeded;
+                }
+            }
             if !ok {
                 break;
             }
         }
-        Ok(self.finish("sequential", stages, &x, started))
+        let method = if reseed_arm {
+            "sequential_arm_reseeded"
+        } else {
+            "sequential"
+        };
+        Ok(self.finish(method, stages, &x, started))
     }
 
     /// Every group at once from `x0` (the no-sequencing baseline's single solve).
@@ -512,7 +554,12 @@ impl PlanningProblem {
         x: &[f64],
         started: Instant,
     ) -> PlanOutcome {
-        let all_converged = stages.len() == if method == "sequential" { 5 } else { 1 }
+        let all_converged = stages.len()
+            == if method.starts_with("sequential") {
+                5
+            } else {
+                1
+            }
             && stages.iter().all(|s| s.converged);
         let trajectory = PolynomialTrajectory::from_decision(&self.layout, x);
         let (check, metrics) =
@@ -533,6 +580,7 @@ impl PlanningProblem {
             metrics,
             solve_time_s: started.elapsed().as_secs_f64(),
             succeeded,
+            retried_stages: Vec::new(),
         }
     }
 
@@ -654,6 +702,25 @@ impl PlanningProblem {
             "part out of reach: no base pose 0.45-0.85 m around the grasp point {:.3?} lets the arm reach the grasp pose inside the grasping area without collision",
             [gp.x, gp.y, gp.z]
         )))
+    }
+
+    /// Move each arm joint of `q` by a multiple of 2 pi into the planning range (closest to the
+    /// start), 0.02 rad inside it as the joint-limit rows sample it; false when one cannot be.
+    fn wrap_into_planning_ranges(&self, q: &mut [f64; DOF]) -> bool {
+        let tau = std::f64::consts::TAU;
+        for (k, (lo, hi)) in self.arm_planning_limits_rad.iter().enumerate() {
+            let (lo, hi) = (lo + 0.02, hi - 0.02);
+            let start = self.start[3 + k];
+            let best = (-2..=2)
+                .map(|n| q[3 + k] + n as f64 * tau)
+                .filter(|v| (lo..=hi).contains(v))
+                .min_by(|a, b| (a - start).abs().total_cmp(&(b - start).abs()));
+            match best {
+                Some(v) => q[3 + k] = v,
+                None => return false,
+            }
+        }
+        true
     }
 
     /// Base path x(tau), y(tau), at rest at the start, by weighted least squares: through `b`
@@ -788,26 +855,73 @@ impl PlanningProblem {
                 break;
             }
         }
+        let t2 = tau_g * big_t;
+        x[l.duration()] = big_t;
+        x[l.t2()] = t2.max(grasp_duration + 1e-3);
+        x[l.t1()] = x[l.t2()] - grasp_duration;
+        x[l.sg()] = sg;
+        self.fit_arm(&mut x, tau_g, q_grasp, Some(&arm_rates));
+        x
+    }
+
+    /// Arm polynomials through the grasp configuration at tau_g with `arm_rates` (rad/s) there,
+    /// holding it to the end, at rest at the start; T from `x`.
+    fn fit_arm(
+        &self,
+        x: &mut [f64],
+        tau_g: f64,
+        q_grasp: &[f64; DOF],
+        arm_rates: Option<&[f64; 6]>,
+    ) {
+        let l = &self.layout;
+        let big_t = x[l.duration()];
         for j in 0..6 {
             let dof = 3 + j;
             // Quintic joints also match the rate at the grasp; a cubic cannot without swinging
             // far after it, so it only holds the grasp configuration to the end.
-            let rate_weight = if DEGREES[dof] >= 5 { 10.0 } else { 0.0 };
+            let (rate, rate_weight) = match arm_rates {
+                Some(r) if DEGREES[dof] >= 5 => (r[j], 10.0),
+                _ => (0.0, 0.0),
+            };
             let conditions = [
                 (tau_g, 0, q_grasp[dof], 100.0),
-                (tau_g, 1, arm_rates[j] * big_t, rate_weight),
+                (tau_g, 1, rate * big_t, rate_weight),
                 (1.0, 0, q_grasp[dof], 10.0),
                 (1.0, 1, 0.0, 1.0),
             ];
             let c = fit_polynomial(DEGREES[dof], self.start[dof], &conditions);
             x[l.coefficients(dof)].copy_from_slice(&c);
         }
-        let t2 = tau_g * big_t;
-        x[l.duration()] = big_t;
-        x[l.t2()] = t2.max(grasp_duration + 1e-3);
-        x[l.t1()] = x[l.t2()] - grasp_duration;
-        x[l.sg()] = sg;
-        x
+    }
+
+    /// Stage 1 shapes the base path and the timing; the arm is only held to its limits and
+    /// rates there, so its configuration at T2 is arbitrary. Before stage 2 the arm is seeded
+    /// again as in the first seed, by IK at the grasp pose from stage 1's base pose at T2, with
+    /// the joint rates that give the TCP twist (S_g n_g, 0). None when IK does not reach.
+    fn reseed_arm(&self, x: &[f64]) -> Option<Vec<f64>> {
+        let l = &self.layout;
+        let sc = &self.scenario;
+        let trajectory = PolynomialTrajectory::from_decision(l, x);
+        let t2 = trajectory.timing.t2_s;
+        let (q, _) = trajectory.state(t2);
+        let ik_settings = robot::IkSettings {
+            restarts: 8,
+            ..Default::default()
+        };
+        let grasp = sc.grasp_pose_world();
+        let ik = self
+            .kinematics
+            .model()
+            .solve_arm_ik([q[0], q[1], q[2]], &grasp, &sc.start.arm_rad, &ik_settings)
+            .ok()?;
+        let mut q_grasp = [0.0; DOF];
+        q_grasp.copy_from_slice(ik.as_slice());
+        if !self.wrap_into_planning_ranges(&mut q_grasp) {
+            return None;
+        }
+        let mut out = x.to_vec();
+        self.fit_arm(&mut out, t2 / x[l.duration()], &q_grasp, None);
+        Some(out)
     }
 
     /// Arm joint rates that, with the base moving at `qd_base`, give the TCP twist
