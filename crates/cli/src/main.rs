@@ -4,6 +4,7 @@
 mod bench_cmd;
 mod learn_cmd;
 mod probability_cmd;
+mod plan_cmd;
 mod robot_cmd;
 mod sampling_cmd;
 mod simulate_cmd;
@@ -35,6 +36,8 @@ enum Command {
     Probability(probability_cmd::ProbabilityArgs),
     /// Active-learning probabilities beside extensive physics sampling per pair (paper Fig. 3).
     Sampling(sampling_cmd::SamplingArgs),
+    /// Plan a time-optimal pick-up trajectory for a scenario (successive refinement).
+    Plan(plan_cmd::PlanArgs),
 }
 
 fn main() {
@@ -53,6 +56,7 @@ fn main() {
         Command::Learn(args) => learn_cmd::run(args),
         Command::Probability(args) => probability_cmd::run(args),
         Command::Sampling(args) => sampling_cmd::run(args),
+        Command::Plan(args) => plan_cmd::run(args),
     };
     if let Err(err) = result {
         eprintln!("error: {err:#}");
