@@ -8,6 +8,7 @@ mod plan_cmd;
 mod robot_cmd;
 mod sampling_cmd;
 mod simulate_cmd;
+mod success_model;
 
 use clap::{Parser, Subcommand};
 

@@ -12,11 +12,17 @@ use plan::probability::{LogisticStandIn, SuccessProbability};
 use plan::scenario::SolverBackend;
 use plan::{PlanError, PlanningProblem, Scenario};
 
+use crate::success_model::LearnedSurface;
+
 #[derive(clap::Args)]
 pub struct PlanArgs {
     /// Scenario file (TOML, see assets/scenarios/).
     #[arg(long)]
     scenario: PathBuf,
+    /// Learned probability model of the scenario's part (from `movegrasp learn`); without it the
+    /// planner uses an analytic stand-in for rho_sigma, named as such in every summary.
+    #[arg(long)]
+    model: Option<PathBuf>,
     /// Run the no-sequencing baseline (all constraint groups at once from random seeds).
     #[arg(long)]
     no_sequencing: bool,
@@ -55,9 +61,15 @@ pub fn run(args: PlanArgs) -> Result<()> {
     }
     let kinematics = Kinematics::for_scenario(&scenario.robot)
         .context("loading the robot (scenario field robot)")?;
-    // The learned meta-model is not wired yet; the analytic stand-in is labelled as such.
-    let probability: Arc<dyn SuccessProbability> =
-        Arc::new(LogisticStandIn::for_uncertainty(&scenario.uncertainty));
+    let probability: Arc<dyn SuccessProbability> = match &args.model {
+        Some(path) => Arc::new(LearnedSurface::load(
+            path,
+            scenario.part.kind,
+            scenario.uncertainty.sigma_r_m,
+            scenario.uncertainty.sigma_phi_rad,
+        )?),
+        None => Arc::new(LogisticStandIn::for_uncertainty(&scenario.uncertainty)),
+    };
     let model_name = probability.describe();
     let name = scenario.name.clone();
     let width = scenario.part.kind.width_at_grasp_m();

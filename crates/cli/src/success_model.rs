@@ -1,0 +1,75 @@
+//! The learned meta-model (crate `learn`) behind the planner's `SuccessProbability` trait: the
+//! planner never imports `learn`, the CLI joins them here.
+
+use std::path::Path;
+
+use anyhow::{bail, Context, Result};
+use learn::{SuccessModel, SuccessSurface};
+use plan::probability::SuccessProbability;
+use plan::scenario::PartKind;
+
+/// rho_sigma(S_g, S_c) of a learned model file, fitted for one sigma.
+pub struct LearnedSurface {
+    surface: SuccessSurface,
+    /// Slowest learned gripper speed: below it rho is held at its value there.
+    sg_min_mps: f64,
+    description: String,
+}
+
+impl LearnedSurface {
+    /// Loads `path`, checks that it was learned for `part`, and fits the conservative surface at
+    /// (sigma_r, sigma_phi) from the model's boundaries (no rollouts).
+    pub fn load(path: &Path, part: PartKind, sigma_r_m: f64, sigma_phi_rad: f64) -> Result<Self> {
+        let model = SuccessModel::load(path)
+            .with_context(|| format!("loading the probability model {}", path.display()))?;
+        let expected = format!("{part:?}");
+        if model.labeller.part != expected {
+            bail!(
+                "--model {} was learned for part `{}`, but the scenario's part is `{expected}`",
+                path.display(),
+                model.labeller.part
+            );
+        }
+        if !model.is_complete() {
+            bail!(
+                "--model {} is incomplete ({} pairs learned); finish it with `movegrasp learn`",
+                path.display(),
+                model.pairs.len()
+            );
+        }
+        let surface = model
+            .surface(sigma_r_m, sigma_phi_rad)
+            .with_context(|| format!("fitting rho_sigma from {}", path.display()))?;
+        let description = format!(
+            "learned model {} (part {}, sigma_r {:.1} mm, sigma_phi {:.1} deg, {} pairs)",
+            path.display(),
+            model.labeller.part,
+            sigma_r_m * 1e3,
+            sigma_phi_rad.to_degrees(),
+            model.pairs.len()
+        );
+        let sg_min_mps = surface.domain().0[0];
+        Ok(Self {
+            surface,
+            sg_min_mps,
+            description,
+        })
+    }
+}
+
+impl SuccessProbability for LearnedSurface {
+    /// Below the slowest learned S_g the surface's own continuation would rise without data;
+    /// rho is held at its value at the slowest learned speed instead, which is conservative
+    /// because success does not become less likely as the gripper slows.
+    fn evaluate(&self, sg_mps: f64, sc_mps: f64) -> (f64, [f64; 2]) {
+        if sg_mps < self.sg_min_mps {
+            let (rho, [_, d_sc]) = self.surface.value_and_gradient(self.sg_min_mps, sc_mps);
+            return (rho, [0.0, d_sc]);
+        }
+        self.surface.value_and_gradient(sg_mps, sc_mps)
+    }
+
+    fn describe(&self) -> String {
+        self.description.clone()
+    }
+}
