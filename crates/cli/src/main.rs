@@ -3,8 +3,8 @@
 
 mod bench_cmd;
 mod learn_cmd;
-mod probability_cmd;
 mod plan_cmd;
+mod probability_cmd;
 mod robot_cmd;
 mod sampling_cmd;
 mod simulate_cmd;

@@ -18,6 +18,7 @@ pub mod planner;
 pub mod probability;
 pub mod program;
 pub mod scenario;
+pub mod stomp;
 
 pub use error::PlanError;
 pub use planner::{PlanOutcome, PlanningProblem, Stage};

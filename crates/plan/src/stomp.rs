@@ -1,0 +1,622 @@
+//! STOMP (Kalakrishnan, Chitta, Theodorou, Pastor, Schaal, ICRA 2011) on the arm's motion over a
+//! free segment of the plan: [0, T1] (approach) or [T2, T] (retreat).
+//!
+//! The polynomial plan may swing the arm needlessly where no grasp constraint holds it; STOMP
+//! reshapes those segments by sampling, with no gradients needed. What the paper defines, and
+//! this module does:
+//! - the arm trajectory is discretised at `n` uniform timesteps;
+//! - each iteration draws `K` noisy copies theta + eps_k, eps_k ~ N(0, R^-1) per joint, where
+//!   R = A^T A and A is the finite-difference acceleration matrix, so the noise is smooth;
+//! - each copy gets a cost per timestep, S(k, i);
+//! - per timestep, P(k, i) = exp(-h (S(k, i) - min_k S) / (max_k S - min_k S)), normalised over k;
+//! - the raw update dtheta~_i = sum_k P(k, i) eps_k,i is smoothed by M, which is R^-1 with each
+//!   column scaled so its largest entry is 1/n, and added to theta;
+//! - it stops when the total cost Q(theta) stops changing (relative change below a tolerance for
+//!   `patience` iterations in a row) or at the iteration limit.
+//!
+//! Boundary states are kept exactly: the first two and the last two timesteps never move, so
+//! positions and finite-difference velocities at both ends are bit for bit those of the input
+//! (the grasp segment [T1, T2] that they join is untouched, and with it the probability
+//! guarantee). The base is not changed. The returned trajectory is the lowest-cost one seen, so
+//! STOMP never makes a segment worse by its own cost.
+
+use nalgebra::{DMatrix, DVector};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+use robot::{
+    BoxObstacle, CollisionModel, JointVector, KinematicsData, RobotModel, ARM_DOF, ARM_START,
+};
+
+/// Weights of the per-timestep cost terms. Units make each term comparable: a 1 cm
+/// collision shortfall costs as much as 0.1 rad/s of rate excess squared times 10.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct StompWeights {
+    /// Per metre of summed sphere-obstacle shortfall below the clearance margin. Default 1000.
+    pub obstacle: f64,
+    /// Per metre of summed self-collision shortfall below the clearance margin. Default 1000.
+    pub self_collision: f64,
+    /// Per rad^2 of squared distance into the last `joint_limit_band_rad` before a limit.
+    /// Default 100.
+    pub joint_limit: f64,
+    /// Per (rad/s)^2 of squared joint-rate excess over the rate limit. Default 100.
+    pub rate_excess: f64,
+    /// Per (rad/s^2)^2 of squared joint acceleration (the smoothness term, i.e. the paper's
+    /// control cost theta^T R theta spread over timesteps). Default 1e-3.
+    pub smoothness: f64,
+    /// Per (rad/s)^2 of squared joint rate: with fixed ends its minimum is the straight,
+    /// constant-speed joint path, so it is what shortens needless swings. Default 0.1.
+    pub velocity: f64,
+}
+
+impl Default for StompWeights {
+    fn default() -> Self {
+        Self {
+            obstacle: 1000.0,
+            self_collision: 1000.0,
+            joint_limit: 100.0,
+            rate_excess: 100.0,
+            smoothness: 1e-3,
+            velocity: 0.1,
+        }
+    }
+}
+
+/// Settings of [`refine`], with documented defaults.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct StompSettings {
+    /// Noisy rollouts per iteration (K). Default 10.
+    pub rollouts: usize,
+    /// Iteration limit. Default 200.
+    pub max_iterations: usize,
+    /// Standard deviation of the exploration noise at its widest point (rad). Default 0.2.
+    pub noise_stddev_rad: f64,
+    /// Factor applied to the noise every iteration, so late iterations refine. Default 0.995.
+    pub noise_decay: f64,
+    /// Sensitivity h of the probability weighting. Default 10 (the paper's value).
+    pub sensitivity: f64,
+    /// Converged when |dQ| / Q stays below this for `patience` iterations. Default 1e-4.
+    pub convergence_tolerance: f64,
+    /// Default 8.
+    pub patience: usize,
+    /// Spheres closer than this to an obstacle are penalised (m). Default 0.05.
+    pub clearance_margin_m: f64,
+    /// Spheres of two bodies closer than this are penalised (m). Default 0: the sphere model
+    /// of the UR5's compact wrist keeps some pairs within 1-2 cm in ordinary poses.
+    pub self_clearance_margin_m: f64,
+    /// Width of the band before each joint limit that is penalised (rad). Default 0.2.
+    pub joint_limit_band_rad: f64,
+    pub weights: StompWeights,
+    pub seed: u64,
+}
+
+impl Default for StompSettings {
+    fn default() -> Self {
+        Self {
+            rollouts: 10,
+            max_iterations: 200,
+            noise_stddev_rad: 0.2,
+            noise_decay: 0.995,
+            sensitivity: 10.0,
+            convergence_tolerance: 1e-4,
+            patience: 8,
+            clearance_margin_m: 0.05,
+            self_clearance_margin_m: 0.0,
+            joint_limit_band_rad: 0.2,
+            weights: StompWeights::default(),
+            seed: 0,
+        }
+    }
+}
+
+impl StompSettings {
+    /// Checks every field, naming the one out of range.
+    pub fn validate(&self) -> Result<(), StompError> {
+        let checks: [(&'static str, f64, bool, &'static str); 13] = [
+            (
+                "rollouts",
+                self.rollouts as f64,
+                (2..=1000).contains(&self.rollouts),
+                "2 to 1000",
+            ),
+            (
+                "max_iterations",
+                self.max_iterations as f64,
+                self.max_iterations <= 100_000,
+                "0 to 100000",
+            ),
+            (
+                "noise_stddev_rad",
+                self.noise_stddev_rad,
+                self.noise_stddev_rad > 0.0 && self.noise_stddev_rad <= 1.0,
+                "(0, 1]",
+            ),
+            (
+                "noise_decay",
+                self.noise_decay,
+                self.noise_decay > 0.0 && self.noise_decay <= 1.0,
+                "(0, 1]",
+            ),
+            (
+                "sensitivity",
+                self.sensitivity,
+                self.sensitivity > 0.0 && self.sensitivity <= 100.0,
+                "(0, 100]",
+            ),
+            (
+                "convergence_tolerance",
+                self.convergence_tolerance,
+                self.convergence_tolerance >= 0.0,
+                ">= 0",
+            ),
+            ("patience", self.patience as f64, self.patience >= 1, ">= 1"),
+            (
+                "clearance_margin_m",
+                self.clearance_margin_m,
+                self.clearance_margin_m >= 0.0,
+                ">= 0",
+            ),
+            (
+                "self_clearance_margin_m",
+                self.self_clearance_margin_m,
+                self.self_clearance_margin_m >= 0.0,
+                ">= 0",
+            ),
+            (
+                "joint_limit_band_rad",
+                self.joint_limit_band_rad,
+                self.joint_limit_band_rad >= 0.0,
+                ">= 0",
+            ),
+            (
+                "weights.obstacle",
+                self.weights.obstacle,
+                self.weights.obstacle >= 0.0,
+                ">= 0",
+            ),
+            (
+                "weights.rate_excess",
+                self.weights.rate_excess,
+                self.weights.rate_excess >= 0.0,
+                ">= 0",
+            ),
+            (
+                "weights.smoothness",
+                self.weights.smoothness,
+                self.weights.smoothness >= 0.0,
+                ">= 0",
+            ),
+        ];
+        let more = [
+            ("weights.self_collision", self.weights.self_collision),
+            ("weights.joint_limit", self.weights.joint_limit),
+            ("weights.velocity", self.weights.velocity),
+        ];
+        for (field, value, ok, allowed) in checks {
+            if !ok || !value.is_finite() {
+                return Err(StompError::BadSetting {
+                    field,
+                    value,
+                    allowed,
+                });
+            }
+        }
+        for (field, value) in more {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(StompError::BadSetting {
+                    field,
+                    value,
+                    allowed: ">= 0",
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum StompError {
+    #[error("STOMP setting {field} = {value} is out of range ({allowed})")]
+    BadSetting {
+        field: &'static str,
+        value: f64,
+        allowed: &'static str,
+    },
+    #[error("STOMP segment: {0}")]
+    BadSegment(String),
+}
+
+/// A free segment of the plan at uniform timesteps: the base pose (fixed) and the arm's joint
+/// values (to refine) at each.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArmSegment {
+    pub dt_s: f64,
+    pub base: Vec<[f64; 3]>,
+    pub arm: Vec<[f64; ARM_DOF]>,
+}
+
+/// What the segment must respect: robot, collision spheres, obstacles and rate limits.
+pub struct StompProblem<'a> {
+    pub model: &'a RobotModel,
+    pub collision: &'a CollisionModel,
+    pub obstacles: &'a [BoxObstacle],
+    /// Joint-rate limit per arm joint (rad/s).
+    pub rate_limits: [f64; ARM_DOF],
+}
+
+/// Per-segment figures for the plan's report.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct SegmentReport {
+    pub cost_before: f64,
+    pub cost_after: f64,
+    pub path_length_before_rad: f64,
+    pub path_length_after_rad: f64,
+    pub peak_rate_before_rad_s: f64,
+    pub peak_rate_after_rad_s: f64,
+    /// Smallest sphere-obstacle distance over the segment (m); infinite without obstacles.
+    pub clearance_before_m: f64,
+    pub clearance_after_m: f64,
+    pub iterations: usize,
+    pub converged: bool,
+}
+
+/// Timesteps held fixed at each end (positions and end velocities).
+const FIXED: usize = 2;
+
+/// STOMP on one segment. Deterministic for a given `settings.seed`.
+pub fn refine(
+    segment: &ArmSegment,
+    problem: &StompProblem,
+    settings: &StompSettings,
+) -> Result<(ArmSegment, SegmentReport), StompError> {
+    settings.validate()?;
+    let n = segment.arm.len();
+    check_segment(segment, problem)?;
+    let free = n - 2 * FIXED;
+    let mut scratch = Scratch::new(problem);
+    let initial_cost = scratch.total_cost(segment, &segment.arm, settings);
+    let before = summarize(segment, &segment.arm, problem, &mut scratch);
+    if free == 0 {
+        let report = report(before, before, initial_cost, initial_cost, 0, true);
+        return Ok((segment.clone(), report));
+    }
+
+    let smoothing = Smoothing::new(free);
+    let mut rng = ChaCha8Rng::seed_from_u64(settings.seed);
+    let mut theta = segment.arm.clone();
+    let (mut best, mut best_cost) = (theta.clone(), initial_cost);
+    let mut last_cost = initial_cost;
+    let mut calm = 0;
+    let mut iterations = 0;
+    let mut converged = false;
+    let mut stddev = settings.noise_stddev_rad;
+    let k_count = settings.rollouts;
+    // noise[k][j] is the free-point noise of joint j in rollout k.
+    let mut noise = vec![vec![DVector::zeros(free); ARM_DOF]; k_count];
+    let mut costs = vec![vec![0.0; n]; k_count];
+    let mut noisy = theta.clone();
+    while iterations < settings.max_iterations {
+        iterations += 1;
+        for k in 0..k_count {
+            for j in 0..ARM_DOF {
+                let z = DVector::from_fn(free, |_, _| StandardNormal.sample(&mut rng));
+                noise[k][j] = &smoothing.noise_factor * z * stddev;
+            }
+            for (i, point) in noisy.iter_mut().enumerate().take(n - FIXED).skip(FIXED) {
+                for j in 0..ARM_DOF {
+                    point[j] = theta[i][j] + noise[k][j][i - FIXED];
+                }
+            }
+            scratch.timestep_costs(segment, &noisy, settings, &mut costs[k]);
+        }
+        // Probability weighting per timestep, then the raw update per joint.
+        let mut raw = vec![DVector::zeros(free); ARM_DOF];
+        for i in 0..free {
+            let t = i + FIXED;
+            let (lo, hi) = costs
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), c| {
+                    (lo.min(c[t]), hi.max(c[t]))
+                });
+            let weights: Vec<f64> = if hi - lo > 1e-12 * hi.abs().max(1.0) {
+                costs
+                    .iter()
+                    .map(|c| (-settings.sensitivity * (c[t] - lo) / (hi - lo)).exp())
+                    .collect()
+            } else {
+                vec![1.0; k_count]
+            };
+            let total: f64 = weights.iter().sum();
+            for (j, raw_j) in raw.iter_mut().enumerate() {
+                raw_j[i] = (0..k_count)
+                    .map(|k| weights[k] / total * noise[k][j][i])
+                    .sum();
+            }
+        }
+        for (j, raw_j) in raw.iter().enumerate() {
+            let delta = &smoothing.m * raw_j;
+            for i in 0..free {
+                theta[i + FIXED][j] += delta[i];
+            }
+        }
+        let cost = scratch.total_cost(segment, &theta, settings);
+        if cost < best_cost {
+            best_cost = cost;
+            best.clone_from(&theta);
+        }
+        let change = (last_cost - cost).abs() / last_cost.abs().max(1e-12);
+        calm = if change < settings.convergence_tolerance {
+            calm + 1
+        } else {
+            0
+        };
+        last_cost = cost;
+        stddev *= settings.noise_decay;
+        if calm >= settings.patience {
+            converged = true;
+            break;
+        }
+    }
+    let refined = ArmSegment {
+        dt_s: segment.dt_s,
+        base: segment.base.clone(),
+        arm: best,
+    };
+    let after = summarize(segment, &refined.arm, problem, &mut scratch);
+    let report = report(
+        before,
+        after,
+        initial_cost,
+        best_cost,
+        iterations,
+        converged,
+    );
+    Ok((refined, report))
+}
+
+fn check_segment(segment: &ArmSegment, problem: &StompProblem) -> Result<(), StompError> {
+    let n = segment.arm.len();
+    if n < 2 * FIXED + 1 {
+        return Err(StompError::BadSegment(format!(
+            "{n} timesteps; at least {} are needed (two fixed at each end)",
+            2 * FIXED + 1
+        )));
+    }
+    if segment.base.len() != n {
+        return Err(StompError::BadSegment(format!(
+            "{} base poses for {n} arm timesteps",
+            segment.base.len()
+        )));
+    }
+    if !(segment.dt_s.is_finite() && segment.dt_s > 0.0) {
+        return Err(StompError::BadSegment(format!(
+            "dt_s = {} must be positive",
+            segment.dt_s
+        )));
+    }
+    let finite = segment
+        .arm
+        .iter()
+        .flatten()
+        .chain(segment.base.iter().flatten())
+        .all(|v| v.is_finite());
+    if !finite {
+        return Err(StompError::BadSegment("a joint value is not finite".into()));
+    }
+    if problem
+        .rate_limits
+        .iter()
+        .any(|r| !(r.is_finite() && *r > 0.0))
+    {
+        return Err(StompError::BadSegment(format!(
+            "rate limits {:?} must be positive",
+            problem.rate_limits
+        )));
+    }
+    Ok(())
+}
+
+/// The finite-difference smoothing of STOMP over the free timesteps.
+struct Smoothing {
+    /// Lower Cholesky factor of R^-1 scaled to unit largest variance: noise = factor * z.
+    noise_factor: DMatrix<f64>,
+    /// R^-1 with each column scaled so its largest entry is 1 / free.
+    m: DMatrix<f64>,
+}
+
+impl Smoothing {
+    fn new(free: usize) -> Self {
+        // Accelerations x[i-1] - 2 x[i] + x[i+1] at every timestep that touches a free point;
+        // the fixed points contribute constants, so only the free columns enter A.
+        let rows = free + 2;
+        let a = DMatrix::from_fn(rows, free, |r, c| {
+            // Row r is the acceleration centred on free index r - 1.
+            match r as i64 - 1 - c as i64 {
+                0 => -2.0,
+                1 | -1 => 1.0,
+                _ => 0.0,
+            }
+        });
+        let r = a.transpose() * &a;
+        let r_inv = r
+            .cholesky()
+            .expect("A^T A of the second-difference matrix is positive definite")
+            .inverse();
+        let max_variance = r_inv.diagonal().max();
+        let noise_factor = (&r_inv / max_variance)
+            .cholesky()
+            .expect("a scaled inverse of a positive definite matrix is positive definite")
+            .l();
+        let mut m = r_inv.clone();
+        for mut column in m.column_iter_mut() {
+            let peak = column.max();
+            column /= peak * free as f64;
+        }
+        Self { noise_factor, m }
+    }
+}
+
+struct Scratch<'a> {
+    problem: &'a StompProblem<'a>,
+    data: KinematicsData<f64>,
+    limits: [(f64, f64); ARM_DOF],
+}
+
+impl<'a> Scratch<'a> {
+    fn new(problem: &'a StompProblem<'a>) -> Self {
+        let joints = problem.model.joints();
+        Self {
+            problem,
+            data: problem.model.data(),
+            limits: std::array::from_fn(|j| {
+                (joints[ARM_START + j].lower, joints[ARM_START + j].upper)
+            }),
+        }
+    }
+
+    fn configuration(base: &[f64; 3], arm: &[f64; ARM_DOF]) -> JointVector<f64> {
+        let mut q = JointVector::zeros();
+        q.fixed_rows_mut::<3>(0).copy_from_slice(base);
+        q.fixed_rows_mut::<ARM_DOF>(ARM_START).copy_from_slice(arm);
+        q
+    }
+
+    /// Cost of every timestep of `arm` (the fixed ends included, for the total).
+    fn timestep_costs(
+        &mut self,
+        segment: &ArmSegment,
+        arm: &[[f64; ARM_DOF]],
+        s: &StompSettings,
+        out: &mut [f64],
+    ) {
+        let n = arm.len();
+        let dt = segment.dt_s;
+        let w = &s.weights;
+        for i in 0..n {
+            let q = Self::configuration(&segment.base[i], &arm[i]);
+            let (obstacle, own) = self.problem.collision.shortfall(
+                self.problem.model,
+                &q,
+                self.problem.obstacles,
+                s.clearance_margin_m,
+                s.self_clearance_margin_m,
+                &mut self.data,
+            );
+            let mut cost = w.obstacle * obstacle + w.self_collision * own;
+            for j in 0..ARM_DOF {
+                let (lo, hi) = self.limits[j];
+                let into_band = (lo + s.joint_limit_band_rad - arm[i][j])
+                    .max(arm[i][j] - (hi - s.joint_limit_band_rad))
+                    .max(0.0);
+                cost += w.joint_limit * into_band * into_band;
+                let rate = joint_rate(arm, i, j, dt);
+                let excess = (rate.abs() - self.problem.rate_limits[j]).max(0.0);
+                cost += w.rate_excess * excess * excess + w.velocity * rate * rate;
+                if i > 0 && i + 1 < n {
+                    let acc = (arm[i - 1][j] - 2.0 * arm[i][j] + arm[i + 1][j]) / (dt * dt);
+                    cost += w.smoothness * acc * acc;
+                }
+            }
+            out[i] = cost;
+        }
+    }
+
+    /// Q(theta): the summed timestep costs, times dt so it does not depend on the resolution.
+    fn total_cost(
+        &mut self,
+        segment: &ArmSegment,
+        arm: &[[f64; ARM_DOF]],
+        s: &StompSettings,
+    ) -> f64 {
+        let mut costs = vec![0.0; arm.len()];
+        self.timestep_costs(segment, arm, s, &mut costs);
+        costs.iter().sum::<f64>() * segment.dt_s
+    }
+}
+
+/// Finite-difference rate of joint `j` at timestep `i`: central inside, one-sided at the ends.
+fn joint_rate(arm: &[[f64; ARM_DOF]], i: usize, j: usize, dt: f64) -> f64 {
+    let n = arm.len();
+    if i == 0 {
+        (arm[1][j] - arm[0][j]) / dt
+    } else if i == n - 1 {
+        (arm[n - 1][j] - arm[n - 2][j]) / dt
+    } else {
+        (arm[i + 1][j] - arm[i - 1][j]) / (2.0 * dt)
+    }
+}
+
+#[derive(Clone, Copy)]
+struct Summary {
+    path_length_rad: f64,
+    peak_rate_rad_s: f64,
+    clearance_m: f64,
+}
+
+fn summarize(
+    segment: &ArmSegment,
+    arm: &[[f64; ARM_DOF]],
+    problem: &StompProblem,
+    scratch: &mut Scratch,
+) -> Summary {
+    let path = arm
+        .windows(2)
+        .map(|w| {
+            (0..ARM_DOF)
+                .map(|j| (w[1][j] - w[0][j]).powi(2))
+                .sum::<f64>()
+                .sqrt()
+        })
+        .sum();
+    let peak = (0..arm.len())
+        .flat_map(|i| (0..ARM_DOF).map(move |j| (i, j)))
+        .map(|(i, j)| joint_rate(arm, i, j, segment.dt_s).abs())
+        .fold(0.0, f64::max);
+    let clearance = arm
+        .iter()
+        .zip(&segment.base)
+        .map(|(a, b)| {
+            let q = Scratch::configuration(b, a);
+            problem
+                .collision
+                .clearance(
+                    problem.model,
+                    &q,
+                    problem.obstacles,
+                    0.0,
+                    0.0,
+                    &mut scratch.data,
+                )
+                .min_obstacle_m
+        })
+        .fold(f64::INFINITY, f64::min);
+    Summary {
+        path_length_rad: path,
+        peak_rate_rad_s: peak,
+        clearance_m: clearance,
+    }
+}
+
+fn report(
+    before: Summary,
+    after: Summary,
+    cost_before: f64,
+    cost_after: f64,
+    iterations: usize,
+    converged: bool,
+) -> SegmentReport {
+    SegmentReport {
+        cost_before,
+        cost_after,
+        path_length_before_rad: before.path_length_rad,
+        path_length_after_rad: after.path_length_rad,
+        peak_rate_before_rad_s: before.peak_rate_rad_s,
+        peak_rate_after_rad_s: after.peak_rate_rad_s,
+        clearance_before_m: before.clearance_m,
+        clearance_after_m: after.clearance_m,
+        iterations,
+        converged,
+    }
+}
