@@ -43,6 +43,13 @@ fn every_case_file_parses_and_bad_fields_are_named() {
     assert!(
         matches!(Scenario::from_toml_str(&bad), Err(PlanError::InvalidField { field, .. }) if field == "grasp.strategy")
     );
+    let bad = text.replace(
+        "collision_samples_per_interval = 30",
+        "collision_samples_per_interval = 1",
+    );
+    assert!(
+        matches!(Scenario::from_toml_str(&bad), Err(PlanError::InvalidField { field, value, .. }) if field == "discretisation.collision_samples_per_interval" && value == "1")
+    );
     let bad = text.replace("[part]", "[part]\ncolour = \"red\"");
     assert!(
         matches!(Scenario::from_toml_str(&bad), Err(PlanError::Parse { message }) if message.contains("colour"))
