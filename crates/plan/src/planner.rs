@@ -222,6 +222,15 @@ impl PlanningProblem {
             let j = &joints[robot::ARM_START + k];
             *l = (j.lower, j.upper);
         }
+        // Planning ranges (crate README, "Formulation"): the shoulder lift in [-pi, 0] keeps the
+        // upper arm above the shoulder's horizontal plane, clear of the base; the elbow in
+        // [-pi, pi] rules out the forearm folded back onto the base. Measured on case 1: with
+        // the full +-2 pi ranges stages 1-4 swung the upper arm through the base and stage 5
+        // could not recover.
+        let (lo, hi) = limits_rad[1];
+        limits_rad[1] = (lo.max(-std::f64::consts::PI), hi.min(0.0));
+        let (lo, hi) = limits_rad[2];
+        limits_rad[2] = (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI));
         let s = &scenario.start;
         let mut start = [0.0; DOF];
         start[0] = s.base_xy_m[0];
@@ -233,14 +242,12 @@ impl PlanningProblem {
                 return Err(PlanError::InvalidField {
                     field: format!("start.arm_rad[{k}]"),
                     value: s.arm_rad[k].to_string(),
-                    allowed: format!("[{lo}, {hi}] (the model's joint limits)"),
+                    allowed: format!(
+                        "[{lo}, {hi}] (the model's joint limits, shoulder lift within [-pi, 0] and elbow within [-pi, pi] for planning)"
+                    ),
                 });
             }
         }
-        let (lo, hi) = limits_rad[1];
-        limits_rad[1] = (lo.max(-std::f64::consts::PI), hi.min(0.0));
-        let (lo, hi) = limits_rad[2];
-        limits_rad[2] = (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI));
         let m = scenario.discretisation.samples_per_interval;
         let tol = &scenario.tolerances;
         let grasp_pose_world = scenario.grasp_pose_world();

@@ -194,3 +194,24 @@ fn case1_plan_passes_the_independent_check() {
     );
     assert!(m.duration_s > m.t2_s && m.t2_s > m.t1_s && m.t1_s > 0.0);
 }
+
+/// A start with the upper arm below the shoulder's horizontal plane is outside the planning
+/// range of the shoulder lift and is refused naming the field, before any solve.
+#[test]
+fn a_start_outside_the_planning_ranges_is_refused() {
+    let mut s = case(1);
+    s.start.arm_rad[1] = 0.5;
+    match problem(s) {
+        Err(PlanError::InvalidField {
+            field,
+            value,
+            allowed,
+        }) => {
+            assert_eq!(field, "start.arm_rad[1]");
+            assert_eq!(value, "0.5");
+            assert!(allowed.contains("shoulder lift"), "{allowed}");
+        }
+        Err(e) => panic!("expected an invalid-field error, got {e:?}"),
+        Ok(_) => panic!("expected an invalid-field error, got a problem"),
+    }
+}
