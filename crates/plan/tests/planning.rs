@@ -43,6 +43,13 @@ fn every_case_file_parses_and_bad_fields_are_named() {
     assert!(
         matches!(Scenario::from_toml_str(&bad), Err(PlanError::InvalidField { field, .. }) if field == "grasp.strategy")
     );
+    let bad = text.replace(
+        "collision_samples_per_interval = 30",
+        "collision_samples_per_interval = 1",
+    );
+    assert!(
+        matches!(Scenario::from_toml_str(&bad), Err(PlanError::InvalidField { field, value, .. }) if field == "discretisation.collision_samples_per_interval" && value == "1")
+    );
     let bad = text.replace("[part]", "[part]\ncolour = \"red\"");
     assert!(
         matches!(Scenario::from_toml_str(&bad), Err(PlanError::Parse { message }) if message.contains("colour"))
@@ -186,4 +193,25 @@ fn case1_plan_passes_the_independent_check() {
         m.rho
     );
     assert!(m.duration_s > m.t2_s && m.t2_s > m.t1_s && m.t1_s > 0.0);
+}
+
+/// A start with the upper arm below the shoulder's horizontal plane is outside the planning
+/// range of the shoulder lift and is refused naming the field, before any solve.
+#[test]
+fn a_start_outside_the_planning_ranges_is_refused() {
+    let mut s = case(1);
+    s.start.arm_rad[1] = 0.5;
+    match problem(s) {
+        Err(PlanError::InvalidField {
+            field,
+            value,
+            allowed,
+        }) => {
+            assert_eq!(field, "start.arm_rad[1]");
+            assert_eq!(value, "0.5");
+            assert!(allowed.contains("shoulder lift"), "{allowed}");
+        }
+        Err(e) => panic!("expected an invalid-field error, got {e:?}"),
+        Ok(_) => panic!("expected an invalid-field error, got a problem"),
+    }
 }
