@@ -81,3 +81,37 @@ fn bad_q_is_a_clear_error() {
         "/nonexistent.urdf",
     );
 }
+
+#[test]
+fn plan_refuses_a_model_learned_for_another_part() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = dir.path().join("p2.json");
+    let model = model.to_str().unwrap();
+    // One pair is enough to have a complete model file.
+    let out = movegrasp(&[
+        "learn", "--part", "P2", "--sg", "0.1", "--sc", "0.15", "--out", model,
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let scenario = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../assets/scenarios/case1.toml"
+    );
+    assert_fails_with(
+        &["plan", "--scenario", scenario, "--model", model],
+        "was learned for part `P2`, but the scenario's part is `P1`",
+    );
+    assert_fails_with(
+        &[
+            "plan",
+            "--scenario",
+            scenario,
+            "--model",
+            "/nonexistent/model.json",
+        ],
+        "/nonexistent/model.json",
+    );
+}
