@@ -203,20 +203,21 @@ impl CollisionModel {
                 file.version
             )));
         }
-        let mut spheres = Vec::with_capacity(file.spheres.len());
-        for (i, s) in file.spheres.iter().enumerate() {
-            let link = model.link(&s.link).ok_or_else(|| {
-                err(format!(
-                    "spheres[{i}].link = `{}` is not a link of the URDF",
-                    s.link
-                ))
-            })?;
+        // The link an entry is fixed to, and the movable joint that carries it.
+        let attach = |entry: String, name: &str| {
+            let link = model
+                .link(name)
+                .ok_or_else(|| err(format!("{entry}.link = `{name}` is not a link of the URDF")))?;
             let joint = link.parent_joint.ok_or_else(|| {
                 err(format!(
-                    "spheres[{i}].link = `{}` does not move with the robot",
-                    s.link
+                    "{entry}.link = `{name}` does not move with the robot"
                 ))
             })?;
+            Ok::<_, RobotError>((link, joint))
+        };
+        let mut spheres = Vec::with_capacity(file.spheres.len());
+        for (i, s) in file.spheres.iter().enumerate() {
+            let (link, joint) = attach(format!("spheres[{i}]"), &s.link)?;
             if !(s.radius_m.is_finite() && s.radius_m > 0.0)
                 || s.center_m.iter().any(|v| !v.is_finite())
             {
@@ -235,18 +236,7 @@ impl CollisionModel {
         }
         let mut boxes = Vec::with_capacity(file.boxes.len());
         for (i, b) in file.boxes.iter().enumerate() {
-            let link = model.link(&b.link).ok_or_else(|| {
-                err(format!(
-                    "boxes[{i}].link = `{}` is not a link of the URDF",
-                    b.link
-                ))
-            })?;
-            let joint = link.parent_joint.ok_or_else(|| {
-                err(format!(
-                    "boxes[{i}].link = `{}` does not move with the robot",
-                    b.link
-                ))
-            })?;
+            let (link, joint) = attach(format!("boxes[{i}]"), &b.link)?;
             let finite = b
                 .center_m
                 .iter()
