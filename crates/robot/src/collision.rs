@@ -472,12 +472,22 @@ impl CollisionModel {
                 }
             }
         }
-        for &(b, i) in &self.box_pairs {
-            let c = self.sphere_center(data, i);
-            let d = self.box_distance(data, b, &c).0 - self.spheres[i].radius_m;
-            own += (self_margin_m - d).max(0.0);
-        }
+        own += self
+            .box_pair_distances(data)
+            .map(|d| (self_margin_m - d).max(0.0))
+            .sum::<f64>();
         (obstacle, own)
+    }
+
+    /// Signed distance of every (box, sphere) self-collision pair, from the last kinematics call.
+    fn box_pair_distances<'a>(
+        &'a self,
+        data: &'a KinematicsData<f64>,
+    ) -> impl Iterator<Item = f64> + 'a {
+        self.box_pairs.iter().map(move |&(b, i)| {
+            let c = self.sphere_center(data, i);
+            self.box_distance(data, b, &c).0 - self.spheres[i].radius_m
+        })
     }
 
     /// Distances only (no gradients) at `q`: cheaper than the row functions.
@@ -512,9 +522,7 @@ impl CollisionModel {
             out.min_self_m = out.min_self_m.min(d);
             out.self_shortfall_m += (self_margin_m - d).max(0.0);
         }
-        for &(b, i) in &self.box_pairs {
-            let c = self.sphere_center(data, i);
-            let d = self.box_distance(data, b, &c).0 - self.spheres[i].radius_m;
+        for d in self.box_pair_distances(data) {
             out.min_self_m = out.min_self_m.min(d);
             out.self_shortfall_m += (self_margin_m - d).max(0.0);
         }
