@@ -4,9 +4,11 @@
 use std::path::Path;
 
 use anyhow::{bail, Context, Result};
-use learn::{SuccessModel, SuccessSurface};
+use learn::{RhoSettings, Sigma, SuccessModel, SuccessSurface};
 use plan::probability::SuccessProbability;
 use plan::scenario::PartKind;
+
+use crate::probability_cmd::fit_surface;
 
 /// rho_sigma(S_g, S_c) of a learned model file, fitted for one sigma.
 pub struct LearnedSurface {
@@ -37,8 +39,8 @@ impl LearnedSurface {
                 model.pairs.len()
             );
         }
-        let surface = model
-            .surface(sigma_r_m, sigma_phi_rad)
+        let sigma = Sigma::new(sigma_r_m, sigma_phi_rad)?;
+        let surface = fit_surface(&model, &sigma, &RhoSettings::default())
             .with_context(|| format!("fitting rho_sigma from {}", path.display()))?;
         let description = format!(
             "learned model {} (part {}, sigma_r {:.1} mm, sigma_phi {:.1} deg, {} pairs)",
