@@ -74,6 +74,7 @@ pub fn run(args: PlanArgs) -> Result<()> {
     let name = scenario.name.clone();
     let width = scenario.part.kind.width_at_grasp_m();
     let control_rate = scenario.discretisation.control_rate_hz;
+    let embedded_scenario = scenario.clone();
     let problem = match PlanningProblem::new(scenario, kinematics, probability) {
         Ok(p) => p,
         Err(e @ PlanError::Infeasible(_)) => return report_infeasible(&name, &e, args.json),
@@ -112,6 +113,7 @@ pub fn run(args: PlanArgs) -> Result<()> {
             let file = TrajectoryFile {
                 version: TRAJECTORY_FILE_VERSION,
                 summary: summary.clone(),
+                scenario: embedded_scenario,
                 polynomial: poly.clone(),
                 trajectory: sampled.clone(),
             };

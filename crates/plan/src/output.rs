@@ -10,7 +10,7 @@ use crate::error::PlanError;
 use crate::parametrisation::{PolynomialTrajectory, DOF};
 use crate::scenario::GRIPPER_FULL_OPENING_M;
 
-pub const TRAJECTORY_FILE_VERSION: u32 = 1;
+pub const TRAJECTORY_FILE_VERSION: u32 = 2;
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct TrajectorySample {
@@ -277,6 +277,10 @@ impl PlanSummary {
 pub struct TrajectoryFile {
     pub version: u32,
     pub summary: PlanSummary,
+    /// The validated scenario the plan solved (robot paths resolved), so that a consumer such as
+    /// physics verification knows the part, its pose, the grasp strategy and sigma without the
+    /// scenario file.
+    pub scenario: crate::scenario::Scenario,
     pub polynomial: PolynomialTrajectory,
     pub trajectory: SampledTrajectory,
 }
