@@ -17,6 +17,8 @@ pub struct BenchArgs {
 enum BenchWhat {
     /// Grasp rollouts on the fixed mix of `sim::cases::bench_mix` (540 rollouts).
     Sim(SimBenchArgs),
+    /// Planning time of the sequential method per paper case, on one core.
+    Plan(crate::bench_plan_cmd::PlanBenchArgs),
 }
 
 #[derive(clap::Args)]
@@ -79,6 +81,7 @@ fn median(values: &[f64]) -> f64 {
 pub fn run(args: BenchArgs) -> Result<()> {
     match args.what {
         BenchWhat::Sim(a) => bench_sim(a),
+        BenchWhat::Plan(a) => crate::bench_plan_cmd::run(a),
     }
 }
 

@@ -1,0 +1,234 @@
+//! `movegrasp bench plan`: planning time of the sequential method per case, on one core.
+//!
+//! Each repetition plans the case from scratch (first seed, five stages, the retries the
+//! planner's policy runs, the independent 1 kHz check), inside a one-thread rayon pool, and the
+//! median wall time over the repetitions is the figure. The per-stage times, iterations and
+//! attempts are those of the last repetition (the planner is deterministic: every repetition
+//! runs the same iterations).
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Instant;
+
+use anyhow::{bail, Context, Result};
+use plan::kinematics::Kinematics;
+use plan::planner::StageRecord;
+use plan::probability::{LogisticStandIn, SuccessProbability};
+use plan::scenario::SolverBackend;
+use plan::{PlanningProblem, Scenario};
+use serde::Serialize;
+
+#[derive(clap::Args)]
+pub struct PlanBenchArgs {
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
+    /// Paper cases to plan (assets/scenarios/case<N>.toml), comma separated.
+    #[arg(long, value_delimiter = ',', default_value = "1,2,3,4,5,6")]
+    cases: Vec<u32>,
+    /// Repetitions per case; the median planning time is reported.
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=50))]
+    repeats: u32,
+    /// Folder of the case files.
+    #[arg(long, default_value = "assets/scenarios")]
+    scenarios: PathBuf,
+    /// Primary backend (default: the scenario's).
+    #[arg(long, value_parser = ["ipopt", "slsqp"])]
+    backend: Option<String>,
+}
+
+#[derive(Serialize)]
+struct StageFigures {
+    stage: usize,
+    name: String,
+    converged: bool,
+    solve_time_s: f64,
+    /// Summed over the stage's attempts (Ipopt iterations, SLSQP evaluations).
+    iterations: usize,
+    attempts: Vec<String>,
+    refined_samples: usize,
+}
+
+#[derive(Serialize)]
+struct CaseFigures {
+    case: u32,
+    planned: bool,
+    method: String,
+    #[serde(rename = "T_s")]
+    duration_s: Option<f64>,
+    check_passed: bool,
+    /// Median wall time of `solve_sequential` over the repetitions (seed, stages, retries, check).
+    planning_time_s: f64,
+    planning_time_runs_s: Vec<f64>,
+    /// Sum of the stage records' solve times (both sequences when the retry ran).
+    stages_time_s: f64,
+    /// Planning time outside the NLP solves: first seed, collision sample refinement scans, the
+    /// independent check.
+    other_time_s: f64,
+    iterations: usize,
+    stages: Vec<StageFigures>,
+    /// Stages of the first sequence when the arm re-seeded retry ran.
+    retried_stages: Vec<StageFigures>,
+}
+
+#[derive(Serialize)]
+struct PlanBenchReport {
+    threads: usize,
+    repeats: u32,
+    cases: Vec<CaseFigures>,
+    /// Median over the cases of their median planning time.
+    median_planning_time_s: f64,
+}
+
+fn median(values: &[f64]) -> f64 {
+    let mut v = values.to_vec();
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn stage_figures(records: &[StageRecord]) -> Vec<StageFigures> {
+    records
+        .iter()
+        .map(|r| StageFigures {
+            stage: r.stage,
+            name: r.name.clone(),
+            converged: r.converged,
+            solve_time_s: r.solve_time_s,
+            iterations: r.attempts.iter().map(|a| a.iterations).sum(),
+            attempts: r
+                .attempts
+                .iter()
+                .map(|a| format!("{}:{:?}:{}", a.backend, a.status, a.iterations))
+                .collect(),
+            refined_samples: r.refined_samples,
+        })
+        .collect()
+}
+
+fn bench_case(args: &PlanBenchArgs, case: u32) -> Result<CaseFigures> {
+    let path = args.scenarios.join(format!("case{case}.toml"));
+    let mut scenario =
+        Scenario::from_file(&path).with_context(|| format!("loading {}", path.display()))?;
+    if let Some(b) = &args.backend {
+        scenario.solver.backend = if b == "slsqp" {
+            SolverBackend::Slsqp
+        } else {
+            SolverBackend::Ipopt
+        };
+    }
+    let kinematics = Kinematics::for_scenario(&scenario.robot)
+        .context("loading the robot (scenario field robot)")?;
+    let probability: Arc<dyn SuccessProbability> =
+        Arc::new(LogisticStandIn::for_uncertainty(&scenario.uncertainty));
+    let problem = PlanningProblem::new(scenario, kinematics, probability)
+        .with_context(|| format!("case {case}: building the planning problem"))?;
+    let mut runs = Vec::new();
+    let mut last = None;
+    for _ in 0..args.repeats {
+        let t = Instant::now();
+        let outcome = problem
+            .solve_sequential()
+            .with_context(|| format!("case {case}: planning"))?;
+        runs.push(t.elapsed().as_secs_f64());
+        last = Some(outcome);
+    }
+    let outcome = last.context("no repetition")?;
+    let stages_time_s: f64 = outcome
+        .stages
+        .iter()
+        .chain(&outcome.retried_stages)
+        .map(|s| s.solve_time_s)
+        .sum();
+    let iterations = outcome
+        .stages
+        .iter()
+        .chain(&outcome.retried_stages)
+        .flat_map(|s| &s.attempts)
+        .map(|a| a.iterations)
+        .sum();
+    let planning_time_s = median(&runs);
+    Ok(CaseFigures {
+        case,
+        planned: outcome.succeeded,
+        method: outcome.method.clone(),
+        duration_s: outcome.metrics.as_ref().map(|m| m.duration_s),
+        check_passed: outcome.check.as_ref().is_some_and(|c| c.passed),
+        planning_time_s,
+        planning_time_runs_s: runs,
+        stages_time_s,
+        other_time_s: planning_time_s - stages_time_s,
+        iterations,
+        stages: stage_figures(&outcome.stages),
+        retried_stages: stage_figures(&outcome.retried_stages),
+    })
+}
+
+pub fn run(args: PlanBenchArgs) -> Result<()> {
+    if args.cases.is_empty() {
+        bail!("--cases is empty: allowed a comma-separated list of 1..=6");
+    }
+    if let Some(bad) = args.cases.iter().find(|c| !(1..=6).contains(*c)) {
+        bail!("--cases contains {bad}: allowed 1..=6 (the paper's cases)");
+    }
+    // One core: the planner's own parallelism (if any) runs on this single-thread pool.
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .context("building the one-thread pool")?;
+    let cases = pool.install(|| {
+        args.cases
+            .iter()
+            .map(|&c| bench_case(&args, c))
+            .collect::<Result<Vec<_>>>()
+    })?;
+    let report = PlanBenchReport {
+        threads: 1,
+        repeats: args.repeats,
+        median_planning_time_s: median(
+            &cases.iter().map(|c| c.planning_time_s).collect::<Vec<_>>(),
+        ),
+        cases,
+    };
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+        return Ok(());
+    }
+    println!(
+        "sequential planning on {} thread, median of {} repetitions",
+        report.threads, report.repeats
+    );
+    println!(
+        "{:>4} {:>7} {:>9} {:>6} {:>10} {:>8} {:>8} {:>6}  stage times (s)",
+        "case", "planned", "T (s)", "check", "time (s)", "NLP (s)", "other", "iters"
+    );
+    for c in &report.cases {
+        let stages: Vec<String> = c
+            .retried_stages
+            .iter()
+            .chain(&c.stages)
+            .map(|s| format!("{:.2}", s.solve_time_s))
+            .collect();
+        println!(
+            "{:>4} {:>7} {:>9} {:>6} {:>10.3} {:>8.3} {:>8.3} {:>6}  {}{}",
+            c.case,
+            c.planned,
+            c.duration_s.map_or("-".into(), |t| format!("{t:.2}")),
+            c.check_passed,
+            c.planning_time_s,
+            c.stages_time_s,
+            c.other_time_s,
+            c.iterations,
+            if c.retried_stages.is_empty() {
+                ""
+            } else {
+                "(retry) "
+            },
+            stages.join(" ")
+        );
+    }
+    println!(
+        "median planning time over the cases: {:.3} s",
+        report.median_planning_time_s
+    );
+    Ok(())
+}
