@@ -5,7 +5,10 @@
 use std::sync::{Arc, Mutex};
 
 use nalgebra::{Isometry3, SMatrix};
-use robot::{BoxObstacle, CollisionModel, JointVector, KinematicsData, RobotModel, SignedDistance};
+use robot::{
+    BoxObstacle, CollisionModel, DistanceBuffers, DistanceValue, JointVector, KinematicsData,
+    RobotModel, SignedDistance,
+};
 
 use crate::parametrisation::DOF;
 
@@ -19,7 +22,13 @@ pub struct TcpJacobian {
 pub struct Kinematics {
     model: Arc<RobotModel>,
     collision: Arc<CollisionModel>,
-    pool: Arc<Mutex<Vec<KinematicsData<f64>>>>,
+    pool: Arc<Mutex<Vec<Scratch>>>,
+}
+
+/// One thread's scratch: kinematics data and the distance buffers.
+struct Scratch {
+    data: KinematicsData<f64>,
+    distances: DistanceBuffers,
 }
 
 impl Kinematics {
@@ -60,14 +69,21 @@ impl Kinematics {
         &self.collision
     }
 
-    fn with_data<R>(&self, f: impl FnOnce(&mut KinematicsData<f64>) -> R) -> R {
+    fn with_scratch<R>(&self, f: impl FnOnce(&mut Scratch) -> R) -> R {
         let taken = self.pool.lock().ok().and_then(|mut p| p.pop());
-        let mut data = taken.unwrap_or_else(|| self.model.data::<f64>());
-        let r = f(&mut data);
+        let mut scratch = taken.unwrap_or_else(|| Scratch {
+            data: self.model.data::<f64>(),
+            distances: DistanceBuffers::default(),
+        });
+        let r = f(&mut scratch);
         if let Ok(mut p) = self.pool.lock() {
-            p.push(data);
+            p.push(scratch);
         }
         r
+    }
+
+    fn with_data<R>(&self, f: impl FnOnce(&mut KinematicsData<f64>) -> R) -> R {
+        self.with_scratch(|s| f(&mut s.data))
     }
 
     pub fn tcp_pose_and_jacobian(&self, q: &[f64; DOF]) -> TcpJacobian {
@@ -101,6 +117,34 @@ impl Kinematics {
                 .obstacle_distances(&self.model, &qv, obstacles, data, obstacle_out);
             self.collision
                 .self_distances(&self.model, &qv, data, self_out);
+        })
+    }
+
+    /// Every collision distance at `q`, values only (one kinematics call), handed to `f`
+    /// together with a function that gives the joint gradient of any of them: the collision
+    /// values need no gradients, and the rows' partials form each sphere's point Jacobian once.
+    pub fn with_distance_values<R>(
+        &self,
+        q: &[f64; DOF],
+        obstacles: &[BoxObstacle],
+        f: impl FnOnce(&DistanceBuffers, &dyn Fn(&DistanceValue) -> [f64; DOF]) -> R,
+    ) -> R {
+        let qv = JointVector::from_column_slice(q);
+        self.with_scratch(|s| {
+            self.collision.distance_values(
+                &self.model,
+                &qv,
+                obstacles,
+                &mut s.data,
+                &mut s.distances,
+            );
+            let (data, buffers) = (&s.data, &s.distances);
+            let gradient = |d: &DistanceValue| -> [f64; DOF] {
+                self.collision
+                    .distance_gradient(&self.model, data, buffers, d)
+                    .into()
+            };
+            f(&s.distances, &gradient)
         })
     }
 }

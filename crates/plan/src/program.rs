@@ -1,7 +1,7 @@
 //! A trajectory program: minimise T over the decision vector subject to a list of constraint
 //! groups. This is the NLP one refinement stage (or the no-sequencing baseline) hands a solver.
 
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 
 use crate::groups::ConstraintGroup;
 use crate::nlp::NlpProblem;
@@ -23,6 +23,32 @@ pub struct TrajectoryProgram {
     row_offsets: Vec<usize>,
     /// Per group, per row: the structural columns.
     sparsity: Vec<Vec<Vec<usize>>>,
+    /// The last decision vector evaluated and what was computed there.
+    cache: Mutex<EvaluationCache>,
+}
+
+/// Both solvers ask for the rows and the Jacobian at the same x in separate calls (Ipopt's
+/// eval_g then eval_jac_g; SLSQP once per constraint block, i.e. twice per x), and every row
+/// needs the kinematics of its samples: the program evaluates each x once and serves the
+/// repeated calls from here.
+#[derive(Default)]
+struct EvaluationCache {
+    x: Vec<f64>,
+    values: Option<Vec<f64>>,
+    jacobian: Option<Vec<f64>>,
+    /// Scratch for one group's dense Jacobian.
+    dense: Vec<f64>,
+}
+
+impl EvaluationCache {
+    fn at(&mut self, x: &[f64]) {
+        if self.x != x {
+            self.x.clear();
+            self.x.extend_from_slice(x);
+            self.values = None;
+            self.jacobian = None;
+        }
+    }
 }
 
 impl TrajectoryProgram {
@@ -38,6 +64,7 @@ impl TrajectoryProgram {
             bounds,
             row_offsets,
             sparsity,
+            cache: Mutex::default(),
         }
     }
 
@@ -103,10 +130,17 @@ impl NlpProblem for TrajectoryProgram {
     }
 
     fn constraints(&self, x: &[f64], values: &mut [f64]) {
+        let mut cache = self.cache.lock().unwrap_or_else(|p| p.into_inner());
+        cache.at(x);
+        if let Some(v) = &cache.values {
+            values.copy_from_slice(v);
+            return;
+        }
         for (k, g) in self.groups.iter().enumerate() {
             let (a, b) = (self.row_offsets[k], self.row_offsets[k + 1]);
             g.evaluate(x, &mut values[a..b], None);
         }
+        cache.values = Some(values.to_vec());
     }
 
     fn jacobian_structure(&self) -> Vec<(usize, usize)> {
@@ -122,13 +156,22 @@ impl NlpProblem for TrajectoryProgram {
     }
 
     fn jacobian_values(&self, x: &[f64], values: &mut [f64]) {
+        let mut guard = self.cache.lock().unwrap_or_else(|p| p.into_inner());
+        let cache = &mut *guard;
+        cache.at(x);
+        if let Some(j) = &cache.jacobian {
+            values.copy_from_slice(j);
+            return;
+        }
         let n = self.layout.len();
+        let mut rows = vec![0.0; self.num_constraints()];
         let mut at = 0;
         for (k, g) in self.groups.iter().enumerate() {
-            let m = g.num_rows();
-            let mut rows = vec![0.0; m];
-            let mut dense = vec![0.0; m * n];
-            g.evaluate(x, &mut rows, Some(&mut dense));
+            let (a, b) = (self.row_offsets[k], self.row_offsets[k + 1]);
+            let m = b - a;
+            cache.dense.resize(m * n, 0.0);
+            let dense = &mut cache.dense[..m * n];
+            g.evaluate(x, &mut rows[a..b], Some(dense));
             for r in 0..m {
                 for &c in &self.sparsity[k][r] {
                     values[at] = dense[r * n + c];
@@ -136,5 +179,7 @@ impl NlpProblem for TrajectoryProgram {
                 }
             }
         }
+        cache.values = Some(rows);
+        cache.jacobian = Some(values.to_vec());
     }
 }

@@ -4,12 +4,13 @@
 //! Spheres keep every distance and gradient smooth and cheap (a point Jacobian per sphere), which
 //! is what an NLP with collision rows at every time sample needs.
 
+use std::cell::OnceCell;
 use std::path::Path;
 
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::{JointVector, KinematicsData, RobotError, RobotModel};
+use crate::{JointVector, KinematicsData, PointJacobian, RobotError, RobotModel};
 
 const BUILTIN_COLLISION: &str = include_str!("../../../assets/robots/mobile_ur5.collision.toml");
 const FORMAT_VERSION: u32 = 1;
@@ -103,6 +104,35 @@ pub struct SignedDistance {
     /// Index of the obstacle, second sphere or box, as `partner` says.
     pub other: usize,
     pub partner: Partner,
+}
+
+/// A signed distance without its gradient: the value and the unit direction along which it
+/// grows, from which [`CollisionModel::distance_gradient`] builds the gradient on demand: the
+/// constraint values of an NLP and a dense check need no gradients at all.
+#[derive(Clone, Copy, Debug)]
+pub struct DistanceValue {
+    pub value_m: f64,
+    /// Index of the robot sphere.
+    pub sphere: usize,
+    /// Index of the obstacle, second sphere or box, as `partner` says.
+    pub other: usize,
+    pub partner: Partner,
+    /// World unit vector: the obstacle's outward normal at the sphere centre, the direction
+    /// from the second sphere to the first, or the box's outward normal at the sphere centre.
+    pub normal: Vector3<f64>,
+}
+
+/// Reusable buffers of [`CollisionModel::distance_values`] (one per thread in flight): sphere
+/// centres, the distances of the last call and, once a gradient is asked for, the point
+/// Jacobian of every sphere at that configuration.
+#[derive(Clone, Debug, Default)]
+pub struct DistanceBuffers {
+    centers: Vec<Vector3<f64>>,
+    jacobians: OnceCell<Vec<PointJacobian<f64>>>,
+    /// Sphere-obstacle distances, sphere-major (sphere i, obstacle k at i * obstacles + k).
+    pub obstacle: Vec<DistanceValue>,
+    /// Self pairs, then (box, sphere) pairs, in the order of [`CollisionModel::self_pairs`].
+    pub own: Vec<DistanceValue>,
 }
 
 #[derive(Clone, Debug)]
@@ -358,20 +388,15 @@ impl CollisionModel {
         out: &mut Vec<SignedDistance>,
     ) {
         model.tcp_pose_and_jacobian(q, data);
-        for (i, s) in self.spheres.iter().enumerate() {
-            let c = self.sphere_center(data, i);
-            let jac = model.point_jacobian(data, s.joint, &c);
-            for (k, obstacle) in obstacles.iter().enumerate() {
-                let (d, n) = obstacle.signed_distance(&c);
-                out.push(SignedDistance {
-                    value_m: d - s.radius_m,
-                    gradient: jac.transpose() * n,
-                    sphere: i,
-                    other: k,
-                    partner: Partner::Obstacle,
-                });
-            }
-        }
+        let mut buffers = DistanceBuffers::default();
+        self.fill_centers(data, &mut buffers);
+        self.obstacle_values(obstacles, &mut buffers);
+        out.extend(
+            buffers
+                .obstacle
+                .iter()
+                .map(|v| self.with_gradient(model, data, &buffers, v)),
+        );
     }
 
     /// Signed distance between the spheres of non-adjacent bodies, appended to `out`.
@@ -383,36 +408,135 @@ impl CollisionModel {
         out: &mut Vec<SignedDistance>,
     ) {
         model.tcp_pose_and_jacobian(q, data);
+        let mut buffers = DistanceBuffers::default();
+        self.fill_centers(data, &mut buffers);
+        self.self_values(data, &mut buffers);
+        out.extend(
+            buffers
+                .own
+                .iter()
+                .map(|v| self.with_gradient(model, data, &buffers, v)),
+        );
+    }
+
+    /// Every sphere-obstacle and self-collision distance at `q`, without gradients, into
+    /// `buffers` (one kinematics call, each sphere centre computed once). The same values as
+    /// [`Self::obstacle_distances`] and [`Self::self_distances`], in the same order;
+    /// [`Self::distance_gradient`] gives the gradient of any of them until the next call on
+    /// `data` and `buffers`.
+    pub fn distance_values(
+        &self,
+        model: &RobotModel,
+        q: &JointVector<f64>,
+        obstacles: &[BoxObstacle],
+        data: &mut KinematicsData<f64>,
+        buffers: &mut DistanceBuffers,
+    ) {
+        model.tcp_pose_and_jacobian(q, data);
+        self.fill_centers(data, buffers);
+        self.obstacle_values(obstacles, buffers);
+        self.self_values(data, buffers);
+    }
+
+    /// Sphere-obstacle distances, sphere-major, into `buffers.obstacle` (centres already
+    /// filled).
+    fn obstacle_values(&self, obstacles: &[BoxObstacle], buffers: &mut DistanceBuffers) {
+        buffers.obstacle.clear();
+        for (i, s) in self.spheres.iter().enumerate() {
+            let c = buffers.centers[i];
+            for (k, obstacle) in obstacles.iter().enumerate() {
+                let (d, n) = obstacle.signed_distance(&c);
+                buffers.obstacle.push(DistanceValue {
+                    value_m: d - s.radius_m,
+                    sphere: i,
+                    other: k,
+                    partner: Partner::Obstacle,
+                    normal: n,
+                });
+            }
+        }
+    }
+
+    /// Gradient w.r.t. the joint values of a distance from the last [`Self::distance_values`]
+    /// call on `data` and `buffers`. The point Jacobian of each sphere is formed once per call
+    /// (on the first gradient asked for), not once per pair; the arithmetic is that of
+    /// [`Self::obstacle_distances`] and [`Self::self_distances`] term for term, so the
+    /// gradients are the same to the bit and a solver run gives the same iterates.
+    pub fn distance_gradient(
+        &self,
+        model: &RobotModel,
+        data: &KinematicsData<f64>,
+        buffers: &DistanceBuffers,
+        d: &DistanceValue,
+    ) -> JointVector<f64> {
+        let jacobians = buffers.jacobians.get_or_init(|| {
+            (0..self.spheres.len())
+                .map(|i| model.point_jacobian(data, self.spheres[i].joint, &buffers.centers[i]))
+                .collect()
+        });
+        let js = &jacobians[d.sphere];
+        match d.partner {
+            Partner::Obstacle => js.transpose() * d.normal,
+            Partner::Sphere => (js - jacobians[d.other]).transpose() * d.normal,
+            // The distance changes with the sphere's velocity relative to the box-fixed point at c.
+            Partner::Box => {
+                let c = &buffers.centers[d.sphere];
+                let jb = model.point_jacobian(data, self.boxes[d.other].joint, c);
+                (js - jb).transpose() * d.normal
+            }
+        }
+    }
+
+    fn with_gradient(
+        &self,
+        model: &RobotModel,
+        data: &KinematicsData<f64>,
+        buffers: &DistanceBuffers,
+        d: &DistanceValue,
+    ) -> SignedDistance {
+        SignedDistance {
+            value_m: d.value_m,
+            gradient: self.distance_gradient(model, data, buffers, d),
+            sphere: d.sphere,
+            other: d.other,
+            partner: d.partner,
+        }
+    }
+
+    /// Sphere centres of the last kinematics call on `data`; forgets the point Jacobians of
+    /// the previous configuration.
+    fn fill_centers(&self, data: &KinematicsData<f64>, buffers: &mut DistanceBuffers) {
+        buffers.jacobians.take();
+        let centers = &mut buffers.centers;
+        centers.clear();
+        centers.extend((0..self.spheres.len()).map(|i| self.sphere_center(data, i)));
+    }
+
+    /// Self pairs, then box pairs, into `buffers.own` (centres already filled).
+    fn self_values(&self, data: &KinematicsData<f64>, buffers: &mut DistanceBuffers) {
+        buffers.own.clear();
         for &(i, j) in &self.self_pairs {
             let (a, b) = (&self.spheres[i], &self.spheres[j]);
-            let (ca, cb) = (self.sphere_center(data, i), self.sphere_center(data, j));
-            let d = ca - cb;
+            let d = buffers.centers[i] - buffers.centers[j];
             let norm = d.norm();
             // Coincident centres have no direction; any unit vector is a valid subgradient.
             let u = if norm > 0.0 { d / norm } else { Vector3::z() };
-            let ja = model.point_jacobian(data, a.joint, &ca);
-            let jb = model.point_jacobian(data, b.joint, &cb);
-            out.push(SignedDistance {
+            buffers.own.push(DistanceValue {
                 value_m: norm - a.radius_m - b.radius_m,
-                gradient: (ja - jb).transpose() * u,
                 sphere: i,
                 other: j,
                 partner: Partner::Sphere,
+                normal: u,
             });
         }
         for &(b, i) in &self.box_pairs {
-            let s = &self.spheres[i];
-            let c = self.sphere_center(data, i);
-            let (d, n) = self.box_distance(data, b, &c);
-            // The distance changes with the sphere's velocity relative to the box-fixed point at c.
-            let js = model.point_jacobian(data, s.joint, &c);
-            let jb = model.point_jacobian(data, self.boxes[b].joint, &c);
-            out.push(SignedDistance {
-                value_m: d - s.radius_m,
-                gradient: (js - jb).transpose() * n,
+            let (d, n) = self.box_distance(data, b, &buffers.centers[i]);
+            buffers.own.push(DistanceValue {
+                value_m: d - self.spheres[i].radius_m,
                 sphere: i,
                 other: b,
                 partner: Partner::Box,
+                normal: n,
             });
         }
     }

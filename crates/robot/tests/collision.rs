@@ -3,7 +3,7 @@
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use robot::{BoxObstacle, CollisionModel, JointVector, RobotError, RobotModel, DOF};
+use robot::{BoxObstacle, CollisionModel, JointVector, Partner, RobotError, RobotModel, DOF};
 
 fn table() -> BoxObstacle {
     BoxObstacle {
@@ -239,4 +239,56 @@ fn upper_arm_over_the_base_deck_is_clear_and_lying_on_it_is_not() {
         .map(|d| d.value_m)
         .fold(f64::INFINITY, f64::min);
     assert!(min < 0.0, "{min}");
+}
+
+/// The on-demand gradients are the per-pair formula (J_a - J_b)^T n of the point Jacobians,
+/// to the bit (the planner's iterates must not depend on how the gradients are organised), and
+/// the values and order are those of the full queries.
+#[test]
+fn distance_values_and_gradients_on_demand_match_the_per_pair_formula() {
+    let model = RobotModel::builtin();
+    let spheres = CollisionModel::builtin(&model);
+    assert!(!spheres.boxes().is_empty());
+    let obstacles = [table()];
+    let mut data = model.data();
+    let mut buffers = robot::DistanceBuffers::default();
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    for _ in 0..5 {
+        let q = JointVector::from_fn(|i, _| match i {
+            0 | 1 => rng.gen_range(-0.5..0.5),
+            _ => rng.gen_range(-3.0..3.0),
+        });
+        let (mut obs, mut own) = (Vec::new(), Vec::new());
+        spheres.obstacle_distances(&model, &q, &obstacles, &mut data, &mut obs);
+        spheres.self_distances(&model, &q, &mut data, &mut own);
+        spheres.distance_values(&model, &q, &obstacles, &mut data, &mut buffers);
+        assert_eq!(buffers.obstacle.len(), obs.len());
+        assert_eq!(buffers.own.len(), own.len());
+        let all = buffers.obstacle.iter().chain(&buffers.own);
+        for (v, full) in all.zip(obs.iter().chain(&own)) {
+            assert_eq!(
+                (v.sphere, v.other, v.partner),
+                (full.sphere, full.other, full.partner)
+            );
+            assert_eq!(v.value_m, full.value_m);
+            let s = &spheres.spheres()[v.sphere];
+            let c = spheres.sphere_center(&data, v.sphere);
+            let js = model.point_jacobian(&data, s.joint, &c);
+            let expected = match v.partner {
+                Partner::Obstacle => js.transpose() * v.normal,
+                Partner::Sphere => {
+                    let b = &spheres.spheres()[v.other];
+                    let cb = spheres.sphere_center(&data, v.other);
+                    (js - model.point_jacobian(&data, b.joint, &cb)).transpose() * v.normal
+                }
+                Partner::Box => {
+                    let joint = spheres.boxes()[v.other].joint;
+                    (js - model.point_jacobian(&data, joint, &c)).transpose() * v.normal
+                }
+            };
+            let g = spheres.distance_gradient(&model, &data, &buffers, v);
+            assert_eq!(g, expected);
+            assert_eq!(full.gradient, expected);
+        }
+    }
 }

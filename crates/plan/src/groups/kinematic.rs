@@ -2,7 +2,7 @@
 //! [T1, T2], the grasping area A_g and collisions.
 
 use nalgebra::{Isometry3, Matrix3, Vector3, Vector6};
-use robot::SignedDistance;
+use robot::DistanceValue;
 
 use super::{point_group_violation, ConstraintGroup, PointConstraint, PointRows};
 use crate::kinematics::{Kinematics, TcpJacobian};
@@ -213,17 +213,37 @@ impl PointConstraint for GraspVelocity {
             }
         }
     }
+    fn evaluate_values(&self, q: &[f64; DOF], qd: &[f64; DOF], sg: f64, out: &mut PointRows) {
+        let TcpJacobian { jacobian: jac, .. } = self.kinematics.tcp_pose_and_jacobian(q);
+        let twist = jac * nalgebra::SVector::<f64, DOF>::from_column_slice(qd);
+        for k in 0..6 {
+            let target = if k < 3 { sg * self.approach[k] } else { 0.0 };
+            out.values[k] = twist[k] - target;
+        }
+    }
     fn check_tolerance(&self) -> f64 {
         (self.check_slack - 1.0) * self.linear_band_mps.min(self.angular_band_radps)
     }
 }
 
+/// The joint gradient of one collision distance, formed on demand.
+type DistanceGradient<'a> = dyn Fn(&DistanceValue) -> [f64; DOF] + 'a;
+
 /// Smooth lower bound of min_i d_i: m - ln(sum_i exp(-k (d_i - m))) / k with m = min_i d_i.
 /// It never exceeds the true minimum and undershoots it by at most ln(N) / k (less when only a
 /// few distances are near the minimum), so a satisfied row guarantees the true clearance.
-fn soft_min(distances: &[SignedDistance], sharpness: f64) -> (f64, [f64; DOF]) {
+/// The gradient (sum_i w_i grad d_i / sum_i w_i) is formed only when `gradient` is given: the
+/// constraint values of the NLP and the dense check need the value alone. Every weight counts,
+/// however small: leaving out the negligible ones changes the rows in their last bits, and
+/// that alone sent stage 5 of case 1 to another local optimum (measured: T 51.90 s instead of
+/// 46.69 s, 438 Ipopt iterations instead of 167).
+fn soft_min<'a>(
+    distances: impl Iterator<Item = &'a DistanceValue> + Clone,
+    sharpness: f64,
+    gradient: Option<&DistanceGradient>,
+) -> (f64, [f64; DOF]) {
     let m = distances
-        .iter()
+        .clone()
         .map(|d| d.value_m)
         .fold(f64::INFINITY, f64::min);
     let mut sum = 0.0;
@@ -231,8 +251,11 @@ fn soft_min(distances: &[SignedDistance], sharpness: f64) -> (f64, [f64; DOF]) {
     for d in distances {
         let w = (-sharpness * (d.value_m - m)).exp();
         sum += w;
-        for c in 0..DOF {
-            grad[c] += w * d.gradient[c];
+        if let Some(g) = gradient {
+            let gd = g(d);
+            for c in 0..DOF {
+                grad[c] += w * gd[c];
+            }
         }
     }
     for g in &mut grad {
@@ -263,11 +286,27 @@ impl CollisionAvoidance {
         }
     }
 
-    fn distances(&self, q: &[f64; DOF]) -> (Vec<SignedDistance>, Vec<SignedDistance>) {
-        let (mut obstacle, mut own) = (Vec::new(), Vec::new());
+    /// The soft-min rows, with their partials when `partials` is set.
+    fn soft_min_rows(&self, q: &[f64; DOF], out: &mut PointRows, partials: bool) {
+        let n = self.obstacles.len();
         self.kinematics
-            .distances(q, &self.obstacles, &mut obstacle, &mut own);
-        (obstacle, own)
+            .with_distance_values(q, &self.obstacles, |d, gradient| {
+                let gradient = partials.then_some(gradient);
+                for k in 0..n {
+                    // Sphere-major: obstacle k's distances are every n-th from k.
+                    let of_k = d.obstacle.iter().skip(k).step_by(n);
+                    let (v, g) = soft_min(of_k, self.sharpness_per_m, gradient);
+                    out.values[k] = v;
+                    out.d_q[k] = g;
+                }
+                if d.own.is_empty() {
+                    out.values[n] = f64::MAX;
+                } else {
+                    let (v, g) = soft_min(d.own.iter(), self.sharpness_per_m, gradient);
+                    out.values[n] = v;
+                    out.d_q[n] = g;
+                }
+            });
     }
 }
 
@@ -283,33 +322,26 @@ impl PointConstraint for CollisionAvoidance {
         upper.fill(f64::INFINITY);
     }
     fn evaluate(&self, q: &[f64; DOF], _qd: &[f64; DOF], _sg: f64, out: &mut PointRows) {
-        let (obstacle, own) = self.distances(q);
-        for k in 0..self.obstacles.len() {
-            let of_k: Vec<SignedDistance> =
-                obstacle.iter().filter(|d| d.other == k).cloned().collect();
-            let (v, g) = soft_min(&of_k, self.sharpness_per_m);
-            out.values[k] = v;
-            out.d_q[k] = g;
-        }
-        let last = self.obstacles.len();
-        if own.is_empty() {
-            out.values[last] = f64::MAX;
-        } else {
-            let (v, g) = soft_min(&own, self.sharpness_per_m);
-            out.values[last] = v;
-            out.d_q[last] = g;
-        }
+        self.soft_min_rows(q, out, true);
+    }
+    fn evaluate_values(&self, q: &[f64; DOF], _qd: &[f64; DOF], _sg: f64, out: &mut PointRows) {
+        self.soft_min_rows(q, out, false);
     }
     fn exact_values(&self, q: &[f64; DOF], _qd: &[f64; DOF], _sg: f64, out: &mut PointRows) {
-        let (obstacle, own) = self.distances(q);
-        for k in 0..self.obstacles.len() {
-            out.values[k] = obstacle
-                .iter()
-                .filter(|d| d.other == k)
-                .map(|d| d.value_m)
-                .fold(f64::MAX, f64::min);
-        }
-        out.values[self.obstacles.len()] = own.iter().map(|d| d.value_m).fold(f64::MAX, f64::min);
+        let n = self.obstacles.len();
+        self.kinematics
+            .with_distance_values(q, &self.obstacles, |d, _| {
+                for k in 0..n {
+                    out.values[k] = d
+                        .obstacle
+                        .iter()
+                        .skip(k)
+                        .step_by(n)
+                        .map(|d| d.value_m)
+                        .fold(f64::MAX, f64::min);
+                }
+                out.values[n] = d.own.iter().map(|d| d.value_m).fold(f64::MAX, f64::min);
+            });
     }
     /// 2 mm of clearance lost between samples.
     fn check_tolerance(&self) -> f64 {

@@ -72,6 +72,12 @@ pub trait PointConstraint: Send + Sync {
     fn bounds(&self, lower: &mut [f64], upper: &mut [f64]);
     /// Values and partials; `out` has `rows()` rows and arrives zeroed.
     fn evaluate(&self, q: &[f64; DOF], qd: &[f64; DOF], sg_mps: f64, out: &mut PointRows);
+    /// Row values only (`out`'s partials may be left as they are): what the constraint values
+    /// of the NLP and the dense check need. Default: [`PointConstraint::evaluate`]; a
+    /// constraint whose partials cost more than its values gives a cheaper form.
+    fn evaluate_values(&self, q: &[f64; DOF], qd: &[f64; DOF], sg_mps: f64, out: &mut PointRows) {
+        self.evaluate(q, qd, sg_mps, out);
+    }
     fn check_tolerance(&self) -> f64;
     /// DOFs (indices into Theta) whose position or rate row `row` depends on.
     fn row_dofs(&self, _row: usize) -> Vec<usize> {
@@ -161,7 +167,7 @@ impl<C: PointConstraint> SampledGroup<C> {
                 let (q, qd) = trajectory.state(t);
                 rows.clear();
                 self.constraint
-                    .evaluate(&q, &qd, trajectory.timing.sg_mps, &mut rows);
+                    .evaluate_values(&q, &qd, trajectory.timing.sg_mps, &mut rows);
                 let v = bound_violation(&rows.values, &lo, &hi);
                 if v > self.constraint.check_tolerance() {
                     if run.is_none_or(|(w, _)| v > w) {
@@ -242,7 +248,12 @@ impl<C: PointConstraint> ConstraintGroup for SampledGroup<C> {
         for (s, sample) in self.samples.iter().enumerate() {
             let state = SampleState::evaluate(&self.layout, x, sample);
             rows.clear();
-            self.constraint.evaluate(&state.q, &state.qd, sg, &mut rows);
+            if jacobian.is_some() {
+                self.constraint.evaluate(&state.q, &state.qd, sg, &mut rows);
+            } else {
+                self.constraint
+                    .evaluate_values(&state.q, &state.qd, sg, &mut rows);
+            }
             values[s * r..(s + 1) * r].copy_from_slice(&rows.values);
             if let Some(j) = jacobian.as_deref_mut() {
                 for k in 0..r {
@@ -268,7 +279,7 @@ impl<C: PointConstraint> ConstraintGroup for SampledGroup<C> {
                 let (q, qd) = trajectory.state(t);
                 rows.clear();
                 self.constraint
-                    .evaluate(&q, &qd, trajectory.timing.sg_mps, &mut rows);
+                    .evaluate_values(&q, &qd, trajectory.timing.sg_mps, &mut rows);
                 worst = worst.max(bound_violation(&rows.values, &lo, &hi));
             }
         }

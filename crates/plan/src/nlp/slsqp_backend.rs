@@ -30,14 +30,19 @@ impl Rows<'_> {
     fn fill(&self, maps: &[RowMap], result: &mut [f64], x: &[f64], gradient: Option<&mut [f64]>) {
         let m = self.problem.num_constraints();
         let n = x.len();
+        // Jacobian first: a program that caches per x (TrajectoryProgram) then serves the rows
+        // from the same evaluation.
+        let jacobian = gradient.is_some().then(|| {
+            let mut values = vec![0.0; self.structure.len()];
+            self.problem.jacobian_values(x, &mut values);
+            values
+        });
         let mut g = vec![0.0; m];
         self.problem.constraints(x, &mut g);
         for (k, map) in maps.iter().enumerate() {
             result[k] = map.sign * (g[map.row] - map.bound);
         }
-        if let Some(grad) = gradient {
-            let mut values = vec![0.0; self.structure.len()];
-            self.problem.jacobian_values(x, &mut values);
+        if let (Some(grad), Some(values)) = (gradient, jacobian) {
             let mut dense = vec![0.0; m * n];
             for (&(r, c), v) in self.structure.iter().zip(&values) {
                 dense[r * n + c] += v;
