@@ -9,7 +9,7 @@ use plan::output::{
     write_atomically, PlanSummary, SampledTrajectory, TrajectoryFile, TRAJECTORY_FILE_VERSION,
 };
 use plan::probability::{LogisticStandIn, SuccessProbability};
-use plan::scenario::SolverBackend;
+use plan::scenario::{ArmCollisionScope, SolverBackend};
 use plan::{PlanError, PlanningProblem, Scenario};
 
 use crate::success_model::LearnedSurface;
@@ -35,6 +35,14 @@ pub struct PlanArgs {
     /// Disable the retry of a failed stage with the other backend.
     #[arg(long)]
     no_fallback: bool,
+    /// Skip the STOMP refinement of the arm's approach and depart motion after the five stages
+    /// (the output is then the polynomial alone).
+    #[arg(long)]
+    no_stomp: bool,
+    /// Scope of the arm's collision rows in stage 5 (overrides the scenario's
+    /// refinement.stage5_arm_collisions).
+    #[arg(long, value_parser = ["all_intervals", "grasp_window"])]
+    stage5_arm_collisions: Option<String>,
     /// Trajectory output (JSON); a CSV with the same stem is written beside it.
     #[arg(long)]
     out: Option<PathBuf>,
@@ -55,6 +63,16 @@ pub fn run(args: PlanArgs) -> Result<()> {
     }
     if args.no_fallback {
         scenario.solver.fallback = false;
+    }
+    if args.no_stomp {
+        scenario.refinement.stomp = false;
+    }
+    if let Some(scope) = &args.stage5_arm_collisions {
+        scenario.refinement.stage5_arm_collisions = if scope == "grasp_window" {
+            ArmCollisionScope::GraspWindow
+        } else {
+            ArmCollisionScope::AllIntervals
+        };
     }
     if args.no_sequencing && args.seeds == 0 {
         bail!("--seeds = 0 is out of range: allowed >= 1");
@@ -107,14 +125,21 @@ pub fn run(args: PlanArgs) -> Result<()> {
     };
 
     let summary = PlanSummary::from_outcome(&name, &outcome, &model_name);
-    if let (Some(out), Some(poly)) = (&args.out, &outcome.trajectory) {
+    if let (Some(out), Some(poly), Some(final_trajectory)) =
+        (&args.out, &outcome.trajectory, &outcome.final_trajectory)
+    {
         if outcome.succeeded {
-            let sampled = SampledTrajectory::sample(poly, control_rate, width);
+            // The samples come from the trajectory the independent check passed.
+            let sampled = SampledTrajectory::sample(final_trajectory, control_rate, width);
+            let spliced = (final_trajectory.approach.is_some()
+                || final_trajectory.depart.is_some())
+            .then(|| final_trajectory.clone());
             let file = TrajectoryFile {
                 version: TRAJECTORY_FILE_VERSION,
                 summary: summary.clone(),
                 scenario: embedded_scenario,
                 polynomial: poly.clone(),
+                spliced,
                 trajectory: sampled.clone(),
             };
             write_atomically(out, serde_json::to_string_pretty(&file)?.as_bytes())?;
@@ -218,6 +243,26 @@ fn print_human(s: &PlanSummary) {
             "  avg base speed {:.3} m/s, pose error {:.2e} mm / {:.2e} rad, non-holonomic slip {:.3e} m (max {:.3e} m/s)",
             m.avg_base_speed_mps, m.pose_error_mm, m.orientation_error_rad, m.nonholonomic_violation_m, m.nonholonomic_max_mps
         );
+    }
+    if let Some(run) = &s.stomp {
+        println!(
+            "  STOMP ({}, {:.3} s){}",
+            if run.accepted { "kept" } else { "not kept" },
+            run.time_s,
+            run.note
+                .as_deref()
+                .map(|n| format!(": {n}"))
+                .unwrap_or_default()
+        );
+        for seg in &run.segments {
+            let r = &seg.report;
+            println!(
+                "    {:?} [{:.2}, {:.2}] s: cost {:.4} -> {:.4}, path {:.3} -> {:.3} rad, peak rate {:.3} -> {:.3} rad/s, clearance {:.4} -> {:.4} m, {} iterations, {:.3} s",
+                seg.segment, seg.start_s, seg.end_s, r.cost_before, r.cost_after,
+                r.path_length_before_rad, r.path_length_after_rad, r.peak_rate_before_rad_s,
+                r.peak_rate_after_rad_s, r.clearance_before_m, r.clearance_after_m, r.iterations, seg.time_s
+            );
+        }
     }
     println!(
         "  independent check: {}",

@@ -1,5 +1,5 @@
-//! Independent check of a trajectory: every constraint group re-evaluated on the plain
-//! polynomial trajectory, path constraints on a dense grid (>= 1 kHz) rather than at the
+//! Independent check of a trajectory: every constraint group re-evaluated on the trajectory
+//! itself (any [`JointTrajectory`]: the NLP's polynomial or the STOMP-spliced plan), path constraints on a dense grid (>= 1 kHz) rather than at the
 //! solver's samples, and the worst violation of each group reported.
 
 use std::sync::Arc;
@@ -7,7 +7,7 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use crate::groups::ConstraintGroup;
-use crate::parametrisation::PolynomialTrajectory;
+use crate::trajectory::JointTrajectory;
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct GroupCheck {
@@ -38,7 +38,7 @@ impl CheckReport {
 
 pub fn check_trajectory(
     groups: &[Arc<dyn ConstraintGroup>],
-    trajectory: &PolynomialTrajectory,
+    trajectory: &dyn JointTrajectory,
     rate_hz: f64,
 ) -> CheckReport {
     let groups: Vec<GroupCheck> = groups

@@ -7,8 +7,10 @@
 // row goes with which DOF more plainly than zipped iterators.
 #![allow(clippy::needless_range_loop)]
 
+pub mod base_clearance;
 pub mod check;
 pub mod error;
+pub mod free_segments;
 pub mod groups;
 pub mod kinematics;
 pub mod nlp;
@@ -19,6 +21,7 @@ pub mod probability;
 pub mod program;
 pub mod scenario;
 pub mod stomp;
+pub mod trajectory;
 
 pub use error::PlanError;
 pub use planner::{PlanOutcome, PlanningProblem, Stage};

@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::PlanError;
 use crate::parametrisation::{PolynomialTrajectory, DOF};
 use crate::scenario::GRIPPER_FULL_OPENING_M;
+use crate::trajectory::JointTrajectory;
 
 pub const TRAJECTORY_FILE_VERSION: u32 = 2;
 
@@ -42,8 +43,8 @@ pub fn gripper_opening_m(t: f64, t1: f64, t2: f64, width_m: f64) -> f64 {
 }
 
 impl SampledTrajectory {
-    pub fn sample(trajectory: &PolynomialTrajectory, rate_hz: f64, width_m: f64) -> Self {
-        let t = &trajectory.timing;
+    pub fn sample(trajectory: &dyn JointTrajectory, rate_hz: f64, width_m: f64) -> Self {
+        let t = &trajectory.timing();
         let steps = (t.duration_s * rate_hz).floor() as usize;
         let mut times: Vec<f64> = (0..=steps).map(|k| k as f64 / rate_hz).collect();
         if times.last().is_some_and(|&last| last < t.duration_s - 1e-9) {
@@ -119,11 +120,8 @@ pub struct PlanMetrics {
 }
 
 /// Base-motion metrics on a dense grid at `rate_hz`: (avg speed, slip integral, mean, max).
-pub fn base_motion_metrics(
-    trajectory: &PolynomialTrajectory,
-    rate_hz: f64,
-) -> (f64, f64, f64, f64) {
-    let big_t = trajectory.timing.duration_s;
+pub fn base_motion_metrics(trajectory: &dyn JointTrajectory, rate_hz: f64) -> (f64, f64, f64, f64) {
+    let big_t = trajectory.duration_s();
     let steps = ((big_t * rate_hz).ceil() as usize).max(1);
     let dt = big_t / steps as f64;
     let (mut dist, mut slip, mut worst) = (0.0, 0.0, 0.0f64);
@@ -232,6 +230,21 @@ pub struct PlanSummary {
     pub retried_stages: Vec<crate::planner::StageRecord>,
     pub solve_time_s: f64,
     pub probability_model: String,
+    /// Scope of the arm's collision rows in the stage 5 of this result.
+    #[serde(default = "default_scope")]
+    pub stage5_arm_collisions: crate::scenario::ArmCollisionScope,
+    /// The grasp-window stage 5 when it did not give the plan and stage 5 ran again with every
+    /// collision row.
+    #[serde(default)]
+    pub grasp_window_stage: Option<crate::planner::StageRecord>,
+    /// STOMP on the free segments: per segment cost, joint-space path length, peak joint rate
+    /// and obstacle clearance before and after, and time; `null` with `--no-stomp`.
+    #[serde(default)]
+    pub stomp: Option<crate::planner::StompRun>,
+}
+
+fn default_scope() -> crate::scenario::ArmCollisionScope {
+    crate::scenario::ArmCollisionScope::AllIntervals
 }
 
 impl PlanSummary {
@@ -268,6 +281,9 @@ impl PlanSummary {
             retried_stages: outcome.retried_stages.clone(),
             solve_time_s: outcome.solve_time_s,
             probability_model: model.to_string(),
+            stage5_arm_collisions: outcome.stage5_arm_collisions,
+            grasp_window_stage: outcome.grasp_window_stage.clone(),
+            stomp: outcome.stomp.clone(),
         }
     }
 }
@@ -281,6 +297,12 @@ pub struct TrajectoryFile {
     /// physics verification knows the part, its pose, the grasp strategy and sigma without the
     /// scenario file.
     pub scenario: crate::scenario::Scenario,
+    /// The last stage's polynomial (the NLP's solution).
     pub polynomial: PolynomialTrajectory,
+    /// The final trajectory: the polynomial with the STOMP arm nodes of the free segments
+    /// (absent when STOMP did not run or its result was not kept). `trajectory.samples` are
+    /// sampled from it.
+    #[serde(default)]
+    pub spliced: Option<crate::trajectory::SplicedTrajectory>,
     pub trajectory: SampledTrajectory,
 }

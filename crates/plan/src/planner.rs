@@ -22,8 +22,10 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
+use crate::base_clearance::BaseClearance;
 use crate::check::{check_trajectory, CheckReport};
 use crate::error::PlanError;
+use crate::free_segments::{refine_free_segments, SegmentRecord};
 use crate::groups::*;
 use crate::kinematics::Kinematics;
 use crate::nlp::{IpoptSolver, NlpSolver, SlsqpSolver, SolveStatus, SolverSettings};
@@ -33,7 +35,9 @@ use crate::parametrisation::{
 };
 use crate::probability::SuccessProbability;
 use crate::program::{TrajectoryProgram, VariableBounds};
-use crate::scenario::{Scenario, SolverBackend, GRIPPER_FULL_OPENING_M};
+use crate::scenario::{ArmCollisionScope, Scenario, SolverBackend, GRIPPER_FULL_OPENING_M};
+use crate::stomp::StompProblem;
+use crate::trajectory::{JointTrajectory, SplicedTrajectory};
 
 /// One refinement stage of the paper.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -157,6 +161,32 @@ pub struct PlanOutcome {
     /// after stage 1 produced this outcome (see [`PlanningProblem::solve_sequential`]).
     #[serde(default)]
     pub retried_stages: Vec<StageRecord>,
+    /// What the check and the output judge: the polynomial with the STOMP-refined free
+    /// segments spliced in (or the polynomial alone). Not serialised: the trajectory file
+    /// carries it.
+    #[serde(skip)]
+    pub final_trajectory: Option<SplicedTrajectory>,
+    /// STOMP on the free segments, when it ran.
+    #[serde(default)]
+    pub stomp: Option<StompRun>,
+    /// The scope of the arm's collision rows in the stage 5 that produced this outcome.
+    pub stage5_arm_collisions: ArmCollisionScope,
+    /// With `grasp_window`: that stage 5's record when it (or the check of its spliced
+    /// result) failed and stage 5 was solved again with every collision row.
+    #[serde(default)]
+    pub grasp_window_stage: Option<StageRecord>,
+}
+
+/// STOMP after the five stages.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct StompRun {
+    pub segments: Vec<SegmentRecord>,
+    /// Wall time of STOMP on both segments (s).
+    pub time_s: f64,
+    /// Whether the refined segments are in the final trajectory.
+    pub accepted: bool,
+    /// Why not, when they are not.
+    pub note: Option<String>,
 }
 
 pub struct PlanningProblem {
@@ -482,51 +512,15 @@ impl PlanningProblem {
         let started = Instant::now();
         let mut x = self.initial_seed()?;
         let mut stages = Vec::new();
-        for stage in Stage::SEQUENCE.into_iter().take(last.number()) {
+        let method = if reseed_arm {
+            "sequential_arm_reseeded"
+        } else {
+            "sequential"
+        };
+        for stage in Stage::SEQUENCE.into_iter().take(last.number().min(4)) {
             let name = format!("{stage:?}");
-            let (mut record, mut next) =
+            let (record, next) =
                 self.solve_groups(stage.number(), &name, self.groups.stage(stage), &x);
-            if stage == Stage::Collision {
-                let mut extra = Vec::new();
-                for _ in 0..MAX_SAMPLE_REFINEMENTS {
-                    if !record.converged {
-                        break;
-                    }
-                    let trajectory = PolynomialTrajectory::from_decision(&self.layout, &next);
-                    let instants = self.groups.collision.dense_violation_instants(
-                        &trajectory,
-                        self.scenario.discretisation.check_rate_hz,
-                    );
-                    if instants.is_empty() {
-                        break;
-                    }
-                    extra.extend(instants);
-                    let mut groups = self.groups.stage(Stage::BasePath);
-                    groups.extend([
-                        self.groups.grasp_pose.clone() as Arc<dyn ConstraintGroup>,
-                        self.groups.grasp_velocity.clone(),
-                        self.groups.uncertainty.clone(),
-                        Arc::new(self.collision_group(&extra)),
-                    ]);
-                    // From a converged point with a few rows added SLSQP needs a handful of
-                    // iterations, where Ipopt's barrier restart wanders (measured on cases 1
-                    // and 4: Ipopt at its iteration limit, SLSQP converged in 3-300).
-                    let (round, after) = self.solve_groups_with(
-                        SolverBackend::Slsqp,
-                        stage.number(),
-                        &name,
-                        groups,
-                        &next,
-                    );
-                    record.attempts.extend(round.attempts);
-                    record.converged = round.converged;
-                    record.group_violations = round.group_violations;
-                    record.solve_time_s += round.solve_time_s;
-                    record.trajectory = round.trajectory;
-                    record.refined_samples = extra.len();
-                    next = after;
-                }
-            }
             let ok = record.converged;
             stages.push(record);
             x = next;
@@ -536,29 +530,271 @@ impl PlanningProblem {
                 }
             }
             if !ok {
-                break;
+                return Ok(self.finish(method, stages, &x, None, started));
             }
         }
-        let method = if reseed_arm {
-            "sequential_arm_reseeded"
-        } else {
-            "sequential"
+        if last != Stage::Collision {
+            return Ok(self.finish(method, stages, &x, None, started));
+        }
+        let refinement = &self.scenario.refinement;
+        let mut window_stage = None;
+        if refinement.stage5_arm_collisions == ArmCollisionScope::GraspWindow {
+            let (record, x5) = self.solve_collision_stage(ArmCollisionScope::GraspWindow, &x);
+            if record.converged {
+                let polynomial = PolynomialTrajectory::from_decision(&self.layout, &x5);
+                let (spliced, stomp) = self.refine_after_stages(&polynomial, false);
+                let mut with_window = stages.clone();
+                with_window.push(record);
+                let mut outcome = self.finish(method, with_window, &x5, Some(spliced), started);
+                outcome.stomp = stomp;
+                outcome.stage5_arm_collisions = ArmCollisionScope::GraspWindow;
+                if outcome.succeeded {
+                    return Ok(outcome);
+                }
+                // The guard failed: stage 5 again with every collision row, from stage 4.
+                window_stage = outcome.stages.pop();
+            } else {
+                window_stage = Some(record);
+            }
+        }
+        let (record, x5) = self.solve_collision_stage(ArmCollisionScope::AllIntervals, &x);
+        stages.push(record);
+        let converged = stages.last().is_some_and(|r| r.converged);
+        let mut spliced = None;
+        let mut stomp = None;
+        if converged {
+            let polynomial = PolynomialTrajectory::from_decision(&self.layout, &x5);
+            let (s, r) = self.refine_after_stages(&polynomial, true);
+            spliced = Some(s);
+            stomp = r;
+        }
+        let mut outcome = self.finish(method, stages, &x5, spliced, started);
+        outcome.stomp = stomp;
+        outcome.stage5_arm_collisions = ArmCollisionScope::AllIntervals;
+        outcome.grasp_window_stage = window_stage;
+        Ok(outcome)
+    }
+
+    /// Stage 5 with the arm's collision rows on `scope`, with sample refinement: the clearance
+    /// changes much faster along the trajectory than the other path quantities, so a solution
+    /// that meets the collision rows at every sample can still penetrate between them. When
+    /// stage 5 converges but the dense grid finds collision rows violated beyond the check's
+    /// tolerance, the instant of worst violation of each such run of grid points is added as a
+    /// sample, and stage 5 is solved again from its own result, up to
+    /// [`MAX_SAMPLE_REFINEMENTS`] times. The attempts of every round are kept in the record.
+    fn solve_collision_stage(
+        &self,
+        scope: ArmCollisionScope,
+        x4: &[f64],
+    ) -> (StageRecord, Vec<f64>) {
+        let stage = Stage::Collision;
+        let name = match scope {
+            ArmCollisionScope::AllIntervals => "Collision".to_string(),
+            ArmCollisionScope::GraspWindow => "Collision(grasp_window)".to_string(),
         };
-        Ok(self.finish(method, stages, &x, started))
+        let rate = self.scenario.discretisation.check_rate_hz;
+        let (mut arm_extra, mut base_extra) = (Vec::new(), Vec::new());
+        let groups_for = |arm_extra: &[SampleTime], base_extra: &[SampleTime]| {
+            let (arm, base) = self.collision_groups(scope, arm_extra, base_extra);
+            let mut groups = self.groups.stage(Stage::Uncertainty);
+            groups.push(arm.clone());
+            if let Some(b) = &base {
+                groups.push(b.clone());
+            }
+            (groups, arm, base)
+        };
+        let (groups, mut arm, mut base) = groups_for(&arm_extra, &base_extra);
+        let (mut record, mut next) = self.solve_groups(stage.number(), &name, groups, x4);
+        for _ in 0..MAX_SAMPLE_REFINEMENTS {
+            if !record.converged {
+                break;
+            }
+            let trajectory = PolynomialTrajectory::from_decision(&self.layout, &next);
+            let arm_instants = arm.dense_violation_instants(&trajectory, rate);
+            let base_instants = base
+                .as_ref()
+                .map(|b| b.dense_violation_instants(&trajectory, rate))
+                .unwrap_or_default();
+            if arm_instants.is_empty() && base_instants.is_empty() {
+                break;
+            }
+            arm_extra.extend(arm_instants);
+            base_extra.extend(base_instants);
+            let (groups, a, b) = groups_for(&arm_extra, &base_extra);
+            (arm, base) = (a, b);
+            // From a converged point with a few rows added SLSQP needs a handful of
+            // iterations, where Ipopt's barrier restart wanders (measured on cases 1 and 4:
+            // Ipopt at its iteration limit, SLSQP converged in 3-300).
+            let (round, after) =
+                self.solve_groups_with(SolverBackend::Slsqp, stage.number(), &name, groups, &next);
+            record.attempts.extend(round.attempts);
+            record.converged = round.converged;
+            record.group_violations = round.group_violations;
+            record.solve_time_s += round.solve_time_s;
+            record.trajectory = round.trajectory;
+            record.refined_samples = arm_extra.len() + base_extra.len();
+            next = after;
+        }
+        (record, next)
+    }
+
+    /// The arm's collision rows on `scope` with `arm_extra` refined instants, and with
+    /// `GraspWindow` the base's own clearance on the whole trajectory with `base_extra`.
+    fn collision_groups(
+        &self,
+        scope: ArmCollisionScope,
+        arm_extra: &[SampleTime],
+        base_extra: &[SampleTime],
+    ) -> (
+        Arc<SampledGroup<CollisionAvoidance>>,
+        Option<Arc<SampledGroup<BaseClearance>>>,
+    ) {
+        let n = self.scenario.discretisation.collision_samples_per_interval;
+        let limits = &self.scenario.limits;
+        let arm = CollisionAvoidance::new(
+            self.scenario.obstacles.clone(),
+            limits.collision_margin_m,
+            self.kinematics.clone(),
+        );
+        match scope {
+            ArmCollisionScope::AllIntervals => (
+                Arc::new(SampledGroup::with_extra_samples(
+                    arm,
+                    &ALL_INTERVALS,
+                    n,
+                    arm_extra,
+                )),
+                None,
+            ),
+            ArmCollisionScope::GraspWindow => {
+                // The window: the last fraction f of [0, T1] and the first f of [T2, T], at
+                // the collision rows' density.
+                let f = self.scenario.refinement.grasp_window_fraction;
+                let k = ((n as f64 * f).ceil() as usize).max(2);
+                let mut samples: Vec<SampleTime> = Vec::new();
+                if f > 0.0 {
+                    for j in 0..k {
+                        let s = f * j as f64 / k as f64;
+                        samples.push(SampleTime::fraction(Interval::Approach, 1.0 - f + s));
+                        samples.push(SampleTime::fraction(Interval::Depart, f - s));
+                    }
+                }
+                samples.extend_from_slice(arm_extra);
+                let base = BaseClearance::new(
+                    self.scenario.obstacles.clone(),
+                    limits.collision_margin_m,
+                    self.kinematics.clone(),
+                );
+                (
+                    Arc::new(SampledGroup::with_extra_samples(
+                        arm,
+                        &[Interval::Grasp],
+                        n,
+                        &samples,
+                    )),
+                    Some(Arc::new(SampledGroup::with_extra_samples(
+                        base,
+                        &ALL_INTERVALS,
+                        n,
+                        base_extra,
+                    ))),
+                )
+            }
+        }
+    }
+
+    /// STOMP on the free segments of a stage-5 result, when the scenario asks for it. The
+    /// spliced trajectory is returned when it passes the independent check, or when `guard` is
+    /// false (the caller checks it); with `guard` a spliced trajectory that fails the check is
+    /// replaced by the polynomial alone and the STOMP record says so.
+    pub fn refine_after_stages(
+        &self,
+        polynomial: &PolynomialTrajectory,
+        guard: bool,
+    ) -> (SplicedTrajectory, Option<StompRun>) {
+        let plain = SplicedTrajectory::plain(polynomial.clone());
+        let spec = &self.scenario.refinement;
+        if !spec.stomp {
+            return (plain, None);
+        }
+        let started = Instant::now();
+        let problem = self.stomp_problem();
+        match refine_free_segments(polynomial, &problem, spec) {
+            Ok((spliced, segments)) => {
+                let time_s = started.elapsed().as_secs_f64();
+                if !guard {
+                    let run = StompRun {
+                        segments,
+                        time_s,
+                        accepted: true,
+                        note: None,
+                    };
+                    return (spliced, Some(run));
+                }
+                let check = self.check(&spliced);
+                if check.passed {
+                    let run = StompRun {
+                        segments,
+                        time_s,
+                        accepted: true,
+                        note: None,
+                    };
+                    (spliced, Some(run))
+                } else {
+                    let note = format!(
+                        "the spliced trajectory failed the independent check ({}); the polynomial is kept",
+                        check.failed_groups().join(", ")
+                    );
+                    let run = StompRun {
+                        segments,
+                        time_s,
+                        accepted: false,
+                        note: Some(note),
+                    };
+                    (plain, Some(run))
+                }
+            }
+            Err(e) => {
+                let run = StompRun {
+                    segments: Vec::new(),
+                    time_s: started.elapsed().as_secs_f64(),
+                    accepted: false,
+                    note: Some(e.to_string()),
+                };
+                (plain, Some(run))
+            }
+        }
+    }
+
+    /// What STOMP respects: the scenario's robot and obstacles, the joint-rate limit, and the
+    /// planning ranges narrowed by the joint-limit rows' sampling margin.
+    pub fn stomp_problem(&self) -> StompProblem<'_> {
+        StompProblem {
+            model: self.kinematics.model(),
+            collision: self.kinematics.collision(),
+            obstacles: &self.scenario.obstacles,
+            rate_limits: [self.scenario.limits.joint_rate_radps; 6],
+            joint_limits_rad: self
+                .arm_planning_limits_rad
+                .map(|(lo, hi)| (lo + 0.02, hi - 0.02)),
+        }
     }
 
     /// Every group at once from `x0` (the no-sequencing baseline's single solve).
     pub fn solve_all_at_once(&self, x0: &[f64]) -> PlanOutcome {
         let started = Instant::now();
         let (record, x) = self.solve_groups(0, "all_at_once", self.groups.all(), x0);
-        self.finish("no_sequencing", vec![record], &x, started)
+        self.finish("no_sequencing", vec![record], &x, None, started)
     }
 
+    /// The outcome of a sequence: `final_trajectory` (the spliced one, when STOMP ran) is what
+    /// the check and the metrics judge; without it the last stage's polynomial.
     fn finish(
         &self,
         method: &str,
         stages: Vec<StageRecord>,
         x: &[f64],
+        final_trajectory: Option<SplicedTrajectory>,
         started: Instant,
     ) -> PlanOutcome {
         let all_converged = stages.len()
@@ -569,11 +805,13 @@ impl PlanningProblem {
             }
             && stages.iter().all(|s| s.converged);
         let trajectory = PolynomialTrajectory::from_decision(&self.layout, x);
+        let final_trajectory =
+            final_trajectory.unwrap_or_else(|| SplicedTrajectory::plain(trajectory.clone()));
         let (check, metrics) =
             if trajectory.timing.duration_s > 0.0 && x.iter().all(|v| v.is_finite()) {
                 (
-                    Some(self.check(&trajectory)),
-                    Some(self.metrics(&trajectory)),
+                    Some(self.check(&final_trajectory)),
+                    Some(self.metrics(&final_trajectory)),
                 )
             } else {
                 (None, None)
@@ -583,30 +821,20 @@ impl PlanningProblem {
             method: method.to_string(),
             stages,
             trajectory: Some(trajectory),
+            final_trajectory: Some(final_trajectory),
             check,
             metrics,
             solve_time_s: started.elapsed().as_secs_f64(),
             succeeded,
             retried_stages: Vec::new(),
+            stomp: None,
+            stage5_arm_collisions: self.scenario.refinement.stage5_arm_collisions,
+            grasp_window_stage: None,
         }
     }
 
-    /// The collision rows at the scenario's samples plus `extra` instants.
-    fn collision_group(&self, extra: &[SampleTime]) -> SampledGroup<CollisionAvoidance> {
-        SampledGroup::with_extra_samples(
-            CollisionAvoidance::new(
-                self.scenario.obstacles.clone(),
-                self.scenario.limits.collision_margin_m,
-                self.kinematics.clone(),
-            ),
-            &ALL_INTERVALS,
-            self.scenario.discretisation.collision_samples_per_interval,
-            extra,
-        )
-    }
-
     /// The independent dense check of every group.
-    pub fn check(&self, trajectory: &PolynomialTrajectory) -> CheckReport {
+    pub fn check(&self, trajectory: &dyn JointTrajectory) -> CheckReport {
         check_trajectory(
             &self.groups.all(),
             trajectory,
@@ -614,8 +842,8 @@ impl PlanningProblem {
         )
     }
 
-    pub fn metrics(&self, trajectory: &PolynomialTrajectory) -> PlanMetrics {
-        let t = &trajectory.timing;
+    pub fn metrics(&self, trajectory: &dyn JointTrajectory) -> PlanMetrics {
+        let t = &trajectory.timing();
         let closing = GRIPPER_FULL_OPENING_M - self.scenario.part.kind.width_at_grasp_m();
         let grasp_time = t.t2_s - t.t1_s;
         let sc = if grasp_time > 0.0 {

@@ -39,6 +39,10 @@ pub struct Scenario {
     pub tolerances: Tolerances,
     #[serde(default)]
     pub solver: SolverSpec,
+    /// What follows and shapes stage 5: the scope of the arm's collision rows and the STOMP
+    /// refinement of the free segments.
+    #[serde(default)]
+    pub refinement: RefinementSpec,
 }
 
 /// Which URDF describes the robot. Relative paths are resolved against the scenario file.
@@ -237,6 +241,46 @@ impl Default for SolverSpec {
             constraint_tolerance: 1e-6,
             max_time_per_stage_s: 30.0,
             seed: 0,
+        }
+    }
+}
+
+/// Where stage 5 carries the arm's collision rows.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum ArmCollisionScope {
+    /// On [0, T1], [T1, T2] and [T2, T]: the polynomial alone is collision-free.
+    AllIntervals,
+    /// Only on [T1, T2] and a window around it; the base's own clearance everywhere. STOMP must
+    /// then make the free arm segments collision-free, and the independent check on the spliced
+    /// trajectory decides; when it fails, stage 5 is solved again with `all_intervals`.
+    GraspWindow,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct RefinementSpec {
+    /// Run STOMP on the arm's motion over [0, T1] and [T2, T] after the five stages.
+    pub stomp: bool,
+    pub stage5_arm_collisions: ArmCollisionScope,
+    /// With `grasp_window`: the fraction of [0, T1] before T1 and of [T2, T] after T2 where the
+    /// arm's collision rows still hold (the gripper is close to the part and the table there).
+    pub grasp_window_fraction: f64,
+    /// STOMP timesteps per second of segment (clamped to `stomp_nodes_range`).
+    pub stomp_nodes_per_s: f64,
+    pub stomp_nodes_range: [usize; 2],
+    pub stomp_settings: crate::stomp::StompSettings,
+}
+
+impl Default for RefinementSpec {
+    fn default() -> Self {
+        Self {
+            stomp: true,
+            stage5_arm_collisions: ArmCollisionScope::GraspWindow,
+            grasp_window_fraction: 0.1,
+            stomp_nodes_per_s: 5.0,
+            stomp_nodes_range: [12, 60],
+            stomp_settings: crate::stomp::StompSettings::default(),
         }
     }
 }
@@ -455,6 +499,39 @@ impl Scenario {
             1.0,
             10_000.0,
         )?;
+        let r = &self.refinement;
+        in_range(
+            "refinement.grasp_window_fraction",
+            r.grasp_window_fraction,
+            0.0,
+            1.0,
+        )?;
+        in_range(
+            "refinement.stomp_nodes_per_s",
+            r.stomp_nodes_per_s,
+            0.1,
+            1000.0,
+        )?;
+        let [lo, hi] = r.stomp_nodes_range;
+        if !(5 <= lo && lo <= hi && hi <= 2000) {
+            return Err(invalid(
+                "refinement.stomp_nodes_range",
+                format!("[{lo}, {hi}]"),
+                "[lo, hi] with 5 <= lo <= hi <= 2000",
+            ));
+        }
+        r.stomp_settings.validate().map_err(|e| match e {
+            crate::stomp::StompError::BadSetting {
+                field,
+                value,
+                allowed,
+            } => invalid(
+                &format!("refinement.stomp_settings.{field}"),
+                value,
+                allowed,
+            ),
+            other => invalid("refinement.stomp_settings", other, "valid STOMP settings"),
+        })?;
         let t = &self.tolerances;
         in_range(
             "tolerances.nonholonomic_band_mps",

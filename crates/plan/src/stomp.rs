@@ -244,10 +244,21 @@ pub struct StompProblem<'a> {
     pub obstacles: &'a [BoxObstacle],
     /// Joint-rate limit per arm joint (rad/s).
     pub rate_limits: [f64; ARM_DOF],
+    /// Range per arm joint (rad) whose last `joint_limit_band_rad` is penalised: the model's
+    /// limits, or the planner's tighter planning ranges.
+    pub joint_limits_rad: [(f64, f64); ARM_DOF],
+}
+
+impl<'a> StompProblem<'a> {
+    /// The model's own joint limits.
+    pub fn model_limits(model: &RobotModel) -> [(f64, f64); ARM_DOF] {
+        let joints = model.joints();
+        std::array::from_fn(|j| (joints[ARM_START + j].lower, joints[ARM_START + j].upper))
+    }
 }
 
 /// Per-segment figures for the plan's report.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SegmentReport {
     pub cost_before: f64,
     pub cost_after: f64,
@@ -466,13 +477,10 @@ struct Scratch<'a> {
 
 impl<'a> Scratch<'a> {
     fn new(problem: &'a StompProblem<'a>) -> Self {
-        let joints = problem.model.joints();
         Self {
             problem,
             data: problem.model.data(),
-            limits: std::array::from_fn(|j| {
-                (joints[ARM_START + j].lower, joints[ARM_START + j].upper)
-            }),
+            limits: problem.joint_limits_rad,
         }
     }
 

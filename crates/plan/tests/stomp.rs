@@ -44,6 +44,7 @@ fn problem<'a>(f: &'a Fixture, obstacles: &'a [BoxObstacle]) -> StompProblem<'a>
         collision: &f.collision,
         obstacles,
         rate_limits: [PI; ARM_DOF],
+        joint_limits_rad: StompProblem::model_limits(&f.model),
     }
 }
 

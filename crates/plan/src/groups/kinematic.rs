@@ -6,7 +6,8 @@ use robot::SignedDistance;
 
 use super::{point_group_violation, ConstraintGroup, PointConstraint, PointRows};
 use crate::kinematics::{Kinematics, TcpJacobian};
-use crate::parametrisation::{DecisionLayout, PolynomialTrajectory, SampleState, SampleTime, DOF};
+use crate::parametrisation::{DecisionLayout, SampleState, SampleTime, DOF};
+use crate::trajectory::JointTrajectory;
 
 /// Orientation error between R and the target R_d: e = 1/2 sum_k r_k x r_dk over the columns
 /// (zero iff R = R_d near the solution), with de/dt = L omega, L = 1/2 sum_k S(r_dk) S(r_k).
@@ -43,8 +44,8 @@ impl GraspPose {
     }
 
     /// Position error (m) and orientation error angle (rad) at T2.
-    pub fn pose_error(&self, trajectory: &PolynomialTrajectory) -> (f64, f64) {
-        let (q, _) = trajectory.state(trajectory.timing.t2_s);
+    pub fn pose_error(&self, trajectory: &dyn JointTrajectory) -> (f64, f64) {
+        let (q, _) = trajectory.state(trajectory.timing().t2_s);
         let pose = self.kinematics.tcp_pose(&q);
         let dp = (pose.translation.vector - self.target.translation.vector).norm();
         let dr = (self.target.rotation.inverse() * pose.rotation).angle();
@@ -107,8 +108,8 @@ impl ConstraintGroup for GraspPose {
             }
         }
     }
-    fn dense_violation(&self, trajectory: &PolynomialTrajectory, _rate_hz: f64) -> f64 {
-        point_group_violation(self, trajectory)
+    fn dense_violation(&self, trajectory: &dyn JointTrajectory, _rate_hz: f64) -> f64 {
+        point_group_violation(self, trajectory, trajectory.timing().t2_s)
     }
     /// 0.1 mm / 0.1 mrad.
     fn check_tolerance(&self) -> f64 {

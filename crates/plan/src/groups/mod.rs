@@ -17,9 +17,8 @@ pub use kinematic::{
 pub use path::{BaseSpeed, JointLimits, JointRates, NonHolonomic};
 pub use point::{GoalRegionGroup, StartState, TimingOrder, UncertaintyThreshold};
 
-use crate::parametrisation::{
-    DecisionLayout, Interval, PolynomialTrajectory, SampleState, SampleTime, DOF,
-};
+use crate::parametrisation::{DecisionLayout, Interval, SampleState, SampleTime, Timing, DOF};
+use crate::trajectory::{tangent_polynomial, JointTrajectory};
 
 /// A block of constraint rows `lower <= g(x) <= upper`.
 pub trait ConstraintGroup: Send + Sync {
@@ -33,7 +32,7 @@ pub trait ConstraintGroup: Send + Sync {
     fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>);
     /// Worst violation of the group's constraint on the trajectory beyond its bounds: on a dense
     /// grid at `rate_hz` for path constraints, at the exact instant for point constraints.
-    fn dense_violation(&self, trajectory: &PolynomialTrajectory, rate_hz: f64) -> f64;
+    fn dense_violation(&self, trajectory: &dyn JointTrajectory, rate_hz: f64) -> f64;
     /// Dense violation the independent check still accepts, in the rows' units.
     fn check_tolerance(&self) -> f64;
 }
@@ -144,7 +143,7 @@ impl<C: PointConstraint> SampledGroup<C> {
     /// tolerance (so: empty exactly when this group passes the independent check).
     pub fn dense_violation_instants(
         &self,
-        trajectory: &PolynomialTrajectory,
+        trajectory: &dyn JointTrajectory,
         rate_hz: f64,
     ) -> Vec<SampleTime> {
         let r = self.constraint.rows();
@@ -152,16 +151,16 @@ impl<C: PointConstraint> SampledGroup<C> {
         self.constraint.bounds(&mut lo, &mut hi);
         let mut rows = PointRows::new(r);
         let mut out = Vec::new();
+        let timing = trajectory.timing();
         for &interval in &self.intervals {
-            let (a, b) = self.interval_span(interval, trajectory);
+            let (a, b) = self.interval_span(interval, &timing);
             let steps = (((b - a) * rate_hz).ceil() as usize).max(1);
             let mut run: Option<(f64, usize)> = None;
             for k in 0..=steps {
                 let t = a + (b - a) * k as f64 / steps as f64;
                 let (q, qd) = trajectory.state(t);
                 rows.clear();
-                self.constraint
-                    .evaluate(&q, &qd, trajectory.timing.sg_mps, &mut rows);
+                self.constraint.evaluate(&q, &qd, timing.sg_mps, &mut rows);
                 let v = bound_violation(&rows.values, &lo, &hi);
                 if v > self.constraint.check_tolerance() {
                     if run.is_none_or(|(w, _)| v > w) {
@@ -178,8 +177,7 @@ impl<C: PointConstraint> SampledGroup<C> {
         out
     }
 
-    fn interval_span(&self, interval: Interval, trajectory: &PolynomialTrajectory) -> (f64, f64) {
-        let t = &trajectory.timing;
+    fn interval_span(&self, interval: Interval, t: &Timing) -> (f64, f64) {
         match interval {
             Interval::Approach => (0.0, t.t1_s),
             Interval::Grasp => (t.t1_s, t.t2_s),
@@ -254,21 +252,21 @@ impl<C: PointConstraint> ConstraintGroup for SampledGroup<C> {
         }
     }
 
-    fn dense_violation(&self, trajectory: &PolynomialTrajectory, rate_hz: f64) -> f64 {
+    fn dense_violation(&self, trajectory: &dyn JointTrajectory, rate_hz: f64) -> f64 {
         let r = self.constraint.rows();
         let (mut lo, mut hi) = (vec![0.0; r], vec![0.0; r]);
         self.constraint.bounds(&mut lo, &mut hi);
         let mut rows = PointRows::new(r);
         let mut worst = 0.0f64;
+        let timing = trajectory.timing();
         for &interval in &self.intervals {
-            let (a, b) = self.interval_span(interval, trajectory);
+            let (a, b) = self.interval_span(interval, &timing);
             let steps = (((b - a) * rate_hz).ceil() as usize).max(1);
             for k in 0..=steps {
                 let t = a + (b - a) * k as f64 / steps as f64;
                 let (q, qd) = trajectory.state(t);
                 rows.clear();
-                self.constraint
-                    .evaluate(&q, &qd, trajectory.timing.sg_mps, &mut rows);
+                self.constraint.evaluate(&q, &qd, timing.sg_mps, &mut rows);
                 worst = worst.max(bound_violation(&rows.values, &lo, &hi));
             }
         }
@@ -280,13 +278,16 @@ impl<C: PointConstraint> ConstraintGroup for SampledGroup<C> {
     }
 }
 
-/// Exact-instant violation for groups that are not sampled over time.
+/// Exact-instant violation for groups that are not sampled over time: their rows depend only
+/// on the state at `t_s` and on the timing, so they are evaluated on the trajectory's tangent
+/// polynomial there.
 pub(crate) fn point_group_violation(
     group: &dyn ConstraintGroup,
-    trajectory: &PolynomialTrajectory,
+    trajectory: &dyn JointTrajectory,
+    t_s: f64,
 ) -> f64 {
     let layout = DecisionLayout::default();
-    let x = trajectory.to_decision(&layout);
+    let x = tangent_polynomial(trajectory, t_s).to_decision(&layout);
     let m = group.num_rows();
     let (mut lo, mut hi, mut v) = (vec![0.0; m], vec![0.0; m], vec![0.0; m]);
     group.bounds(&mut lo, &mut hi);

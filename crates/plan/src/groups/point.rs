@@ -8,8 +8,9 @@ use std::sync::Arc;
 pub const POINT_CHECK_TOLERANCE: f64 = 1e-5;
 
 use super::{point_group_violation, ConstraintGroup, PointRows};
-use crate::parametrisation::{DecisionLayout, PolynomialTrajectory, SampleState, SampleTime, DOF};
+use crate::parametrisation::{DecisionLayout, SampleState, SampleTime, DOF};
 use crate::probability::SuccessProbability;
+use crate::trajectory::JointTrajectory;
 
 /// Theta(0) = start and Thetadot(0) = 0 (at rest). In tau the start velocity is c_i1 / T, so the
 /// rest rows are written as c_i1 = 0, the same condition without the 1/T factor.
@@ -65,7 +66,7 @@ impl ConstraintGroup for StartState {
             }
         }
     }
-    fn dense_violation(&self, trajectory: &PolynomialTrajectory, _rate_hz: f64) -> f64 {
+    fn dense_violation(&self, trajectory: &dyn JointTrajectory, _rate_hz: f64) -> f64 {
         // Measured on the physical quantities, velocity in rad/s or m/s.
         let (q, qd) = trajectory.state(0.0);
         (0..DOF)
@@ -179,9 +180,9 @@ impl ConstraintGroup for GoalRegionGroup {
             }
         }
     }
-    fn dense_violation(&self, trajectory: &PolynomialTrajectory, _rate_hz: f64) -> f64 {
+    fn dense_violation(&self, trajectory: &dyn JointTrajectory, _rate_hz: f64) -> f64 {
         // In metres and radians rather than the squared-distance row.
-        let (q, qd) = trajectory.state(trajectory.timing.duration_s);
+        let (q, qd) = trajectory.state(trajectory.duration_s());
         let d = ((q[0] - self.goal_xy_m[0]).powi(2) + (q[1] - self.goal_xy_m[1]).powi(2)).sqrt();
         let mut worst = (d - self.position_tolerance_m)
             .max((q[2] - self.goal_yaw_rad).abs() - self.yaw_tolerance_rad)
@@ -247,9 +248,9 @@ impl ConstraintGroup for TimingOrder {
             j[n + l.t2()] = -1.0;
         }
     }
-    fn dense_violation(&self, trajectory: &PolynomialTrajectory, _rate_hz: f64) -> f64 {
-        let t1 = trajectory.timing.t1_s;
-        point_group_violation(self, trajectory).max(-t1)
+    fn dense_violation(&self, trajectory: &dyn JointTrajectory, _rate_hz: f64) -> f64 {
+        let t1 = trajectory.timing().t1_s;
+        point_group_violation(self, trajectory, 0.0).max(-t1)
     }
     fn check_tolerance(&self) -> f64 {
         POINT_CHECK_TOLERANCE
@@ -307,8 +308,8 @@ impl ConstraintGroup for UncertaintyThreshold {
             j[l.t1()] = -grad[1] * dsc_dduration;
         }
     }
-    fn dense_violation(&self, trajectory: &PolynomialTrajectory, _rate_hz: f64) -> f64 {
-        point_group_violation(self, trajectory)
+    fn dense_violation(&self, trajectory: &dyn JointTrajectory, _rate_hz: f64) -> f64 {
+        point_group_violation(self, trajectory, 0.0)
     }
     fn check_tolerance(&self) -> f64 {
         POINT_CHECK_TOLERANCE

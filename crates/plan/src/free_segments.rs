@@ -1,0 +1,88 @@
+//! STOMP on the plan's free segments (paper Sec. V-B, last paragraph): the arm's motion over
+//! [0, T1] (approach) and [T2, T] (depart) is sampled from the polynomial, refined by
+//! [`crate::stomp::refine`] with the base held on its polynomial path, and spliced back as
+//! [`ArmNodes`]. The grasp interval, the base and the states at 0, T1, T2 and T are the
+//! polynomial's.
+
+use std::time::Instant;
+
+use serde::{Deserialize, Serialize};
+
+use crate::parametrisation::PolynomialTrajectory;
+use crate::scenario::RefinementSpec;
+use crate::stomp::{refine, ArmSegment, SegmentReport, StompError, StompProblem};
+use crate::trajectory::SplicedTrajectory;
+
+/// Which free segment.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FreeSegment {
+    /// [0, T1]
+    Approach,
+    /// [T2, T]
+    Depart,
+}
+
+/// One segment's STOMP figures for the plan summary.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct SegmentRecord {
+    pub segment: FreeSegment,
+    pub start_s: f64,
+    pub end_s: f64,
+    /// STOMP timesteps (the two at each end fixed).
+    pub nodes: usize,
+    /// Wall time of STOMP on this segment (s).
+    pub time_s: f64,
+    #[serde(flatten)]
+    pub report: SegmentReport,
+}
+
+/// Segments shorter than this are left to the polynomial (too few timesteps to move).
+const MIN_SEGMENT_S: f64 = 0.05;
+
+/// STOMP on both free segments of `polynomial`; the spliced trajectory and the per-segment
+/// records. Deterministic: the approach uses `settings.seed`, the depart `settings.seed + 1`.
+pub fn refine_free_segments(
+    polynomial: &PolynomialTrajectory,
+    problem: &StompProblem,
+    spec: &RefinementSpec,
+) -> Result<(SplicedTrajectory, Vec<SegmentRecord>), StompError> {
+    let timing = polynomial.timing;
+    let mut spliced = SplicedTrajectory::plain(polynomial.clone());
+    let mut records = Vec::new();
+    for (segment, a, b, seed_offset) in [
+        (FreeSegment::Approach, 0.0, timing.t1_s, 0),
+        (FreeSegment::Depart, timing.t2_s, timing.duration_s, 1),
+    ] {
+        if b - a < MIN_SEGMENT_S {
+            continue;
+        }
+        let started = Instant::now();
+        let [lo, hi] = spec.stomp_nodes_range;
+        let n = ((b - a) * spec.stomp_nodes_per_s).round() as usize;
+        let n = n.clamp(lo, hi);
+        let (base, arm) = SplicedTrajectory::sample_segment(polynomial, a, b, n);
+        let input = ArmSegment {
+            dt_s: (b - a) / (n - 1) as f64,
+            base,
+            arm,
+        };
+        let mut settings = spec.stomp_settings.clone();
+        settings.seed = settings.seed.wrapping_add(seed_offset);
+        let (refined, report) = refine(&input, problem, &settings)?;
+        let nodes = SplicedTrajectory::nodes_joining(polynomial, a, b, refined.arm);
+        match segment {
+            FreeSegment::Approach => spliced.approach = Some(nodes),
+            FreeSegment::Depart => spliced.depart = Some(nodes),
+        }
+        records.push(SegmentRecord {
+            segment,
+            start_s: a,
+            end_s: b,
+            nodes: n,
+            time_s: started.elapsed().as_secs_f64(),
+            report,
+        });
+    }
+    Ok((spliced, records))
+}
