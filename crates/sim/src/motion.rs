@@ -9,10 +9,11 @@ use crate::error::SimError;
 #[derive(Debug, Clone, PartialEq)]
 pub enum PalmMotion {
     /// SPEC section 1: the TCP moves along the approach vector at constant speed with a fixed
-    /// orientation, passing the grasp pose at T2 = 0. After T2 it keeps moving along n_g while
-    /// its speed ramps down to zero over `stop_time_s`, and rises at `lift_speed_mps` for
-    /// `lift_duration_s`, which ends the rollout. (Running on at full speed would drive the lower
-    /// finger of a plate grasp into the plate's fixture a few millimetres past the grasp pose.)
+    /// orientation, passing the grasp pose at T2 = 0. After T2 it keeps moving along n_g at the
+    /// same speed and rises at `lift_speed_mps` for `lift_duration_s`, which ends the rollout.
+    /// A strategy whose supports stand in the way (the plate's fixture, 9 mm ahead of the lower
+    /// finger) sets `hold_advance_m`: the approach speed then falls uniformly to zero over that
+    /// distance instead.
     ConstantApproach {
         /// TCP pose at T2.
         grasp_pose: Pose,
@@ -20,8 +21,9 @@ pub enum PalmMotion {
         approach: Vector,
         /// S_g (m/s).
         speed_mps: f32,
-        /// Time over which the approach speed ramps down to zero after T2 (s).
-        stop_time_s: f32,
+        /// How far the TCP may still advance along n_g after T2 (m), decelerating uniformly;
+        /// `None`: it keeps moving at S_g through the hold.
+        hold_advance_m: Option<f32>,
         /// Vertical lift speed (m/s).
         lift_speed_mps: f32,
         /// How long the lift lasts (s).
@@ -77,16 +79,19 @@ impl PalmMotion {
                 grasp_pose,
                 approach,
                 speed_mps,
-                stop_time_s,
+                hold_advance_m,
                 lift_speed_mps,
                 lift_duration_s,
             } => {
                 let t = t_s as f32;
-                let along = if t <= 0.0 {
-                    speed_mps * t
-                } else {
-                    let tr = t.min(*stop_time_s);
-                    speed_mps * (tr - tr * tr / (2.0 * stop_time_s))
+                let along = match hold_advance_m {
+                    Some(d) if t > 0.0 => {
+                        // Uniform deceleration from S_g to rest over the distance d.
+                        let stop_s = 2.0 * d / speed_mps;
+                        let tr = t.min(stop_s);
+                        speed_mps * (tr - tr * tr / (2.0 * stop_s))
+                    }
+                    _ => speed_mps * t,
                 };
                 let lift_t = t.clamp(0.0, *lift_duration_s);
                 let shift = *approach * along + Vector::Z * (lift_speed_mps * lift_t);

@@ -41,9 +41,6 @@ pub struct SimParams {
     /// The grasp is judged this long after T2 (s): both pads must press on the part then, and
     /// slip is measured from then on. Default 0.05.
     pub grasp_settle_s: f64,
-    /// After T2 the approach speed ramps down to zero over this time (s), while the gripper
-    /// lifts. Default 0.03.
-    pub stop_time_s: f64,
     /// Vertical speed of the lift, from T2 on (m/s). Default 0.12.
     pub lift_speed_mps: f64,
     /// Duration of the lift, which is the hold period (s). Default 0.15 (18 mm): holding 0.5 s
@@ -82,7 +79,6 @@ impl Default for SimParams {
             pad_friction: 1.0,
             start_clearance_m: 0.005,
             grasp_settle_s: 0.05,
-            stop_time_s: 0.03,
             lift_speed_mps: 0.12,
             lift_duration_s: 0.15,
             slip_threshold_m: 0.005,
@@ -156,7 +152,6 @@ impl SimParams {
             "0.001 to 1 m",
         )?;
         check_range("grasp_settle_s", self.grasp_settle_s, 0.0, 5.0, "0 to 5 s")?;
-        check_range("stop_time_s", self.stop_time_s, 1e-3, 5.0, "0.001 to 5 s")?;
         check_range(
             "lift_speed_mps",
             self.lift_speed_mps,

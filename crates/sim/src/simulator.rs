@@ -171,7 +171,7 @@ impl GraspSimulator {
             grasp_pose: self.strategy.tcp_pose_p(),
             approach: self.strategy.approach(),
             speed_mps: sg_mps as f32,
-            stop_time_s: p.stop_time_s as f32,
+            hold_advance_m: self.strategy.hold_advance_m.map(|d| d as f32),
             lift_speed_mps: p.lift_speed_mps as f32,
             lift_duration_s: p.lift_duration_s as f32,
         };

@@ -23,21 +23,37 @@ pub struct GraspStrategy {
     /// Gripper y axis (finger closing direction) at the grasp, in P (unit vector, orthogonal to z).
     /// This is what sets the roll: fingers closing horizontally (P1, P2) or across a plate (P3).
     pub tcp_y_axis_p: [f64; 3],
+    /// During the hold the gripper keeps moving along n_g at S_g while it lifts (SPEC section 1).
+    /// Where a support stands in the way, this is how far it may still advance after T2 (m),
+    /// decelerating uniformly to rest. Absent (the default): it never slows down.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hold_advance_m: Option<f64>,
 }
+
+/// P3's lower finger ends 34 mm short of the plate's centre at the grasp (TCP 45 mm back, pad
+/// half-length 11 mm), 9 mm before the 50 mm fixture: kept moving, it strikes the fixture before
+/// the lift (0.12 m/s) raises it over the fixture's top. It may advance 4 mm, under half of that
+/// clearance, so it still clears the fixture when the part lies 4 mm nearer than nominal.
+const P3_HOLD_ADVANCE_M: f64 = 0.004;
 
 impl GraspStrategy {
     /// The side grasps of SPEC section 5 and the helper conventions.
     pub fn builtin(part: BuiltinPart) -> Self {
-        let (tcp, y_axis) = match part {
-            BuiltinPart::P1 => ([0.0, 0.0, 0.040], [0.0, 1.0, 0.0]),
-            BuiltinPart::P2 => ([0.0, 0.0, 0.050], [0.0, 1.0, 0.0]),
-            BuiltinPart::P3 => ([-0.045, 0.0, 0.004], [0.0, 0.0, 1.0]),
+        let (tcp, y_axis, hold_advance_m) = match part {
+            BuiltinPart::P1 => ([0.0, 0.0, 0.040], [0.0, 1.0, 0.0], None),
+            BuiltinPart::P2 => ([0.0, 0.0, 0.050], [0.0, 1.0, 0.0], None),
+            BuiltinPart::P3 => (
+                [-0.045, 0.0, 0.004],
+                [0.0, 0.0, 1.0],
+                Some(P3_HOLD_ADVANCE_M),
+            ),
         };
         Self {
             approach_b: [1.0, 0.0, 0.0],
             tcp_position_p_m: tcp,
             tcp_z_axis_p: [1.0, 0.0, 0.0],
             tcp_y_axis_p: y_axis,
+            hold_advance_m,
         }
     }
 
@@ -82,6 +98,15 @@ impl GraspStrategy {
                 field: "tcp_position_p_m",
                 reason: format!("{:?} must be finite and within 1 m", self.tcp_position_p_m),
             });
+        }
+        if let Some(d) = self.hold_advance_m {
+            if !(d.is_finite() && d > 0.0 && d <= 1.0) {
+                return Err(SimError::OutOfRange {
+                    field: "hold_advance_m",
+                    value: d,
+                    allowed: "more than 0, at most 1 m",
+                });
+            }
         }
         Ok(())
     }

@@ -16,7 +16,7 @@ fn a_sampled_copy_of_the_constant_approach_gives_the_same_labels() {
         grasp_pose: strategy.tcp_pose_p(),
         approach: strategy.approach(),
         speed_mps: sg as f32,
-        stop_time_s: p.stop_time_s as f32,
+        hold_advance_m: strategy.hold_advance_m.map(|d| d as f32),
         lift_speed_mps: p.lift_speed_mps as f32,
         lift_duration_s: p.lift_duration_s as f32,
     };
