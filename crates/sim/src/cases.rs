@@ -66,6 +66,18 @@ pub fn agreement_grid() -> Vec<RolloutCase> {
     )
 }
 
+/// The learning box (the offsets the active learner samples, `learn::OffsetBounds` default):
+/// P1, P2, P3 x (S_g, S_c) in {(0.3, 0.12), (0.8, 0.06)} m/s x dx in -40:40 mm (5 values) x dy in
+/// -40:40 mm (9) x dphi in -50:50 deg (5): 1350 cells, mostly far from the boundary.
+pub fn learning_box_grid() -> Vec<RolloutCase> {
+    grid(
+        &[(0.3, 0.12), (0.8, 0.06)],
+        &[-40.0, -20.0, 0.0, 20.0, 40.0],
+        &[-40.0, -30.0, -20.0, -10.0, 0.0, 10.0, 20.0, 30.0, 40.0],
+        &[-50.0, -25.0, 0.0, 25.0, 50.0],
+    )
+}
+
 /// Runs `cases` with `params`, in parallel when `parallel`, results in input order.
 pub fn run_cases(
     cases: &[RolloutCase],

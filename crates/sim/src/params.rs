@@ -17,8 +17,10 @@ pub struct SimParams {
     /// Solver iterations per step (rapier's `num_solver_iterations`). Default 8: with 4 a plate held at
     /// its edge pivots in the pads.
     pub solver_iterations: usize,
-    /// Natural frequency of contacts between moving bodies (Hz). Default 1000: softer contacts let
-    /// the 50 N pads sink into the part (30 Hz, rapier's default, sinks through it).
+    /// Natural frequency of contacts between moving bodies (Hz). Default 300: the 50 N pads sink
+    /// 0.4 mm into the part (30 Hz, rapier's default, sinks through it); at 1000 Hz a plate held
+    /// at its edge chatters in the pads at 1/240 s (its far corner swings by up to 6 mm, 0.1 mm at
+    /// 1/960 s), which labels good grasps as slipped (README).
     pub contact_frequency_hz: f64,
     /// Natural frequency of contacts with fixed bodies (table, fixture) (Hz). Default 2000.
     pub static_contact_frequency_hz: f64,
@@ -71,7 +73,7 @@ impl Default for SimParams {
         Self {
             dt_s: 1.0 / 240.0,
             solver_iterations: 8,
-            contact_frequency_hz: 1000.0,
+            contact_frequency_hz: 300.0,
             static_contact_frequency_hz: 2000.0,
             length_unit_m: 0.1,
             grip_force_n: 50.0,

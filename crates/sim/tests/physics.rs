@@ -1,6 +1,6 @@
 //! Physics checks of the grasp rollouts: outcomes that follow from the geometry and the speeds.
 
-use sim::cases::{agreement_grid, run_cases};
+use sim::cases::{agreement_grid, learning_box_grid, run_cases, RolloutCase};
 use sim::{BuiltinPart, GraspSimulator, OutcomeKind, PartOffset, SimParams};
 
 fn simulator(part: BuiltinPart) -> GraspSimulator {
@@ -171,16 +171,15 @@ fn early_stop_changes_no_label() {
     assert!(long.iter().all(|o| !o.stopped_early));
 }
 
-/// Labels at the default timestep vs a 4x finer one on `fraction` of the agreement grid.
-fn timestep_agreement(every: usize) -> (usize, usize) {
-    let cells: Vec<_> = agreement_grid().into_iter().step_by(every).collect();
+/// Labels at the default timestep vs a 4x finer one on `cells`: (agreeing, cells).
+fn timestep_agreement(cells: &[RolloutCase]) -> (usize, usize) {
     let base = SimParams::default();
     let fine = SimParams {
         dt_s: base.dt_s / 4.0,
         ..base
     };
-    let a = run_cases(&cells, base, true).unwrap();
-    let b = run_cases(&cells, fine, true).unwrap();
+    let a = run_cases(cells, base, true).unwrap();
+    let b = run_cases(cells, fine, true).unwrap();
     let agreeing = a
         .iter()
         .zip(&b)
@@ -191,7 +190,8 @@ fn timestep_agreement(every: usize) -> (usize, usize) {
 
 #[test]
 fn labels_agree_with_a_four_times_finer_timestep_on_a_small_grid() {
-    let (agreeing, cells) = timestep_agreement(9);
+    let cells: Vec<_> = agreement_grid().into_iter().step_by(9).collect();
+    let (agreeing, cells) = timestep_agreement(&cells);
     assert!(cells >= 40);
     assert!(
         agreeing as f64 >= 0.95 * cells as f64,
@@ -199,17 +199,41 @@ fn labels_agree_with_a_four_times_finer_timestep_on_a_small_grid() {
     );
 }
 
-/// The full 378-cell grid against the 99% target (`cargo test -p sim --release --
-/// --ignored`); see the README for the measured figure.
+/// The full 378-cell grid and the 1350-cell learning box against the 99% target
+/// (`cargo test -p sim --release -- --ignored`); the README has the measured figures and why
+/// the box misses it (labels that do not converge as the timestep shrinks).
 #[test]
 #[ignore]
-fn labels_agree_with_a_four_times_finer_timestep_on_the_full_grid() {
-    let (agreeing, cells) = timestep_agreement(1);
-    println!("{agreeing} of {cells} cells agree");
-    assert!(
-        agreeing as f64 >= 0.99 * cells as f64,
-        "{agreeing} of {cells} cells agree"
+fn labels_agree_with_a_four_times_finer_timestep_on_the_full_grids() {
+    let (grid_agreeing, grid_cells) = timestep_agreement(&agreement_grid());
+    let (box_agreeing, box_cells) = timestep_agreement(&learning_box_grid());
+    println!(
+        "agreement grid {grid_agreeing}/{grid_cells}, learning box {box_agreeing}/{box_cells}"
     );
+    assert!(
+        grid_agreeing as f64 >= 0.99 * grid_cells as f64
+            && box_agreeing as f64 >= 0.99 * box_cells as f64,
+        "agreement grid {grid_agreeing}/{grid_cells}, learning box {box_agreeing}/{box_cells}"
+    );
+}
+
+#[test]
+fn a_plate_held_at_its_edge_stays_still_in_the_pads() {
+    // P3 is held 15 mm from its edge with 105 mm of plate beyond the pads. With stiff contacts
+    // (1000 Hz) at 1/240 s it chatters in the pads and its far corner swings by 5-6 mm in these
+    // cells (0.1 mm at 1/960 s); the default contacts keep the swing small at the default step.
+    let sim = simulator(BuiltinPart::P3);
+    let offsets = [
+        PartOffset::new(0.02, 0.02, 0.0),
+        PartOffset::new(0.02, -0.02, 0.0),
+        PartOffset::new(0.02, 0.0, 50f64.to_radians()),
+        PartOffset::new(0.02, 0.03, 0.0),
+        PartOffset::default(),
+    ];
+    for o in sim.rollout_batch(0.3, 0.12, &offsets).unwrap() {
+        assert_eq!(o.outcome, OutcomeKind::Success, "{o:?}");
+        assert!(o.slip_m < 0.002, "{o:?}");
+    }
 }
 
 #[test]
