@@ -3,9 +3,9 @@
 //! window (`ArmCollisionScope::GraspWindow`), these rows keep the base path itself clear on the
 //! whole trajectory, and STOMP is left to clear the arm on the free segments.
 
-use robot::{SignedDistance, ARM_START};
+use robot::ARM_START;
 
-use crate::groups::{PointConstraint, PointRows};
+use crate::groups::{soft_min, PointConstraint, PointRows};
 use crate::kinematics::Kinematics;
 use crate::parametrisation::DOF;
 
@@ -40,18 +40,26 @@ impl BaseClearance {
         }
     }
 
-    /// Base-sphere distances to obstacle k.
-    fn distances(&self, q: &[f64; DOF]) -> Vec<Vec<SignedDistance>> {
-        let (mut obstacle, mut own) = (Vec::new(), Vec::new());
+    /// The soft-min rows, with their partials when `partials` is set: obstacle k's row over
+    /// the base spheres' distances to it (sphere-major: every n-th distance from k).
+    fn soft_min_rows(&self, q: &[f64; DOF], out: &mut PointRows, partials: bool) {
+        let n = self.obstacles.len();
         self.kinematics
-            .distances(q, &self.obstacles, &mut obstacle, &mut own);
-        let mut per = vec![Vec::new(); self.obstacles.len()];
-        for d in obstacle {
-            if self.base_spheres.binary_search(&d.sphere).is_ok() {
-                per[d.other].push(d);
-            }
-        }
-        per
+            .with_distance_values(q, &self.obstacles, false, |d, gradient| {
+                let gradient = partials.then_some(gradient);
+                for k in 0..n {
+                    let of_k = d.obstacle.iter().skip(k).step_by(n);
+                    let of_k = of_k.filter(|d| self.base_spheres.binary_search(&d.sphere).is_ok());
+                    if of_k.clone().next().is_none() {
+                        out.values[k] = f64::MAX;
+                        continue;
+                    }
+                    let (v, g) = soft_min(of_k, self.sharpness_per_m, gradient);
+                    out.values[k] = v;
+                    // Base spheres move with x, y and yaw only: the other partials are zero.
+                    out.d_q[k][..3].copy_from_slice(&g[..3]);
+                }
+            });
     }
 }
 
@@ -70,31 +78,26 @@ impl PointConstraint for BaseClearance {
         vec![0, 1, 2]
     }
     fn evaluate(&self, q: &[f64; DOF], _qd: &[f64; DOF], _sg: f64, out: &mut PointRows) {
-        for (k, of_k) in self.distances(q).iter().enumerate() {
-            if of_k.is_empty() {
-                out.values[k] = f64::MAX;
-                continue;
-            }
-            let m = of_k.iter().map(|d| d.value_m).fold(f64::INFINITY, f64::min);
-            let mut sum = 0.0;
-            let mut grad = [0.0; DOF];
-            for d in of_k {
-                let w = (-self.sharpness_per_m * (d.value_m - m)).exp();
-                sum += w;
-                for c in 0..3 {
-                    grad[c] += w * d.gradient[c];
-                }
-            }
-            out.values[k] = m - sum.ln() / self.sharpness_per_m;
-            for c in 0..3 {
-                out.d_q[k][c] = grad[c] / sum;
-            }
-        }
+        self.soft_min_rows(q, out, true);
+    }
+    fn evaluate_values(&self, q: &[f64; DOF], _qd: &[f64; DOF], _sg: f64, out: &mut PointRows) {
+        self.soft_min_rows(q, out, false);
     }
     fn exact_values(&self, q: &[f64; DOF], _qd: &[f64; DOF], _sg: f64, out: &mut PointRows) {
-        for (k, of_k) in self.distances(q).iter().enumerate() {
-            out.values[k] = of_k.iter().map(|d| d.value_m).fold(f64::MAX, f64::min);
-        }
+        let n = self.obstacles.len();
+        self.kinematics
+            .with_distance_values(q, &self.obstacles, false, |d, _| {
+                for k in 0..n {
+                    out.values[k] = d
+                        .obstacle
+                        .iter()
+                        .skip(k)
+                        .step_by(n)
+                        .filter(|d| self.base_spheres.binary_search(&d.sphere).is_ok())
+                        .map(|d| d.value_m)
+                        .fold(f64::MAX, f64::min);
+                }
+            });
     }
     /// 2 mm, as the full collision rows.
     fn check_tolerance(&self) -> f64 {

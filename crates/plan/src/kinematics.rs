@@ -123,21 +123,24 @@ impl Kinematics {
     /// Every collision distance at `q`, values only (one kinematics call), handed to `f`
     /// together with a function that gives the joint gradient of any of them: the collision
     /// values need no gradients, and the rows' partials form each sphere's point Jacobian once.
+    /// With `self_pairs` false only the sphere-obstacle distances are computed.
     pub fn with_distance_values<R>(
         &self,
         q: &[f64; DOF],
         obstacles: &[BoxObstacle],
+        self_pairs: bool,
         f: impl FnOnce(&DistanceBuffers, &dyn Fn(&DistanceValue) -> [f64; DOF]) -> R,
     ) -> R {
         let qv = JointVector::from_column_slice(q);
         self.with_scratch(|s| {
-            self.collision.distance_values(
-                &self.model,
-                &qv,
-                obstacles,
-                &mut s.data,
-                &mut s.distances,
-            );
+            let (model, data, buffers) = (&self.model, &mut s.data, &mut s.distances);
+            if self_pairs {
+                self.collision
+                    .distance_values(model, &qv, obstacles, data, buffers);
+            } else {
+                self.collision
+                    .obstacle_distance_values(model, &qv, obstacles, data, buffers);
+            }
             let (data, buffers) = (&s.data, &s.distances);
             let gradient = |d: &DistanceValue| -> [f64; DOF] {
                 self.collision

@@ -438,6 +438,22 @@ impl CollisionModel {
         self.self_values(data, buffers);
     }
 
+    /// As [`Self::distance_values`] with the sphere-obstacle distances only (`buffers.own`
+    /// left empty): for rows that need no self-collision pairs.
+    pub fn obstacle_distance_values(
+        &self,
+        model: &RobotModel,
+        q: &JointVector<f64>,
+        obstacles: &[BoxObstacle],
+        data: &mut KinematicsData<f64>,
+        buffers: &mut DistanceBuffers,
+    ) {
+        model.tcp_pose_and_jacobian(q, data);
+        self.fill_centers(data, buffers);
+        self.obstacle_values(obstacles, buffers);
+        buffers.own.clear();
+    }
+
     /// Sphere-obstacle distances, sphere-major, into `buffers.obstacle` (centres already
     /// filled).
     fn obstacle_values(&self, obstacles: &[BoxObstacle], buffers: &mut DistanceBuffers) {

@@ -228,7 +228,7 @@ impl PointConstraint for GraspVelocity {
 }
 
 /// The joint gradient of one collision distance, formed on demand.
-type DistanceGradient<'a> = dyn Fn(&DistanceValue) -> [f64; DOF] + 'a;
+pub(crate) type DistanceGradient<'a> = dyn Fn(&DistanceValue) -> [f64; DOF] + 'a;
 
 /// Smooth lower bound of min_i d_i: m - ln(sum_i exp(-k (d_i - m))) / k with m = min_i d_i.
 /// It never exceeds the true minimum and undershoots it by at most ln(N) / k (less when only a
@@ -238,7 +238,7 @@ type DistanceGradient<'a> = dyn Fn(&DistanceValue) -> [f64; DOF] + 'a;
 /// however small: leaving out the negligible ones changes the rows in their last bits, and
 /// that alone sent stage 5 of case 1 to another local optimum (measured: T 51.90 s instead of
 /// 46.69 s, 438 Ipopt iterations instead of 167).
-fn soft_min<'a>(
+pub(crate) fn soft_min<'a>(
     distances: impl Iterator<Item = &'a DistanceValue> + Clone,
     sharpness: f64,
     gradient: Option<&DistanceGradient>,
@@ -291,7 +291,7 @@ impl CollisionAvoidance {
     fn soft_min_rows(&self, q: &[f64; DOF], out: &mut PointRows, partials: bool) {
         let n = self.obstacles.len();
         self.kinematics
-            .with_distance_values(q, &self.obstacles, |d, gradient| {
+            .with_distance_values(q, &self.obstacles, true, |d, gradient| {
                 let gradient = partials.then_some(gradient);
                 for k in 0..n {
                     // Sphere-major: obstacle k's distances are every n-th from k.
@@ -331,7 +331,7 @@ impl PointConstraint for CollisionAvoidance {
     fn exact_values(&self, q: &[f64; DOF], _qd: &[f64; DOF], _sg: f64, out: &mut PointRows) {
         let n = self.obstacles.len();
         self.kinematics
-            .with_distance_values(q, &self.obstacles, |d, _| {
+            .with_distance_values(q, &self.obstacles, true, |d, _| {
                 for k in 0..n {
                     out.values[k] = d
                         .obstacle

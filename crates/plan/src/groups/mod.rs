@@ -11,6 +11,7 @@ mod kinematic;
 mod path;
 mod point;
 
+pub(crate) use kinematic::soft_min;
 pub use kinematic::{
     twist_partials, BaseRegion, CollisionAvoidance, GraspAreaMembership, GraspPose, GraspVelocity,
 };
