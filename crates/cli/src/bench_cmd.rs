@@ -1,10 +1,11 @@
 //! `movegrasp bench <what>`: benchmarks that print their figures (JSON with `--json`).
 
+use std::path::PathBuf;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
 use serde::Serialize;
-use sim::cases::{agreement_grid, bench_mix, run_cases};
+use sim::cases::{agreement_grid, bench_mix, learning_box_grid, run_cases, RolloutCase};
 use sim::SimParams;
 
 #[derive(clap::Args)]
@@ -31,9 +32,14 @@ struct SimBenchArgs {
     /// baseline, and compare labels.
     #[arg(long)]
     baseline: bool,
-    /// Also compute the labels' agreement with a 4x finer timestep on `agreement_grid` (378 cells).
+    /// Also compute the labels' agreement with a 4x finer timestep on `agreement_grid` (378
+    /// cells, dense at the strike boundary) and on `learning_box_grid` (1350 cells).
     #[arg(long)]
     agreement: bool,
+    /// Simulation parameters (JSON object of `SimParams` fields; missing fields keep defaults),
+    /// to measure other settings on the same mix and grids.
+    #[arg(long)]
+    params: Option<PathBuf>,
 }
 
 #[derive(Serialize)]
@@ -52,6 +58,8 @@ struct SimBenchReport {
     baseline: Option<BaselineReport>,
     #[serde(skip_serializing_if = "Option::is_none")]
     agreement: Option<AgreementReport>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    agreement_box: Option<AgreementReport>,
 }
 
 #[derive(Serialize)]
@@ -82,8 +90,55 @@ pub fn run(args: BenchArgs) -> Result<()> {
     }
 }
 
+/// Labels of `cells` at `params` vs a 4x finer timestep.
+fn agreement(cells: &[RolloutCase], params: SimParams) -> Result<AgreementReport> {
+    let fine = SimParams {
+        dt_s: params.dt_s / 4.0,
+        ..params
+    };
+    let coarse_out = run_cases(cells, params, true)?;
+    let fine_out = run_cases(cells, fine, true).context("fine-timestep run")?;
+    let disagreeing: Vec<String> = cells
+        .iter()
+        .zip(coarse_out.iter().zip(&fine_out))
+        .filter(|(_, (a, b))| a.success != b.success)
+        .map(|(c, (a, b))| {
+            format!(
+                "{} sg {} sc {} dx {:.0} mm dy {:.0} mm dphi {:.0} deg: {:?} vs {:?}",
+                c.part.name(),
+                c.sg_mps,
+                c.sc_mps,
+                c.offset.dx_m * 1e3,
+                c.offset.dy_m * 1e3,
+                c.offset.dphi_rad.to_degrees(),
+                a.outcome,
+                b.outcome
+            )
+        })
+        .collect();
+    let agreeing = cells.len() - disagreeing.len();
+    Ok(AgreementReport {
+        cells: cells.len(),
+        fine_dt_s: fine.dt_s,
+        agreeing,
+        fraction: agreeing as f64 / cells.len() as f64,
+        disagreeing,
+    })
+}
+
 fn bench_sim(args: SimBenchArgs) -> Result<()> {
-    let params = SimParams::default();
+    let params = match &args.params {
+        Some(path) => {
+            let text = std::fs::read_to_string(path)
+                .with_context(|| format!("cannot read --params {}", path.display()))?;
+            let p = serde_json::from_str::<SimParams>(&text)
+                .with_context(|| format!("invalid --params {}", path.display()))?;
+            p.validate()
+                .with_context(|| format!("invalid --params {}", path.display()))?;
+            p
+        }
+        None => SimParams::default(),
+    };
     let mix = bench_mix();
     let mut per_s = Vec::new();
     let mut ms = Vec::new();
@@ -127,42 +182,13 @@ fn bench_sim(args: SimBenchArgs) -> Result<()> {
     } else {
         None
     };
-    let agreement = if args.agreement {
-        let grid = agreement_grid();
-        let fine = SimParams {
-            dt_s: params.dt_s / 4.0,
-            ..params
-        };
-        let coarse_out = run_cases(&grid, params, true)?;
-        let fine_out = run_cases(&grid, fine, true).context("fine-timestep run")?;
-        let disagreeing: Vec<String> = grid
-            .iter()
-            .zip(coarse_out.iter().zip(&fine_out))
-            .filter(|(_, (a, b))| a.success != b.success)
-            .map(|(c, (a, b))| {
-                format!(
-                    "{} sg {} sc {} dx {:.0} mm dy {:.0} mm dphi {:.0} deg: {:?} vs {:?}",
-                    c.part.name(),
-                    c.sg_mps,
-                    c.sc_mps,
-                    c.offset.dx_m * 1e3,
-                    c.offset.dy_m * 1e3,
-                    c.offset.dphi_rad.to_degrees(),
-                    a.outcome,
-                    b.outcome
-                )
-            })
-            .collect();
-        let agreeing = grid.len() - disagreeing.len();
-        Some(AgreementReport {
-            cells: grid.len(),
-            fine_dt_s: fine.dt_s,
-            agreeing,
-            fraction: agreeing as f64 / grid.len() as f64,
-            disagreeing,
-        })
+    let (agreement, agreement_box) = if args.agreement {
+        (
+            Some(agreement(&agreement_grid(), params)?),
+            Some(agreement(&learning_box_grid(), params)?),
+        )
     } else {
-        None
+        (None, None)
     };
     let report = SimBenchReport {
         rollouts: mix.len(),
@@ -175,6 +201,7 @@ fn bench_sim(args: SimBenchArgs) -> Result<()> {
         success_fraction,
         baseline,
         agreement,
+        agreement_box,
     };
     if args.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
@@ -209,13 +236,18 @@ fn bench_sim(args: SimBenchArgs) -> Result<()> {
                 b.rollouts_per_s, b.speedup, b.labels_agreeing, report.rollouts
             );
         }
-        if let Some(a) = &report.agreement {
-            println!(
-                "timestep agreement vs dt {:.5} s: {}/{} = {:.4}",
-                a.fine_dt_s, a.agreeing, a.cells, a.fraction
-            );
-            for d in &a.disagreeing {
-                println!("  differs: {d}");
+        for (name, a) in [
+            ("agreement grid", &report.agreement),
+            ("learning box", &report.agreement_box),
+        ] {
+            if let Some(a) = a {
+                println!(
+                    "timestep agreement, {name}, vs dt {:.5} s: {}/{} = {:.4}",
+                    a.fine_dt_s, a.agreeing, a.cells, a.fraction
+                );
+                for d in &a.disagreeing {
+                    println!("  differs: {d}");
+                }
             }
         }
     }
