@@ -50,6 +50,10 @@ pub struct LearnArgs {
     /// Held-out offsets per pair (not counted in the budget).
     #[arg(long, default_value_t = 300)]
     pub holdout: usize,
+    /// Calibration offsets per pair, from N(0, 12 mm / 15 deg), on which D_FT is calibrated
+    /// (not counted in the budget); 0 calibrates on the uniform held-out set.
+    #[arg(long, default_value_t = 300)]
+    pub calibration: usize,
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
     /// Print a JSON summary instead of a table.
@@ -93,6 +97,9 @@ struct PairRow {
     samples_to_96: Option<usize>,
     stop: learn::StopReason,
     d_ft: f64,
+    /// Calibration set: simulated successes and rho's count of successes on it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    calibration: Option<learn::CalibrationSummary>,
     support_vectors: usize,
 }
 
@@ -133,6 +140,7 @@ pub fn run(args: LearnArgs) -> Result<()> {
     )?;
     let mut settings = PairSettings {
         holdout_samples: args.holdout,
+        calibration_samples: args.calibration,
         ..Default::default()
     };
     settings.active_learning.budget = args.budget;
@@ -179,6 +187,7 @@ pub fn run(args: LearnArgs) -> Result<()> {
             samples_to_96: p.samples_to_holdout_accuracy(0.96),
             stop: p.stop,
             d_ft: p.d_ft,
+            calibration: p.calibration.clone(),
             support_vectors: p.classifier.support_vector_count(),
         })
         .collect();

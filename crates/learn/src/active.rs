@@ -24,7 +24,7 @@ use crate::classifier::{
     BoundaryClassifier, DecisionFunction, HyperparamSelection, SvmBoundary, SvmHyperparams,
 };
 use crate::offset::dist2;
-use crate::{Labeller, LearnError, OffsetBounds, ScaledPoint};
+use crate::{Labeller, LearnError, OffsetBounds, ScaledPoint, Sigma};
 
 /// Opposite-label partners per support vector whose midpoints are exploitation candidates.
 const EXPLOITATION_PARTNERS: usize = 3;
@@ -212,6 +212,29 @@ impl HeldOutSet {
     ) -> Result<Self, LearnError> {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let points: Vec<ScaledPoint> = (0..n).map(|_| uniform_point(&mut rng)).collect();
+        let labels = label(labeller, sg_mps, sc_mps, bounds, &points)?;
+        Ok(Self { points, labels })
+    }
+
+    /// `n` offsets drawn from N(0, sigma) and kept only inside the sampling box (rho counts the
+    /// few outside as failures without asking the classifier), labelled by `labeller`.
+    pub fn draw_gaussian(
+        labeller: &dyn Labeller,
+        sg_mps: f64,
+        sc_mps: f64,
+        bounds: &OffsetBounds,
+        sigma: &Sigma,
+        n: usize,
+        seed: u64,
+    ) -> Result<Self, LearnError> {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut points = Vec::with_capacity(n);
+        while points.len() < n {
+            let p = bounds.scale(&sigma.draw(&mut rng));
+            if crate::offset::in_box(&p) {
+                points.push(p);
+            }
+        }
         let labels = label(labeller, sg_mps, sc_mps, bounds, &points)?;
         Ok(Self { points, labels })
     }

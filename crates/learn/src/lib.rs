@@ -36,7 +36,10 @@ pub use model::{
     SC_RANGE_MPS, SG_RANGE_MPS,
 };
 pub use offset::{in_box, Offset, OffsetBounds, ScaledPoint};
-pub use pair::{calibrate_d_ft, learn_pair, split_seed, HoldoutSummary, PairModel, PairSettings};
+pub use pair::{
+    calibrate_d_ft, learn_pair, split_seed, CalibrationSummary, HoldoutSummary, PairModel,
+    PairSettings,
+};
 pub use physics::{PartSource, PhysicsLabeller};
 pub use probability::{
     extensive_sampling, rho_monte_carlo, wilson_interval, RhoSettings, SamplingEstimate, Sigma,

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::active::{learn_boundary, HeldOutSet, IterationRecord, StopReason};
-use crate::depth::success_depth;
+use crate::depth::{is_deep_success, success_depth};
 use crate::probability::rho_monte_carlo;
 use crate::{
     ActiveLearningSettings, BoundaryClassifier, Labeller, LearnError, OffsetBounds, RhoSettings,
@@ -14,8 +14,23 @@ use crate::{
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PairSettings {
     pub active_learning: ActiveLearningSettings,
-    /// Held-out offsets per pair (uniform in the box, own seed, outside the budget).
+    /// Held-out offsets per pair (uniform in the box, own seed, outside the budget): the true
+    /// accuracy every report quotes.
     pub holdout_samples: usize,
+    /// Calibration offsets per pair, drawn from N(0, `calibration_sigma`) (own seed, outside the
+    /// budget, never used for training): D_FT is calibrated on them, where rho's probability
+    /// mass lies. 0: calibrate on the uniform held-out set instead (what model files written
+    /// before this field existed did, hence its serde default).
+    #[serde(default)]
+    pub calibration_samples: usize,
+    /// The pose uncertainty the calibration offsets are drawn with. Default SPEC's high level
+    /// (12 mm, 15 deg), the widest the planner is meant to face.
+    #[serde(default = "high_sigma")]
+    pub calibration_sigma: Sigma,
+}
+
+fn high_sigma() -> Sigma {
+    Sigma::HIGH
 }
 
 impl Default for PairSettings {
@@ -23,6 +38,8 @@ impl Default for PairSettings {
         Self {
             active_learning: ActiveLearningSettings::default(),
             holdout_samples: 300,
+            calibration_samples: 300,
+            calibration_sigma: Sigma::HIGH,
         }
     }
 }
@@ -36,8 +53,31 @@ impl PairSettings {
                 allowed: ">= 50",
             });
         }
+        if self.calibration_samples != 0 && self.calibration_samples < 50 {
+            return Err(LearnError::InvalidParameter {
+                field: "calibration_samples",
+                value: self.calibration_samples.to_string(),
+                allowed: "0 or >= 50",
+            });
+        }
+        Sigma::new(
+            self.calibration_sigma.sigma_r_m,
+            self.calibration_sigma.sigma_phi_rad,
+        )?;
         self.active_learning.validate()
     }
+}
+
+/// The calibration set of a pair and what the calibrated model says on it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CalibrationSummary {
+    pub samples: usize,
+    /// Simulated successes among them.
+    pub successes: usize,
+    /// Offsets among them that rho counts as successes (predicted, SD >= D_FT): by the D_FT
+    /// rule not more than `successes`, up to the query-time depth test's rare disagreements
+    /// with the exact SD.
+    pub deep_successes: usize,
 }
 
 /// True accuracy of a pair's classifier on its held-out set.
@@ -65,6 +105,9 @@ pub struct PairModel {
     pub samples: usize,
     pub stop: StopReason,
     pub holdout: HoldoutSummary,
+    /// Absent in models calibrated on the uniform held-out set.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub calibration: Option<CalibrationSummary>,
     pub history: Vec<IterationRecord>,
 }
 
@@ -97,6 +140,11 @@ impl PairModel {
 /// learned to 98-99% it erodes rho by 5-30 points, far more than the boundary error it guards
 /// against. Balancing the two error counts keeps rho a lower estimate without that erosion.
 /// Zero when false negatives already outnumber false positives.
+///
+/// `holdout` is the calibration set when there is one: offsets drawn from the pose uncertainty
+/// rho is asked about, so that "never over-counts" holds where rho's mass is. (Calibrated on
+/// offsets uniform in the +-40 mm, +-50 deg box, most of which lie far from the nominal pose,
+/// the rule balanced errors made out there against those near it.)
 pub fn calibrate_d_ft(classifier: &BoundaryClassifier, holdout: &HeldOutSet) -> f64 {
     let BoundaryClassifier::Svm(svm) = classifier else {
         return 0.0;
@@ -177,7 +225,31 @@ pub fn learn_pair(
         }
     }
     let n = holdout.points.len();
-    let d_ft = calibrate_d_ft(&learned.classifier, &holdout);
+    let (d_ft, calibration) = if settings.calibration_samples > 0 {
+        let set = HeldOutSet::draw_gaussian(
+            labeller,
+            sg_mps,
+            sc_mps,
+            bounds,
+            &settings.calibration_sigma,
+            settings.calibration_samples,
+            split_seed(seed, 2),
+        )?;
+        let d_ft = calibrate_d_ft(&learned.classifier, &set);
+        let deep_successes = set
+            .points
+            .iter()
+            .filter(|p| is_deep_success(&learned.classifier, p, d_ft))
+            .count();
+        let summary = CalibrationSummary {
+            samples: set.points.len(),
+            successes: set.labels.iter().filter(|&&l| l).count(),
+            deep_successes,
+        };
+        (d_ft, Some(summary))
+    } else {
+        (calibrate_d_ft(&learned.classifier, &holdout), None)
+    };
     Ok(PairModel {
         sg_mps,
         sc_mps,
@@ -191,6 +263,7 @@ pub fn learn_pair(
             false_negatives: fneg,
             successes: holdout.labels.iter().filter(|&&l| l).count(),
         },
+        calibration,
         history: learned.history,
         classifier: learned.classifier,
     })

@@ -331,3 +331,30 @@ fn extensive_sampling_converges_to_closed_form() {
         "{e:?} vs {exact}"
     );
 }
+
+#[test]
+fn d_ft_is_calibrated_on_gaussian_offsets_and_never_over_counts_them() {
+    let oracle = common::ellipsoid();
+    let b = common::bounds();
+    let pair = learn_pair(&oracle, 0.3, 0.1, &b, &PairSettings::default(), 3).unwrap();
+    let cal = pair.calibration.clone().expect("calibration set");
+    assert_eq!(cal.samples, 300);
+    // By the rule, rho's count on the calibration set does not exceed the simulated count (one
+    // point of slack for the fast query-time depth test).
+    assert!(cal.deep_successes <= cal.successes + 1, "{cal:?}");
+    // N(0, 12 mm, 15 deg) in a +-40 mm, +-0.8 rad box around an ellipsoid containing the nominal
+    // pose: about half succeed, against ~8% of uniform offsets.
+    assert!(cal.successes > 100, "{cal:?}");
+    let uniform = PairSettings {
+        calibration_samples: 0,
+        ..Default::default()
+    };
+    let old = learn_pair(&oracle, 0.3, 0.1, &b, &uniform, 3).unwrap();
+    assert!(old.calibration.is_none());
+    assert_eq!(old.classifier, pair.classifier);
+    let bad = PairSettings {
+        calibration_samples: 10,
+        ..Default::default()
+    };
+    assert!(bad.validate().is_err());
+}
