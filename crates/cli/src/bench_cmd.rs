@@ -17,6 +17,8 @@ pub struct BenchArgs {
 enum BenchWhat {
     /// Grasp rollouts on the fixed mix of `sim::cases::bench_mix` (540 rollouts).
     Sim(SimBenchArgs),
+    /// STOMP on the approach and depart segments of the six cases, on one core.
+    Stomp(crate::bench_stomp::StompBenchArgs),
 }
 
 #[derive(clap::Args)]
@@ -70,7 +72,7 @@ struct AgreementReport {
     disagreeing: Vec<String>,
 }
 
-fn median(values: &[f64]) -> f64 {
+pub(crate) fn median(values: &[f64]) -> f64 {
     let mut v = values.to_vec();
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
@@ -79,6 +81,7 @@ fn median(values: &[f64]) -> f64 {
 pub fn run(args: BenchArgs) -> Result<()> {
     match args.what {
         BenchWhat::Sim(a) => bench_sim(a),
+        BenchWhat::Stomp(a) => crate::bench_stomp::run(a),
     }
 }
 

@@ -2,6 +2,7 @@
 //! every error is reported once, here, with its context, and exits non-zero.
 
 mod bench_cmd;
+mod bench_stomp;
 mod learn_cmd;
 mod plan_cmd;
 mod probability_cmd;

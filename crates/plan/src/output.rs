@@ -233,10 +233,10 @@ pub struct PlanSummary {
     /// Scope of the arm's collision rows in the stage 5 of this result.
     #[serde(default = "default_scope")]
     pub stage5_arm_collisions: crate::scenario::ArmCollisionScope,
-    /// The grasp-window stage 5 when it did not give the plan and stage 5 ran again with every
-    /// collision row.
+    /// The grasp-window stage 5 (its record, T, STOMP run and failed check groups) when it did
+    /// not give the plan and stage 5 ran again with every collision row.
     #[serde(default)]
-    pub grasp_window_stage: Option<crate::planner::StageRecord>,
+    pub grasp_window: Option<crate::planner::GraspWindowAttempt>,
     /// STOMP on the free segments: per segment cost, joint-space path length, peak joint rate
     /// and obstacle clearance before and after, and time; `null` with `--no-stomp`.
     #[serde(default)]
@@ -282,7 +282,7 @@ impl PlanSummary {
             solve_time_s: outcome.solve_time_s,
             probability_model: model.to_string(),
             stage5_arm_collisions: outcome.stage5_arm_collisions,
-            grasp_window_stage: outcome.grasp_window_stage.clone(),
+            grasp_window: outcome.grasp_window.clone(),
             stomp: outcome.stomp.clone(),
         }
     }

@@ -171,10 +171,23 @@ pub struct PlanOutcome {
     pub stomp: Option<StompRun>,
     /// The scope of the arm's collision rows in the stage 5 that produced this outcome.
     pub stage5_arm_collisions: ArmCollisionScope,
-    /// With `grasp_window`: that stage 5's record when it (or the check of its spliced
-    /// result) failed and stage 5 was solved again with every collision row.
+    /// With `grasp_window`: that stage 5 and the check of its spliced result, when they did
+    /// not give the plan and stage 5 was solved again with every collision row.
     #[serde(default)]
-    pub grasp_window_stage: Option<StageRecord>,
+    pub grasp_window: Option<GraspWindowAttempt>,
+}
+
+/// A grasp-window stage 5 that did not give the plan: why, so the fallback is explained.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct GraspWindowAttempt {
+    pub stage: StageRecord,
+    /// T of its polynomial (s), when it converged.
+    pub duration_s: Option<f64>,
+    /// STOMP on its free segments, when it converged.
+    pub stomp: Option<StompRun>,
+    /// The groups the independent check found violated on its spliced trajectory, with the
+    /// worst violation of each.
+    pub failed_groups: Vec<(String, f64)>,
 }
 
 /// STOMP after the five stages.
@@ -537,8 +550,9 @@ impl PlanningProblem {
             return Ok(self.finish(method, stages, &x, None, started));
         }
         let refinement = &self.scenario.refinement;
-        let mut window_stage = None;
-        if refinement.stage5_arm_collisions == ArmCollisionScope::GraspWindow {
+        let mut window_attempt = None;
+        // Without STOMP nothing would clear the free segments, so the window needs it.
+        if refinement.stomp && refinement.stage5_arm_collisions == ArmCollisionScope::GraspWindow {
             let (record, x5) = self.solve_collision_stage(ArmCollisionScope::GraspWindow, &x);
             if record.converged {
                 let polynomial = PolynomialTrajectory::from_decision(&self.layout, &x5);
@@ -551,10 +565,31 @@ impl PlanningProblem {
                 if outcome.succeeded {
                     return Ok(outcome);
                 }
-                // The guard failed: stage 5 again with every collision row, from stage 4.
-                window_stage = outcome.stages.pop();
+                // The check failed: stage 5 again with every collision row, from stage 4.
+                let failed_groups = outcome
+                    .check
+                    .as_ref()
+                    .map(|c| {
+                        c.groups
+                            .iter()
+                            .filter(|g| !g.passed)
+                            .map(|g| (g.group.clone(), g.max_violation))
+                            .collect()
+                    })
+                    .unwrap_or_default();
+                window_attempt = Some(GraspWindowAttempt {
+                    stage: outcome.stages.pop().expect("the window stage was pushed"),
+                    duration_s: Some(polynomial.timing.duration_s),
+                    stomp: outcome.stomp.take(),
+                    failed_groups,
+                });
             } else {
-                window_stage = Some(record);
+                window_attempt = Some(GraspWindowAttempt {
+                    stage: record,
+                    duration_s: None,
+                    stomp: None,
+                    failed_groups: Vec::new(),
+                });
             }
         }
         let (record, x5) = self.solve_collision_stage(ArmCollisionScope::AllIntervals, &x);
@@ -571,7 +606,7 @@ impl PlanningProblem {
         let mut outcome = self.finish(method, stages, &x5, spliced, started);
         outcome.stomp = stomp;
         outcome.stage5_arm_collisions = ArmCollisionScope::AllIntervals;
-        outcome.grasp_window_stage = window_stage;
+        outcome.grasp_window = window_attempt;
         Ok(outcome)
     }
 
@@ -829,7 +864,7 @@ impl PlanningProblem {
             retried_stages: Vec::new(),
             stomp: None,
             stage5_arm_collisions: self.scenario.refinement.stage5_arm_collisions,
-            grasp_window_stage: None,
+            grasp_window: None,
         }
     }
 

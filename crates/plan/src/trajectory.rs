@@ -284,3 +284,106 @@ impl JointTrajectory for SplicedTrajectory {
         (q, qd)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A polynomial with every coefficient non-zero, so every DOF moves and accelerates.
+    fn polynomial() -> PolynomialTrajectory {
+        let coefficients = (0..DOF)
+            .map(|i| {
+                (0..=DEGREES[i])
+                    .map(|k| 0.3 * ((i * 7 + k * 3) as f64).sin() + 0.05 * k as f64)
+                    .collect()
+            })
+            .collect();
+        PolynomialTrajectory {
+            coefficients,
+            timing: Timing {
+                duration_s: 12.0,
+                t1_s: 5.0,
+                t2_s: 6.5,
+                sg_mps: 0.2,
+            },
+        }
+    }
+
+    /// The polynomial's arm on [a, b] at `n` nodes with the interior moved away from it.
+    fn perturbed_nodes(p: &PolynomialTrajectory, a: f64, b: f64, n: usize) -> ArmNodes {
+        let (_, mut arm) = SplicedTrajectory::sample_segment(p, a, b, n);
+        for (i, node) in arm.iter_mut().enumerate().take(n - 1).skip(1) {
+            for (j, v) in node.iter_mut().enumerate() {
+                *v += 0.2 * ((i + j) as f64).cos();
+            }
+        }
+        SplicedTrajectory::nodes_joining(p, a, b, arm)
+    }
+
+    fn spliced() -> SplicedTrajectory {
+        let p = polynomial();
+        let t = p.timing;
+        SplicedTrajectory {
+            approach: Some(perturbed_nodes(&p, 0.0, t.t1_s, 15)),
+            depart: Some(perturbed_nodes(&p, t.t2_s, t.duration_s, 12)),
+            polynomial: p,
+        }
+    }
+
+    #[test]
+    fn boundary_states_and_the_grasp_interval_are_the_polynomials_bit_for_bit() {
+        let s = spliced();
+        let p = &s.polynomial;
+        let t = p.timing;
+        for k in 0..=100 {
+            let time = t.t1_s + (t.t2_s - t.t1_s) * k as f64 / 100.0;
+            assert_eq!(JointTrajectory::state(&s, time), p.state(time));
+        }
+        for time in [0.0, t.t1_s, t.t2_s, t.duration_s] {
+            assert_eq!(
+                JointTrajectory::state(&s, time),
+                p.state(time),
+                "at {time} s"
+            );
+        }
+        // The base is never changed, the arm is inside the free segments.
+        let (q, _) = JointTrajectory::state(&s, 2.3);
+        let (qp, _) = p.state(2.3);
+        assert_eq!(q[..3], qp[..3]);
+        assert!((3..DOF).any(|i| (q[i] - qp[i]).abs() > 1e-3));
+    }
+
+    #[test]
+    fn the_splice_is_continuous_in_position_and_rate_at_t1_and_t2() {
+        let s = spliced();
+        let t = s.polynomial.timing;
+        for (inside, boundary) in [(t.t1_s - 1e-7, t.t1_s), (t.t2_s + 1e-7, t.t2_s)] {
+            let (q, qd) = JointTrajectory::state(&s, inside);
+            let (qb, qdb) = JointTrajectory::state(&s, boundary);
+            for i in 3..DOF {
+                assert!((q[i] - qb[i]).abs() < 1e-6, "position of DOF {i}");
+                assert!((qd[i] - qdb[i]).abs() < 1e-5, "rate of DOF {i}");
+            }
+        }
+    }
+
+    #[test]
+    fn node_rates_are_the_derivative_of_node_positions() {
+        let s = spliced();
+        let nodes = s.approach.as_ref().unwrap();
+        let h = 1e-6;
+        for k in 1..200 {
+            let time = nodes.start_s + (nodes.end_s - nodes.start_s) * k as f64 / 200.0;
+            let (_, qd) = nodes.state(time);
+            let (qp, _) = nodes.state(time + h);
+            let (qm, _) = nodes.state(time - h);
+            for j in 0..6 {
+                let fd = (qp[j] - qm[j]) / (2.0 * h);
+                assert!(
+                    (fd - qd[j]).abs() < 1e-5 * (1.0 + qd[j].abs()),
+                    "joint {j} at {time}"
+                );
+            }
+        }
+    }
+}
