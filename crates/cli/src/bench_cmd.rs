@@ -20,6 +20,8 @@ enum BenchWhat {
     Sim(SimBenchArgs),
     /// STOMP on the approach and depart segments of the six cases, on one core.
     Stomp(crate::bench_stomp::StompBenchArgs),
+    /// Planning time of the sequential method per paper case, on one core.
+    Plan(crate::bench_plan_cmd::PlanBenchArgs),
 }
 
 #[derive(clap::Args)]
@@ -90,6 +92,7 @@ pub fn run(args: BenchArgs) -> Result<()> {
     match args.what {
         BenchWhat::Sim(a) => bench_sim(a),
         BenchWhat::Stomp(a) => crate::bench_stomp::run(a),
+        BenchWhat::Plan(a) => crate::bench_plan_cmd::run(a),
     }
 }
 
