@@ -55,9 +55,13 @@ struct CaseReport {
     t1_s: f64,
     t2_s: f64,
     segments: Vec<SegmentRecord>,
-    /// Median wall time of STOMP on both segments (s), one core.
+    /// Median wall time of STOMP on both segments (s), one thread.
     time_s: f64,
     time_s_runs: Vec<f64>,
+    /// Median CPU time of that thread (s): the on-core cost, less sensitive than the wall time
+    /// to the other jobs of a shared machine.
+    cpu_time_s: f64,
+    cpu_time_s_runs: Vec<f64>,
     /// 1 - (cost after / cost before), both segments summed.
     cost_reduction: f64,
     /// 1 - (joint-space path length after / before), both segments summed.
@@ -68,8 +72,10 @@ struct CaseReport {
 struct StompBenchReport {
     repeats: u32,
     target_time_s: f64,
-    /// Largest per-case median time (s).
+    /// Largest per-case median wall time (s).
     max_time_s: f64,
+    /// Largest per-case median CPU time (s).
+    max_cpu_time_s: f64,
     /// Mean over the cases of the per-case reductions.
     mean_cost_reduction: f64,
     mean_path_length_reduction: f64,
@@ -132,6 +138,21 @@ fn file_source(path: &PathBuf) -> Result<Source> {
     })
 }
 
+/// CPU time consumed by the calling thread (s).
+fn thread_cpu_time_s() -> f64 {
+    let mut t = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: clock_gettime writes one timespec through a valid pointer; the thread CPU clock
+    // exists on Linux.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) };
+    if rc != 0 {
+        return f64::NAN;
+    }
+    t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9
+}
+
 fn reduction(
     records: &[SegmentRecord],
     before: fn(&SegmentRecord) -> f64,
@@ -168,12 +189,14 @@ pub fn run(args: StompBenchArgs) -> Result<()> {
         let problem = problem_for(src.scenario.clone())?;
         let stomp = problem.stomp_problem();
         let mut times = Vec::new();
+        let mut cpu_times = Vec::new();
         let mut records = Vec::new();
         for _ in 0..args.repeats {
-            let started = Instant::now();
+            let (started, cpu_started) = (Instant::now(), thread_cpu_time_s());
             let (_, r) = refine_free_segments(&src.polynomial, &stomp, &src.scenario.refinement)
                 .with_context(|| format!("STOMP on {}", src.case))?;
             times.push(started.elapsed().as_secs_f64());
+            cpu_times.push(thread_cpu_time_s() - cpu_started);
             records = r;
         }
         let timing = src.polynomial.timing;
@@ -192,6 +215,8 @@ pub fn run(args: StompBenchArgs) -> Result<()> {
             segments: records,
             time_s: median(&times),
             time_s_runs: times,
+            cpu_time_s: median(&cpu_times),
+            cpu_time_s_runs: cpu_times,
         });
     }
     let count = cases.len().max(1) as f64;
@@ -199,6 +224,7 @@ pub fn run(args: StompBenchArgs) -> Result<()> {
         repeats: args.repeats,
         target_time_s: TARGET_TIME_S,
         max_time_s: cases.iter().map(|c| c.time_s).fold(0.0, f64::max),
+        max_cpu_time_s: cases.iter().map(|c| c.cpu_time_s).fold(0.0, f64::max),
         mean_cost_reduction: cases.iter().map(|c| c.cost_reduction).sum::<f64>() / count,
         mean_path_length_reduction: cases.iter().map(|c| c.path_length_reduction).sum::<f64>()
             / count,
@@ -217,11 +243,12 @@ pub fn run(args: StompBenchArgs) -> Result<()> {
     );
     for c in &report.cases {
         println!(
-            "{} ({}, T {:.2} s): {:.3} s, cost -{:.1}%, path length -{:.1}%",
+            "{} ({}, T {:.2} s): {:.3} s wall, {:.3} s CPU, cost -{:.1}%, path length -{:.1}%",
             c.case,
             c.source,
             c.duration_s,
             c.time_s,
+            c.cpu_time_s,
             100.0 * c.cost_reduction,
             100.0 * c.path_length_reduction
         );
@@ -237,8 +264,10 @@ pub fn run(args: StompBenchArgs) -> Result<()> {
         }
     }
     println!(
-        "max {:.3} s; mean cost reduction {:.1}%, mean path-length reduction {:.1}%; load {}",
+        "max {:.3} s wall, {:.3} s CPU; mean cost reduction {:.1}%, mean path-length reduction \
+         {:.1}%; load {}",
         report.max_time_s,
+        report.max_cpu_time_s,
         100.0 * report.mean_cost_reduction,
         100.0 * report.mean_path_length_reduction,
         report.load_average

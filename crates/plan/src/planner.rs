@@ -188,6 +188,9 @@ pub struct GraspWindowAttempt {
     /// The groups the independent check found violated on its spliced trajectory, with the
     /// worst violation of each.
     pub failed_groups: Vec<(String, f64)>,
+    /// Rounds in which instants where STOMP left the arm colliding became arm collision
+    /// samples of the window stage 5 (at most [`MAX_STOMP_ROUNDS`]).
+    pub stomp_rounds: usize,
 }
 
 /// STOMP after the five stages.
@@ -198,6 +201,8 @@ pub struct StompRun {
     pub time_s: f64,
     /// Whether the refined segments are in the final trajectory.
     pub accepted: bool,
+    /// STOMP runs (the first at the scenario's timestep density, then denser).
+    pub attempts: usize,
     /// Why not, when they are not.
     pub note: Option<String>,
 }
@@ -219,6 +224,13 @@ pub struct PlanningProblem {
 /// Rounds of collision sample refinement after stage 5 converges (see
 /// [`PlanningProblem::solve_sequential_until`]).
 const MAX_SAMPLE_REFINEMENTS: usize = 4;
+
+/// Rounds of the grasp-window stage 5 that move the instants where STOMP left the arm
+/// colliding into the arm's collision rows.
+pub const MAX_STOMP_ROUNDS: usize = 3;
+
+/// STOMP runs at doubled timestep density after a spliced trajectory fails the check.
+const STOMP_DENSITY_RETRIES: usize = 1;
 
 /// Row violation below which a failed attempt's point seeds the other backend (a polish)
 /// instead of the stage's seed.
@@ -553,19 +565,54 @@ impl PlanningProblem {
         let mut window_attempt = None;
         // Without STOMP nothing would clear the free segments, so the window needs it.
         if refinement.stomp && refinement.stage5_arm_collisions == ArmCollisionScope::GraspWindow {
-            let (record, x5) = self.solve_collision_stage(ArmCollisionScope::GraspWindow, &x);
-            if record.converged {
+            let (mut record, mut x5, mut arm_extra) =
+                self.solve_collision_stage(ArmCollisionScope::GraspWindow, &x, &[], None);
+            let mut round = 0;
+            window_attempt = loop {
+                if !record.converged {
+                    break Some(GraspWindowAttempt {
+                        stage: record,
+                        duration_s: None,
+                        stomp: None,
+                        failed_groups: Vec::new(),
+                        stomp_rounds: round,
+                    });
+                }
                 let polynomial = PolynomialTrajectory::from_decision(&self.layout, &x5);
-                let (spliced, stomp) = self.refine_after_stages(&polynomial, false);
+                let (spliced, stomp) = self.refine_after_stages(&polynomial);
                 let mut with_window = stages.clone();
-                with_window.push(record);
+                with_window.push(record.clone());
                 let mut outcome = self.finish(method, with_window, &x5, Some(spliced), started);
                 outcome.stomp = stomp;
                 outcome.stage5_arm_collisions = ArmCollisionScope::GraspWindow;
                 if outcome.succeeded {
                     return Ok(outcome);
                 }
-                // The check failed: stage 5 again with every collision row, from stage 4.
+                // Where STOMP left the arm colliding on the free segments, the arm rows take
+                // over: those instants become collision samples and stage 5 is solved again
+                // from its own result (SLSQP first, as in the sample refinement).
+                let instants = self.free_segment_collision_instants(
+                    &PolynomialTrajectory::from_decision(&self.layout, &x5),
+                );
+                if round < MAX_STOMP_ROUNDS && !instants.is_empty() {
+                    round += 1;
+                    arm_extra.extend(instants);
+                    let (next_record, next_x, used) = self.solve_collision_stage(
+                        ArmCollisionScope::GraspWindow,
+                        &x5,
+                        &arm_extra,
+                        Some(SolverBackend::Slsqp),
+                    );
+                    let mut merged = next_record;
+                    let mut attempts = std::mem::take(&mut record.attempts);
+                    attempts.append(&mut merged.attempts);
+                    merged.attempts = attempts;
+                    merged.solve_time_s += record.solve_time_s;
+                    record = merged;
+                    x5 = next_x;
+                    arm_extra = used;
+                    continue;
+                }
                 let failed_groups = outcome
                     .check
                     .as_ref()
@@ -577,29 +624,24 @@ impl PlanningProblem {
                             .collect()
                     })
                     .unwrap_or_default();
-                window_attempt = Some(GraspWindowAttempt {
-                    stage: outcome.stages.pop().expect("the window stage was pushed"),
+                break Some(GraspWindowAttempt {
+                    stage: record,
                     duration_s: Some(polynomial.timing.duration_s),
                     stomp: outcome.stomp.take(),
                     failed_groups,
+                    stomp_rounds: round,
                 });
-            } else {
-                window_attempt = Some(GraspWindowAttempt {
-                    stage: record,
-                    duration_s: None,
-                    stomp: None,
-                    failed_groups: Vec::new(),
-                });
-            }
+            };
         }
-        let (record, x5) = self.solve_collision_stage(ArmCollisionScope::AllIntervals, &x);
+        let (record, x5, _) =
+            self.solve_collision_stage(ArmCollisionScope::AllIntervals, &x, &[], None);
         stages.push(record);
         let converged = stages.last().is_some_and(|r| r.converged);
         let mut spliced = None;
         let mut stomp = None;
         if converged {
             let polynomial = PolynomialTrajectory::from_decision(&self.layout, &x5);
-            let (s, r) = self.refine_after_stages(&polynomial, true);
+            let (s, r) = self.refine_after_stages(&polynomial);
             spliced = Some(s);
             stomp = r;
         }
@@ -617,18 +659,23 @@ impl PlanningProblem {
     /// tolerance, the instant of worst violation of each such run of grid points is added as a
     /// sample, and stage 5 is solved again from its own result, up to
     /// [`MAX_SAMPLE_REFINEMENTS`] times. The attempts of every round are kept in the record.
+    /// `arm_extra` are collision instants the arm rows carry from the start, `primary` the
+    /// backend of the first solve (the scenario's when `None`). Returns the record, the result
+    /// and every arm instant used.
     fn solve_collision_stage(
         &self,
         scope: ArmCollisionScope,
         x4: &[f64],
-    ) -> (StageRecord, Vec<f64>) {
+        arm_extra: &[SampleTime],
+        primary: Option<SolverBackend>,
+    ) -> (StageRecord, Vec<f64>, Vec<SampleTime>) {
         let stage = Stage::Collision;
         let name = match scope {
             ArmCollisionScope::AllIntervals => "Collision".to_string(),
             ArmCollisionScope::GraspWindow => "Collision(grasp_window)".to_string(),
         };
         let rate = self.scenario.discretisation.check_rate_hz;
-        let (mut arm_extra, mut base_extra) = (Vec::new(), Vec::new());
+        let (mut arm_extra, mut base_extra) = (arm_extra.to_vec(), Vec::new());
         let groups_for = |arm_extra: &[SampleTime], base_extra: &[SampleTime]| {
             let (arm, base) = self.collision_groups(scope, arm_extra, base_extra);
             let mut groups = self.groups.stage(Stage::Uncertainty);
@@ -639,7 +686,10 @@ impl PlanningProblem {
             (groups, arm, base)
         };
         let (groups, mut arm, mut base) = groups_for(&arm_extra, &base_extra);
-        let (mut record, mut next) = self.solve_groups(stage.number(), &name, groups, x4);
+        let (mut record, mut next) = match primary {
+            Some(b) => self.solve_groups_with(b, stage.number(), &name, groups, x4),
+            None => self.solve_groups(stage.number(), &name, groups, x4),
+        };
         for _ in 0..MAX_SAMPLE_REFINEMENTS {
             if !record.converged {
                 break;
@@ -670,7 +720,7 @@ impl PlanningProblem {
             record.refined_samples = arm_extra.len() + base_extra.len();
             next = after;
         }
-        (record, next)
+        (record, next, arm_extra)
     }
 
     /// The arm's collision rows on `scope` with `arm_extra` refined instants, and with
@@ -738,14 +788,14 @@ impl PlanningProblem {
         }
     }
 
-    /// STOMP on the free segments of a stage-5 result, when the scenario asks for it. The
-    /// spliced trajectory is returned when it passes the independent check, or when `guard` is
-    /// false (the caller checks it); with `guard` a spliced trajectory that fails the check is
-    /// replaced by the polynomial alone and the STOMP record says so.
+    /// STOMP on the free segments of a stage-5 result, when the scenario asks for it. STOMP
+    /// judges the arm at its timesteps only, so the spliced trajectory must pass the
+    /// independent check to be kept; when it does not, STOMP runs once more at twice the
+    /// timestep density ([`STOMP_DENSITY_RETRIES`]). A spliced trajectory that never passes is
+    /// replaced by the polynomial alone, and the STOMP record says so.
     pub fn refine_after_stages(
         &self,
         polynomial: &PolynomialTrajectory,
-        guard: bool,
     ) -> (SplicedTrajectory, Option<StompRun>) {
         let plain = SplicedTrajectory::plain(polynomial.clone());
         let spec = &self.scenario.refinement;
@@ -754,51 +804,83 @@ impl PlanningProblem {
         }
         let started = Instant::now();
         let problem = self.stomp_problem();
-        match refine_free_segments(polynomial, &problem, spec) {
-            Ok((spliced, segments)) => {
-                let time_s = started.elapsed().as_secs_f64();
-                if !guard {
-                    let run = StompRun {
-                        segments,
-                        time_s,
-                        accepted: true,
-                        note: None,
-                    };
-                    return (spliced, Some(run));
-                }
-                let check = self.check(&spliced);
-                if check.passed {
-                    let run = StompRun {
-                        segments,
-                        time_s,
-                        accepted: true,
-                        note: None,
-                    };
-                    (spliced, Some(run))
-                } else {
-                    let note = format!(
-                        "the spliced trajectory failed the independent check ({}); the polynomial is kept",
-                        check.failed_groups().join(", ")
-                    );
-                    let run = StompRun {
-                        segments,
-                        time_s,
-                        accepted: false,
-                        note: Some(note),
-                    };
-                    (plain, Some(run))
-                }
+        let mut spec = spec.clone();
+        let mut notes = Vec::new();
+        let mut attempt = 0;
+        loop {
+            if attempt > 0 {
+                spec.stomp_nodes_per_s *= 2.0;
+                spec.stomp_nodes_range = spec.stomp_nodes_range.map(|n| 2 * n);
             }
-            Err(e) => {
-                let run = StompRun {
-                    segments: Vec::new(),
-                    time_s: started.elapsed().as_secs_f64(),
-                    accepted: false,
-                    note: Some(e.to_string()),
-                };
-                (plain, Some(run))
+            match refine_free_segments(polynomial, &problem, &spec) {
+                Ok((spliced, segments)) => {
+                    let check = self.check(&spliced);
+                    if check.passed {
+                        let run = StompRun {
+                            segments,
+                            time_s: started.elapsed().as_secs_f64(),
+                            accepted: true,
+                            attempts: attempt + 1,
+                            note: (!notes.is_empty()).then(|| notes.join("; ")),
+                        };
+                        return (spliced, Some(run));
+                    }
+                    notes.push(format!(
+                        "at {} timesteps/s the spliced trajectory failed the independent check ({})",
+                        spec.stomp_nodes_per_s,
+                        check
+                            .groups
+                            .iter()
+                            .filter(|g| !g.passed)
+                            .map(|g| format!("{} {:.4}", g.group, g.max_violation))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ));
+                    if attempt == STOMP_DENSITY_RETRIES {
+                        notes.push("the polynomial is kept".into());
+                        let run = StompRun {
+                            segments,
+                            time_s: started.elapsed().as_secs_f64(),
+                            accepted: false,
+                            attempts: attempt + 1,
+                            note: Some(notes.join("; ")),
+                        };
+                        return (plain, Some(run));
+                    }
+                    attempt += 1;
+                }
+                Err(e) => {
+                    let run = StompRun {
+                        segments: Vec::new(),
+                        time_s: started.elapsed().as_secs_f64(),
+                        accepted: false,
+                        attempts: attempt + 1,
+                        note: Some(e.to_string()),
+                    };
+                    return (plain, Some(run));
+                }
             }
         }
+    }
+
+    /// Instants on [0, T1] and [T2, T] where the polynomial's arm collides (the window stage
+    /// leaves those segments to STOMP): one instant of worst violation per run of violating
+    /// points of the check's grid. Rows there make the next polynomial clear where STOMP
+    /// could not clear it.
+    fn free_segment_collision_instants(
+        &self,
+        polynomial: &PolynomialTrajectory,
+    ) -> Vec<SampleTime> {
+        let group = SampledGroup::new(
+            CollisionAvoidance::new(
+                self.scenario.obstacles.clone(),
+                self.scenario.limits.collision_margin_m,
+                self.kinematics.clone(),
+            ),
+            &[Interval::Approach, Interval::Depart],
+            self.scenario.discretisation.collision_samples_per_interval,
+        );
+        group.dense_violation_instants(polynomial, self.scenario.discretisation.check_rate_hz)
     }
 
     /// What STOMP respects: the scenario's robot and obstacles, the joint-rate limit, and the

@@ -280,7 +280,14 @@ impl Default for RefinementSpec {
             grasp_window_fraction: 0.1,
             stomp_nodes_per_s: 5.0,
             stomp_nodes_range: [12, 60],
-            stomp_settings: crate::stomp::StompSettings::default(),
+            // The independent check holds self-collision pairs to the collision margin
+            // (0.01 m by default), so STOMP penalises them from 0.02 m; pairs the check leaves
+            // out (constant distance) cost the same in every rollout, which the probability
+            // weighting cancels.
+            stomp_settings: crate::stomp::StompSettings {
+                self_clearance_margin_m: 0.02,
+                ..crate::stomp::StompSettings::default()
+            },
         }
     }
 }

@@ -266,9 +266,13 @@ pub struct SegmentReport {
     pub path_length_after_rad: f64,
     pub peak_rate_before_rad_s: f64,
     pub peak_rate_after_rad_s: f64,
-    /// Smallest sphere-obstacle distance over the segment (m); infinite without obstacles.
+    /// Smallest sphere-obstacle distance over the segment's timesteps (m); infinite without
+    /// obstacles.
     pub clearance_before_m: f64,
     pub clearance_after_m: f64,
+    /// Smallest self-collision distance over the segment's timesteps (m).
+    pub self_clearance_before_m: f64,
+    pub self_clearance_after_m: f64,
     pub iterations: usize,
     pub converged: bool,
 }
@@ -561,6 +565,7 @@ struct Summary {
     path_length_rad: f64,
     peak_rate_rad_s: f64,
     clearance_m: f64,
+    self_clearance_m: f64,
 }
 
 fn summarize(
@@ -582,28 +587,29 @@ fn summarize(
         .flat_map(|i| (0..ARM_DOF).map(move |j| (i, j)))
         .map(|(i, j)| joint_rate(arm, i, j, segment.dt_s).abs())
         .fold(0.0, f64::max);
-    let clearance = arm
+    let (clearance, self_clearance) = arm
         .iter()
         .zip(&segment.base)
         .map(|(a, b)| {
             let q = Scratch::configuration(b, a);
-            problem
-                .collision
-                .clearance(
-                    problem.model,
-                    &q,
-                    problem.obstacles,
-                    0.0,
-                    0.0,
-                    &mut scratch.data,
-                )
-                .min_obstacle_m
+            let c = problem.collision.clearance(
+                problem.model,
+                &q,
+                problem.obstacles,
+                0.0,
+                0.0,
+                &mut scratch.data,
+            );
+            (c.min_obstacle_m, c.min_self_m)
         })
-        .fold(f64::INFINITY, f64::min);
+        .fold((f64::INFINITY, f64::INFINITY), |(o, s), (a, b)| {
+            (o.min(a), s.min(b))
+        });
     Summary {
         path_length_rad: path,
         peak_rate_rad_s: peak,
         clearance_m: clearance,
+        self_clearance_m: self_clearance,
     }
 }
 
@@ -624,6 +630,8 @@ fn report(
         peak_rate_after_rad_s: after.peak_rate_rad_s,
         clearance_before_m: before.clearance_m,
         clearance_after_m: after.clearance_m,
+        self_clearance_before_m: before.self_clearance_m,
+        self_clearance_after_m: after.self_clearance_m,
         iterations,
         converged,
     }
