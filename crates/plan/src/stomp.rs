@@ -244,10 +244,21 @@ pub struct StompProblem<'a> {
     pub obstacles: &'a [BoxObstacle],
     /// Joint-rate limit per arm joint (rad/s).
     pub rate_limits: [f64; ARM_DOF],
+    /// Range per arm joint (rad) whose last `joint_limit_band_rad` is penalised: the model's
+    /// limits, or the planner's tighter planning ranges.
+    pub joint_limits_rad: [(f64, f64); ARM_DOF],
+}
+
+impl<'a> StompProblem<'a> {
+    /// The model's own joint limits.
+    pub fn model_limits(model: &RobotModel) -> [(f64, f64); ARM_DOF] {
+        let joints = model.joints();
+        std::array::from_fn(|j| (joints[ARM_START + j].lower, joints[ARM_START + j].upper))
+    }
 }
 
 /// Per-segment figures for the plan's report.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SegmentReport {
     pub cost_before: f64,
     pub cost_after: f64,
@@ -255,9 +266,13 @@ pub struct SegmentReport {
     pub path_length_after_rad: f64,
     pub peak_rate_before_rad_s: f64,
     pub peak_rate_after_rad_s: f64,
-    /// Smallest sphere-obstacle distance over the segment (m); infinite without obstacles.
+    /// Smallest sphere-obstacle distance over the segment's timesteps (m); infinite without
+    /// obstacles.
     pub clearance_before_m: f64,
     pub clearance_after_m: f64,
+    /// Smallest self-collision distance over the segment's timesteps (m).
+    pub self_clearance_before_m: f64,
+    pub self_clearance_after_m: f64,
     pub iterations: usize,
     pub converged: bool,
 }
@@ -466,13 +481,10 @@ struct Scratch<'a> {
 
 impl<'a> Scratch<'a> {
     fn new(problem: &'a StompProblem<'a>) -> Self {
-        let joints = problem.model.joints();
         Self {
             problem,
             data: problem.model.data(),
-            limits: std::array::from_fn(|j| {
-                (joints[ARM_START + j].lower, joints[ARM_START + j].upper)
-            }),
+            limits: problem.joint_limits_rad,
         }
     }
 
@@ -553,6 +565,7 @@ struct Summary {
     path_length_rad: f64,
     peak_rate_rad_s: f64,
     clearance_m: f64,
+    self_clearance_m: f64,
 }
 
 fn summarize(
@@ -574,28 +587,29 @@ fn summarize(
         .flat_map(|i| (0..ARM_DOF).map(move |j| (i, j)))
         .map(|(i, j)| joint_rate(arm, i, j, segment.dt_s).abs())
         .fold(0.0, f64::max);
-    let clearance = arm
+    let (clearance, self_clearance) = arm
         .iter()
         .zip(&segment.base)
         .map(|(a, b)| {
             let q = Scratch::configuration(b, a);
-            problem
-                .collision
-                .clearance(
-                    problem.model,
-                    &q,
-                    problem.obstacles,
-                    0.0,
-                    0.0,
-                    &mut scratch.data,
-                )
-                .min_obstacle_m
+            let c = problem.collision.clearance(
+                problem.model,
+                &q,
+                problem.obstacles,
+                0.0,
+                0.0,
+                &mut scratch.data,
+            );
+            (c.min_obstacle_m, c.min_self_m)
         })
-        .fold(f64::INFINITY, f64::min);
+        .fold((f64::INFINITY, f64::INFINITY), |(o, s), (a, b)| {
+            (o.min(a), s.min(b))
+        });
     Summary {
         path_length_rad: path,
         peak_rate_rad_s: peak,
         clearance_m: clearance,
+        self_clearance_m: self_clearance,
     }
 }
 
@@ -616,6 +630,8 @@ fn report(
         peak_rate_after_rad_s: after.peak_rate_rad_s,
         clearance_before_m: before.clearance_m,
         clearance_after_m: after.clearance_m,
+        self_clearance_before_m: before.self_clearance_m,
+        self_clearance_after_m: after.self_clearance_m,
         iterations,
         converged,
     }
