@@ -3,6 +3,7 @@
 
 mod bench_cmd;
 mod bench_plan_cmd;
+mod bench_stomp;
 mod learn_cmd;
 mod plan_cmd;
 mod probability_cmd;
