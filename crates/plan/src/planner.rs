@@ -227,9 +227,10 @@ const MAX_SAMPLE_REFINEMENTS: usize = 4;
 
 /// Rounds of the grasp-window stage 5 that move the instants where STOMP left the arm
 /// colliding into the arm's collision rows.
-pub const MAX_STOMP_ROUNDS: usize = 3;
+pub const MAX_STOMP_ROUNDS: usize = 1;
 
-/// STOMP runs at doubled timestep density after a spliced trajectory fails the check.
+/// STOMP runs at doubled timestep density (and tripled iteration limit) after a spliced
+/// trajectory fails the check.
 const STOMP_DENSITY_RETRIES: usize = 1;
 
 /// Row violation below which a failed attempt's point seeds the other backend (a polish)
@@ -791,7 +792,8 @@ impl PlanningProblem {
     /// STOMP on the free segments of a stage-5 result, when the scenario asks for it. STOMP
     /// judges the arm at its timesteps only, so the spliced trajectory must pass the
     /// independent check to be kept; when it does not, STOMP runs once more at twice the
-    /// timestep density ([`STOMP_DENSITY_RETRIES`]). A spliced trajectory that never passes is
+    /// timestep density with three times the iteration limit ([`STOMP_DENSITY_RETRIES`]; deep
+    /// self-collisions left by the polynomial need more than 200 iterations, measured on case 1). A spliced trajectory that never passes is
     /// replaced by the polynomial alone, and the STOMP record says so.
     pub fn refine_after_stages(
         &self,
@@ -811,6 +813,7 @@ impl PlanningProblem {
             if attempt > 0 {
                 spec.stomp_nodes_per_s *= 2.0;
                 spec.stomp_nodes_range = spec.stomp_nodes_range.map(|n| 2 * n);
+                spec.stomp_settings.max_iterations *= 3;
             }
             match refine_free_segments(polynomial, &problem, &spec) {
                 Ok((spliced, segments)) => {
@@ -826,8 +829,10 @@ impl PlanningProblem {
                         return (spliced, Some(run));
                     }
                     notes.push(format!(
-                        "at {} timesteps/s the spliced trajectory failed the independent check ({})",
+                        "at {} timesteps/s and {} iterations the spliced trajectory failed the \
+                         independent check ({})",
                         spec.stomp_nodes_per_s,
+                        spec.stomp_settings.max_iterations,
                         check
                             .groups
                             .iter()

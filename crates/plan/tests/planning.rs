@@ -7,6 +7,7 @@ use std::sync::Arc;
 use plan::check::check_trajectory;
 use plan::kinematics::Kinematics;
 use plan::probability::LogisticStandIn;
+use plan::trajectory::JointTrajectory;
 use plan::{PlanError, PlanningProblem, Scenario, Stage};
 
 fn case(n: usize) -> Scenario {
@@ -174,7 +175,19 @@ fn case1_plan_passes_the_independent_check() {
         "{:?}",
         outcome.check.map(|c| c.failed_groups().join(","))
     );
-    let trajectory = outcome.trajectory.as_ref().unwrap();
+    // The emitted trajectory is the spliced one (STOMP on the free segments): it is what
+    // passes the check, and it keeps the polynomial's states at 0, T1, T2 and T and on the
+    // whole grasp segment.
+    let polynomial = outcome.trajectory.as_ref().unwrap();
+    let trajectory = outcome.final_trajectory.as_ref().unwrap();
+    let t = polynomial.timing;
+    for k in 0..=50 {
+        let at = t.t1_s + (t.t2_s - t.t1_s) * k as f64 / 50.0;
+        assert_eq!(JointTrajectory::state(trajectory, at), polynomial.state(at));
+    }
+    for at in [0.0, t.duration_s] {
+        assert_eq!(JointTrajectory::state(trajectory, at), polynomial.state(at));
+    }
     let report = check_trajectory(&p.groups.all(), trajectory, 1000.0);
     for g in &report.groups {
         assert!(
