@@ -1,0 +1,169 @@
+//! A planned motion that is exactly the simulator's constant approach (base driving straight
+//! along n_g at S_g with the arm frozen at the grasp configuration, ramping down after T2 like
+//! the simulator does) must, once sampled at 100 Hz, interpolated, put through FK and replayed,
+//! give the labels of the simulator's own constant-approach rollout.
+
+use std::path::Path;
+
+use nalgebra::Vector3;
+use plan::output::TrajectorySample;
+use plan::Scenario;
+use robot::{IkSettings, RobotModel};
+use sim::{GraspSimulator, OutcomeKind, PartOffset, SimParams};
+use verify::{build_replay, builtin_part, PlannedGrasp, ReplaySettings};
+
+const T2_S: f64 = 3.0;
+const T_S: f64 = 4.0;
+const RATE_HZ: f64 = 100.0;
+
+fn scenario(file: &str) -> Scenario {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../assets/scenarios")
+        .join(file);
+    Scenario::from_file(&path).expect("shipped scenario")
+}
+
+/// Distance travelled along n_g at time tau after T2, and its rate: constant S_g before T2,
+/// then the simulator's linear ramp to rest over `stop_s`.
+fn along(tau: f64, sg: f64, stop_s: f64) -> (f64, f64) {
+    if tau <= 0.0 {
+        (sg * tau, sg)
+    } else {
+        let r = tau.min(stop_s);
+        (sg * (r - r * r / (2.0 * stop_s)), sg * (1.0 - r / stop_s))
+    }
+}
+
+/// The straight-drive plan for a scenario at (S_g, S_c).
+fn straight_drive(scenario: &Scenario, robot: &RobotModel, sg: f64, sc: f64) -> PlannedGrasp {
+    let grasp_pose = scenario.grasp_pose_world();
+    let yaw = scenario.part.yaw_rad;
+    let n_g = Vector3::new(yaw.cos(), yaw.sin(), 0.0);
+    let left = Vector3::new(-yaw.sin(), yaw.cos(), 0.0);
+    let target = grasp_pose.translation.vector;
+    // A base pose behind the grasp from which the arm reaches it.
+    let (base_xy, arm) = [0.6, 0.5, 0.7, 0.4]
+        .iter()
+        .flat_map(|back| [0.0, 0.15, -0.15].map(|side| (*back, side)))
+        .find_map(|(back, side)| {
+            let xy = target - n_g * back + left * side;
+            robot
+                .solve_arm_ik(
+                    [xy.x, xy.y, yaw],
+                    &grasp_pose,
+                    &[0.0, -1.2, 1.6, -0.4, 1.57, 0.0],
+                    &IkSettings::default(),
+                )
+                .ok()
+                .map(|q| ([xy.x, xy.y], q))
+        })
+        .expect("a base pose from which the arm reaches the grasp");
+    let stop_s = SimParams::default().stop_time_s;
+    let steps = (T_S * RATE_HZ).round() as usize;
+    let samples = (0..=steps)
+        .map(|k| {
+            let t = k as f64 / RATE_HZ;
+            let (s, v) = along(t - T2_S, sg, stop_s);
+            let mut position: [f64; 9] = arm.as_slice().try_into().unwrap();
+            let mut velocity = [0.0; 9];
+            position[0] = base_xy[0] + n_g.x * s;
+            position[1] = base_xy[1] + n_g.y * s;
+            position[2] = yaw;
+            velocity[0] = n_g.x * v;
+            velocity[1] = n_g.y * v;
+            TrajectorySample {
+                t_s: t,
+                position,
+                velocity,
+                gripper_opening_m: 0.085,
+            }
+        })
+        .collect();
+    let width = scenario.part.kind.width_at_grasp_m();
+    PlannedGrasp {
+        name: scenario.name.clone(),
+        scenario: scenario.clone(),
+        samples,
+        t1_s: T2_S - (0.085 - width) / sc,
+        t2_s: T2_S,
+        sg_mps: sg,
+        sc_mps: sc,
+        rho: 0.5,
+    }
+}
+
+fn offsets() -> Vec<PartOffset> {
+    let mut v = Vec::new();
+    for dx in [-10.0, 0.0, 10.0] {
+        for dy in [-15.0, -5.0, 0.0, 5.0, 15.0] {
+            for dphi in [-10.0f64, 0.0, 10.0] {
+                v.push(PartOffset::new(dx * 1e-3, dy * 1e-3, dphi.to_radians()));
+            }
+        }
+    }
+    v
+}
+
+/// Labels differing between the built-in constant approach and the replayed plan, of 45.
+fn differing(file: &str, sg: f64, sc: f64) -> (usize, Vec<OutcomeKind>) {
+    let scenario = scenario(file);
+    let robot = RobotModel::builtin();
+    let grasp = straight_drive(&scenario, &robot, sg, sc);
+    let params = SimParams::default();
+    let replay = build_replay(&grasp, &robot, &ReplaySettings::default(), &params).unwrap();
+    assert!(
+        (replay.tcp_speed_at_t2_mps - sg).abs() < 1e-3 * sg + 1e-4,
+        "replayed TCP speed {} vs S_g {sg}",
+        replay.tcp_speed_at_t2_mps
+    );
+    let simulator = GraspSimulator::builtin(builtin_part(scenario.part.kind), params).unwrap();
+    let mut differ = 0;
+    let mut labels = Vec::new();
+    for offset in offsets() {
+        let built_in = simulator.rollout(sg, sc, offset).unwrap().outcome;
+        let replayed = simulator
+            .rollout_motion(&replay.motion, &replay.closing, offset)
+            .unwrap()
+            .outcome;
+        if built_in != replayed {
+            differ += 1;
+            eprintln!("{file} {sg}/{sc} {offset:?}: built-in {built_in:?}, replayed {replayed:?}");
+        }
+        labels.push(built_in);
+    }
+    (differ, labels)
+}
+
+/// Tolerance: at most 1 of 45 labels may differ per part and speed pair. The replayed motion
+/// is the same to float rounding (FK of an IK solution, f64 -> f32), but the simulation's
+/// start-time search then lands on a slightly different first step, and cells where a
+/// fingertip just meets the part's near face flip under such changes (sim README, timestep
+/// agreement).
+const ALLOWED_DIFFERENCES: usize = 1;
+
+#[test]
+fn replayed_straight_drive_gives_the_constant_approach_labels() {
+    for (file, sg, sc) in [
+        ("case1.toml", 0.3, 0.1),
+        ("case1.toml", 0.1, 0.1),
+        ("case2.toml", 0.3, 0.1),
+        ("case3.toml", 0.2, 0.1),
+    ] {
+        let (differ, labels) = differing(file, sg, sc);
+        let successes = labels
+            .iter()
+            .filter(|k| **k == OutcomeKind::Success)
+            .count();
+        eprintln!("{file} {sg}/{sc}: {differ} of 45 labels differ, {successes} successes");
+        // The grid must hold both successes and failures, or agreement would say little.
+        assert!(
+            successes > 0 && successes < labels.len(),
+            "{file} {sg}/{sc}: {successes} of {} successes",
+            labels.len()
+        );
+        assert!(
+            differ <= ALLOWED_DIFFERENCES,
+            "{file} at {sg}/{sc}: {differ} of 45 labels differ"
+        );
+    }
+}
