@@ -2,13 +2,18 @@
 //! every error is reported once, here, with its context, and exits non-zero.
 
 mod bench_cmd;
+mod demo_cmd;
 mod learn_cmd;
+mod model_cache;
+mod pipeline;
 mod plan_cmd;
 mod probability_cmd;
 mod robot_cmd;
 mod sampling_cmd;
 mod simulate_cmd;
 mod success_model;
+mod topdown_plot;
+mod verify_cmd;
 
 use clap::{Parser, Subcommand};
 
@@ -39,6 +44,11 @@ enum Command {
     Sampling(sampling_cmd::SamplingArgs),
     /// Plan a time-optimal pick-up trajectory for a scenario (successive refinement).
     Plan(plan_cmd::PlanArgs),
+    /// Replay a planned trajectory in the physics simulator against part offsets drawn from its sigma.
+    Verify(verify_cmd::VerifyArgs),
+    /// The paper's case 1 end to end: learn (or reuse) the P1 model, plan, verify in physics,
+    /// write the trajectory and a top-down picture.
+    Demo(demo_cmd::DemoArgs),
 }
 
 fn main() {
@@ -58,6 +68,8 @@ fn main() {
         Command::Probability(args) => probability_cmd::run(args),
         Command::Sampling(args) => sampling_cmd::run(args),
         Command::Plan(args) => plan_cmd::run(args),
+        Command::Verify(args) => verify_cmd::run(args),
+        Command::Demo(args) => demo_cmd::run(args),
     };
     if let Err(err) = result {
         eprintln!("error: {err:#}");

@@ -194,7 +194,7 @@ fn baseline_stats(runs: &[plan::PlanOutcome]) -> serde_json::Value {
     })
 }
 
-fn print_human(s: &PlanSummary) {
+pub fn print_human(s: &PlanSummary) {
     println!("scenario {} ({}): {}", s.scenario, s.method, s.status);
     for st in &s.stages {
         let last = st.attempts.last();

@@ -115,3 +115,28 @@ fn plan_refuses_a_model_learned_for_another_part() {
         "/nonexistent/model.json",
     );
 }
+
+#[test]
+fn verify_rejects_bad_input_clearly() {
+    let dir = tempfile::tempdir().unwrap();
+    assert_fails_with(
+        &["verify", "--trajectory", "/nonexistent/traj.json"],
+        "/nonexistent/traj.json",
+    );
+    let old = dir.path().join("old.json");
+    std::fs::write(&old, r#"{"version": 1}"#).unwrap();
+    assert_fails_with(
+        &["verify", "--trajectory", old.to_str().unwrap()],
+        "version",
+    );
+    assert_fails_with(
+        &[
+            "verify",
+            "--trajectory",
+            old.to_str().unwrap(),
+            "--rollouts",
+            "0",
+        ],
+        "--rollouts = 0",
+    );
+}

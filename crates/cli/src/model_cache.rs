@@ -1,0 +1,91 @@
+//! Probability models built on demand and reused by the content hash of everything they are
+//! learned from (part, simulator settings, offset box, speed grid, active-learning settings,
+//! seed): a changed input gets a new file, an interrupted build resumes its own file.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result};
+use indicatif::{ProgressBar, ProgressStyle};
+use learn::{
+    build_model, BuildSpec, OffsetBounds, PairDone, PairSettings, PartSource, PhysicsLabeller,
+    SpeedGrid,
+};
+use serde::Serialize;
+use sim::{BuiltinPart, SimParams};
+
+/// What one model is learned from.
+#[derive(Debug, Clone, Serialize)]
+pub struct ModelRecipe {
+    pub part: BuiltinPart,
+    pub spec: BuildSpec,
+    pub sim: SimParams,
+}
+
+impl ModelRecipe {
+    /// The settings `movegrasp learn --part <part>` uses by default (SPEC sections 2-3): S_g
+    /// 0.1-1.2 m/s by 0.1, S_c 0.03-0.15 m/s by 0.03, offsets within 40 mm, 40 mm, 50 deg,
+    /// 500 samples per pair, 300 held out, seed 1.
+    pub fn standard(part: BuiltinPart) -> Result<Self> {
+        Self::with_budget(part, 500, 300)
+    }
+
+    fn with_budget(part: BuiltinPart, budget: usize, holdout: usize) -> Result<Self> {
+        let grid = SpeedGrid::new(learn::axis(0.1, 1.2, 0.1)?, learn::axis(0.03, 0.15, 0.03)?)?;
+        let bounds = OffsetBounds::new(0.040, 0.040, 50f64.to_radians())?;
+        let mut settings = PairSettings {
+            holdout_samples: holdout,
+            ..Default::default()
+        };
+        settings.active_learning.budget = budget;
+        settings.validate()?;
+        Ok(Self {
+            part,
+            spec: BuildSpec {
+                bounds,
+                grid,
+                settings,
+                seed: 1,
+            },
+            sim: SimParams::default(),
+        })
+    }
+
+    /// FNV-1a 64 of the recipe's JSON, in hex: stable across runs and machines.
+    pub fn content_hash(&self) -> String {
+        let text = serde_json::to_string(self).expect("a recipe serialises");
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        for b in text.bytes() {
+            h ^= u64::from(b);
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+        format!("{h:016x}")
+    }
+
+    /// `dir/<part>-<hash>.json`.
+    pub fn path_in(&self, dir: &Path) -> PathBuf {
+        dir.join(format!("{}-{}.json", self.part.name(), self.content_hash()))
+    }
+
+    /// The model file in `dir`, learned (or finished) now if it is not complete, with a
+    /// progress bar over the pairs.
+    pub fn ensure(&self, dir: &Path) -> Result<PathBuf> {
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("creating the model directory {}", dir.display()))?;
+        let path = self.path_in(dir);
+        let labeller = PhysicsLabeller::new(PartSource::Builtin(self.part), self.sim)?;
+        let bar = ProgressBar::new(self.spec.grid.len() as u64);
+        bar.set_style(
+            ProgressStyle::with_template(
+                "{elapsed_precise} [{bar:40}] {pos}/{len} pairs of the {msg} model",
+            )
+            .expect("valid template")
+            .progress_chars("=> "),
+        );
+        bar.set_message(self.part.name());
+        let on_pair = |done: PairDone<'_>| bar.set_position(done.finished as u64);
+        build_model(&labeller, &self.spec, Some(&path), &on_pair)
+            .with_context(|| format!("building {}", path.display()))?;
+        bar.finish_and_clear();
+        Ok(path)
+    }
+}

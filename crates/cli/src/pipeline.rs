@@ -1,0 +1,125 @@
+//! Plan one scenario the way `movegrasp plan` does and keep what demo and reproduce need: the
+//! summary, the trajectory file of a successful plan, or the reason it failed. A failure is a
+//! value here, not an error, so that a report can show it as a failed row.
+
+use std::path::Path;
+use std::sync::Arc;
+
+use anyhow::{Context, Result};
+use indicatif::{ProgressBar, ProgressStyle};
+use plan::kinematics::Kinematics;
+use plan::output::{
+    write_atomically, PlanSummary, SampledTrajectory, TrajectoryFile, TRAJECTORY_FILE_VERSION,
+};
+use plan::probability::SuccessProbability;
+use plan::{PlanError, PlanningProblem, Scenario};
+
+/// How one planning run ended.
+pub enum Planned {
+    /// Every stage converged and the independent check passed.
+    Plan(Box<TrajectoryFile>),
+    /// Refused, or a stage or the check failed: the summary when there is one, and why.
+    Failed {
+        summary: Option<Box<PlanSummary>>,
+        reason: String,
+    },
+}
+
+/// Which method to run.
+#[derive(Clone, Copy, Debug)]
+pub enum Method {
+    Sequential,
+}
+
+/// Plans `scenario` with `probability`, with a spinner labelled `label`.
+pub fn plan_scenario(
+    scenario: Scenario,
+    probability: Arc<dyn SuccessProbability>,
+    method: Method,
+    label: &str,
+) -> Result<Planned> {
+    let kinematics = Kinematics::for_scenario(&scenario.robot)
+        .context("loading the robot (scenario field robot)")?;
+    let model_name = probability.describe();
+    let name = scenario.name.clone();
+    let width = scenario.part.kind.width_at_grasp_m();
+    let control_rate = scenario.discretisation.control_rate_hz;
+    let embedded = scenario.clone();
+    let problem = match PlanningProblem::new(scenario, kinematics, probability) {
+        Ok(p) => p,
+        Err(e @ PlanError::Infeasible(_)) => {
+            return Ok(Planned::Failed {
+                summary: None,
+                reason: format!("infeasible: {e}"),
+            })
+        }
+        Err(e) => return Err(e).context("building the planning problem"),
+    };
+    let bar = spinner(label);
+    let outcome = match method {
+        Method::Sequential => match problem.solve_sequential() {
+            Ok(o) => o,
+            Err(e) => {
+                bar.finish_and_clear();
+                return Ok(Planned::Failed {
+                    summary: None,
+                    reason: e.to_string(),
+                });
+            }
+        },
+    };
+    bar.finish_and_clear();
+    let summary = PlanSummary::from_outcome(&name, &outcome, &model_name);
+    match (&outcome.trajectory, outcome.succeeded) {
+        (Some(poly), true) => Ok(Planned::Plan(Box::new(TrajectoryFile {
+            version: TRAJECTORY_FILE_VERSION,
+            summary,
+            scenario: embedded,
+            polynomial: poly.clone(),
+            trajectory: SampledTrajectory::sample(poly, control_rate, width),
+        }))),
+        _ => {
+            let reason = failure_reason(&summary);
+            Ok(Planned::Failed {
+                summary: Some(Box::new(summary)),
+                reason,
+            })
+        }
+    }
+}
+
+/// Why a plan failed, in a few words: the first stage that did not converge, or the groups the
+/// independent check failed.
+pub fn failure_reason(summary: &PlanSummary) -> String {
+    if let Some(stage) = summary.stages.iter().find(|s| !s.converged) {
+        let status = stage
+            .attempts
+            .last()
+            .map_or("no attempt".to_string(), |a| format!("{:?}", a.status));
+        return format!("stage {} ({}) failed: {status}", stage.stage, stage.name);
+    }
+    if !summary.failed_groups.is_empty() {
+        return format!(
+            "independent check failed for {}",
+            summary.failed_groups.join(", ")
+        );
+    }
+    "no plan".to_string()
+}
+
+/// Writes the trajectory file and its CSV (same stem) atomically.
+pub fn write_trajectory(path: &Path, file: &TrajectoryFile) -> Result<()> {
+    write_atomically(path, serde_json::to_string_pretty(file)?.as_bytes())
+        .with_context(|| format!("writing {}", path.display()))?;
+    let csv = path.with_extension("csv");
+    write_atomically(&csv, file.trajectory.to_csv().as_bytes())
+        .with_context(|| format!("writing {}", csv.display()))
+}
+
+pub fn spinner(label: &str) -> ProgressBar {
+    let bar = ProgressBar::new_spinner();
+    bar.set_style(ProgressStyle::with_template("{spinner} {elapsed} {msg}").expect("template"));
+    bar.set_message(label.to_string());
+    bar.enable_steady_tick(std::time::Duration::from_millis(200));
+    bar
+}
