@@ -11,7 +11,7 @@ use serde::Serialize;
 use verify::{VerificationReport, VerifySettings};
 
 use crate::model_cache::ModelRecipe;
-use crate::pipeline::{plan_scenario, write_trajectory, Method, Planned};
+use crate::pipeline::{plan_scenario, spinner, write_trajectory, Method, Planned};
 use crate::success_model::LearnedSurface;
 use crate::{plan_cmd, topdown_plot, verify_cmd};
 
@@ -71,12 +71,8 @@ pub fn run(args: DemoArgs) -> Result<()> {
     let u = &scenario.uncertainty;
     let surface = LearnedSurface::load(&model, scenario.part.kind, u.sigma_r_m, u.sigma_phi_rad)?;
     let name = scenario.name.clone();
-    let file = match plan_scenario(
-        scenario,
-        Arc::new(surface),
-        Method::Sequential,
-        &format!("planning {name}"),
-    )? {
+    let bar = spinner(&format!("planning {name}"));
+    let file = match plan_scenario(scenario, Arc::new(surface), Method::Sequential, &bar)?.0 {
         Planned::Plan(file) => file,
         Planned::Failed { summary, reason } => {
             if let Some(s) = summary {

@@ -3,11 +3,14 @@
 
 mod bench_cmd;
 mod demo_cmd;
+mod figures;
 mod learn_cmd;
 mod model_cache;
+mod paper_tables;
 mod pipeline;
 mod plan_cmd;
 mod probability_cmd;
+mod reproduce_cmd;
 mod robot_cmd;
 mod sampling_cmd;
 mod simulate_cmd;
@@ -49,6 +52,9 @@ enum Command {
     /// The paper's case 1 end to end: learn (or reuse) the P1 model, plan, verify in physics,
     /// write the trajectory and a top-down picture.
     Demo(demo_cmd::DemoArgs),
+    /// The paper's experiments: models, Tables I-IV beside the paper's, Fig. 3, Fig. 5, rho
+    /// surfaces, top-down views, the verification of every plan, results/report.md (resumable).
+    Reproduce(reproduce_cmd::ReproduceArgs),
 }
 
 fn main() {
@@ -70,6 +76,7 @@ fn main() {
         Command::Plan(args) => plan_cmd::run(args),
         Command::Verify(args) => verify_cmd::run(args),
         Command::Demo(args) => demo_cmd::run(args),
+        Command::Reproduce(args) => reproduce_cmd::run(args),
     };
     if let Err(err) = result {
         eprintln!("error: {err:#}");

@@ -29,6 +29,26 @@ impl ModelRecipe {
         Self::with_budget(part, 500, 300)
     }
 
+    /// For `--quick`: the same per-pair budgets on the slow corner of the grid only, S_g
+    /// 0.1-0.4 m/s by 0.1 and S_c 0.09-0.15 m/s by 0.03 (12 pairs instead of 60), where the
+    /// plans at medium sigma land. Smaller per-pair budgets make the conservative surface too
+    /// low to reach gamma = 0.96 at all.
+    pub fn quick(part: BuiltinPart) -> Result<Self> {
+        let mut r = Self::standard(part)?;
+        r.spec.grid = SpeedGrid::new(learn::axis(0.1, 0.4, 0.1)?, learn::axis(0.09, 0.15, 0.03)?)?;
+        Ok(r)
+    }
+
+    /// The largest learned gripper speed (m/s): plans must not use the surface beyond it.
+    pub fn sg_max_mps(&self) -> f64 {
+        self.spec
+            .grid
+            .sg_mps
+            .iter()
+            .copied()
+            .fold(f64::MIN, f64::max)
+    }
+
     fn with_budget(part: BuiltinPart, budget: usize, holdout: usize) -> Result<Self> {
         let grid = SpeedGrid::new(learn::axis(0.1, 1.2, 0.1)?, learn::axis(0.03, 0.15, 0.03)?)?;
         let bounds = OffsetBounds::new(0.040, 0.040, 50f64.to_radians())?;

@@ -12,7 +12,7 @@ use plan::output::{
     write_atomically, PlanSummary, SampledTrajectory, TrajectoryFile, TRAJECTORY_FILE_VERSION,
 };
 use plan::probability::SuccessProbability;
-use plan::{PlanError, PlanningProblem, Scenario};
+use plan::{PlanError, PlanOutcome, PlanningProblem, Scenario};
 
 /// How one planning run ended.
 pub enum Planned {
@@ -29,15 +29,26 @@ pub enum Planned {
 #[derive(Clone, Copy, Debug)]
 pub enum Method {
     Sequential,
+    /// The no-sequencing baseline with this many random seeds; the fastest successful run is
+    /// kept.
+    NoSequencing(usize),
 }
 
-/// Plans `scenario` with `probability`, with a spinner labelled `label`.
+/// How many of the no-sequencing baseline's seeds gave a plan.
+#[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
+pub struct SeedTally {
+    pub seeds: usize,
+    pub succeeded: usize,
+}
+
+/// Plans `scenario` with `probability`; `bar` (a spinner, or hidden) is cleared at the end.
+/// The tally is that of the no-sequencing seeds (None for the sequential method).
 pub fn plan_scenario(
     scenario: Scenario,
     probability: Arc<dyn SuccessProbability>,
     method: Method,
-    label: &str,
-) -> Result<Planned> {
+    bar: &ProgressBar,
+) -> Result<(Planned, Option<SeedTally>)> {
     let kinematics = Kinematics::for_scenario(&scenario.robot)
         .context("loading the robot (scenario field robot)")?;
     let model_name = probability.describe();
@@ -48,44 +59,70 @@ pub fn plan_scenario(
     let problem = match PlanningProblem::new(scenario, kinematics, probability) {
         Ok(p) => p,
         Err(e @ PlanError::Infeasible(_)) => {
-            return Ok(Planned::Failed {
-                summary: None,
-                reason: format!("infeasible: {e}"),
-            })
+            return Ok((
+                Planned::Failed {
+                    summary: None,
+                    reason: format!("infeasible: {e}"),
+                },
+                None,
+            ))
         }
         Err(e) => return Err(e).context("building the planning problem"),
     };
-    let bar = spinner(label);
-    let outcome = match method {
+    let (outcome, tally) = match method {
         Method::Sequential => match problem.solve_sequential() {
-            Ok(o) => o,
+            Ok(o) => (o, None),
             Err(e) => {
                 bar.finish_and_clear();
-                return Ok(Planned::Failed {
-                    summary: None,
-                    reason: e.to_string(),
-                });
+                return Ok((
+                    Planned::Failed {
+                        summary: None,
+                        reason: e.to_string(),
+                    },
+                    None,
+                ));
             }
         },
+        Method::NoSequencing(seeds) => {
+            let runs = problem.solve_no_sequencing(seeds);
+            let tally = SeedTally {
+                seeds: runs.len(),
+                succeeded: runs.iter().filter(|r| r.succeeded).count(),
+            };
+            (best_run(runs)?, Some(tally))
+        }
     };
     bar.finish_and_clear();
     let summary = PlanSummary::from_outcome(&name, &outcome, &model_name);
-    match (&outcome.trajectory, outcome.succeeded) {
-        (Some(poly), true) => Ok(Planned::Plan(Box::new(TrajectoryFile {
+    let planned = match (&outcome.trajectory, outcome.succeeded) {
+        (Some(poly), true) => Planned::Plan(Box::new(TrajectoryFile {
             version: TRAJECTORY_FILE_VERSION,
             summary,
             scenario: embedded,
             polynomial: poly.clone(),
             trajectory: SampledTrajectory::sample(poly, control_rate, width),
-        }))),
+        })),
         _ => {
             let reason = failure_reason(&summary);
-            Ok(Planned::Failed {
+            Planned::Failed {
                 summary: Some(Box::new(summary)),
                 reason,
-            })
+            }
         }
-    }
+    };
+    Ok((planned, tally))
+}
+
+/// The fastest successful run, else the first.
+fn best_run(runs: Vec<PlanOutcome>) -> Result<PlanOutcome> {
+    let duration = |r: &PlanOutcome| r.metrics.as_ref().map_or(f64::MAX, |m| m.duration_s);
+    let best = runs
+        .iter()
+        .filter(|r| r.succeeded)
+        .min_by(|a, b| duration(a).total_cmp(&duration(b)))
+        .or(runs.first())
+        .cloned();
+    best.context("the no-sequencing baseline ran no seeds")
 }
 
 /// Why a plan failed, in a few words: the first stage that did not converge, or the groups the

@@ -45,26 +45,26 @@ pub struct SamplingArgs {
 }
 
 #[derive(Serialize)]
-struct Row {
-    sg: f64,
-    sc: f64,
-    rho_al: f64,
-    sampling: SamplingEstimate,
+pub struct Row {
+    pub sg: f64,
+    pub sc: f64,
+    pub rho_al: f64,
+    pub sampling: SamplingEstimate,
     /// rho_al - sampling rho, in probability points (x100).
-    difference_points: f64,
-    above_upper_bound: bool,
+    pub difference_points: f64,
+    pub above_upper_bound: bool,
 }
 
 #[derive(Serialize)]
-struct Report {
-    model: PathBuf,
-    sigma_r_mm: f64,
-    sigma_phi_deg: f64,
-    rollouts_per_pair: usize,
-    rows: Vec<Row>,
-    max_abs_difference_points: f64,
-    mean_difference_points: f64,
-    pairs_above_upper_bound: usize,
+pub struct Report {
+    pub model: PathBuf,
+    pub sigma_r_mm: f64,
+    pub sigma_phi_deg: f64,
+    pub rollouts_per_pair: usize,
+    pub rows: Vec<Row>,
+    pub max_abs_difference_points: f64,
+    pub mean_difference_points: f64,
+    pub pairs_above_upper_bound: usize,
 }
 
 fn selected(values: &[f64], filter: Option<&Vec<f64>>) -> Vec<f64> {
@@ -79,6 +79,13 @@ fn selected(values: &[f64], filter: Option<&Vec<f64>>) -> Vec<f64> {
 }
 
 pub fn run(args: SamplingArgs) -> Result<()> {
+    let report = sampling_report(&args)?;
+    print_report(&report, args.json)
+}
+
+/// rho_AL beside extensive sampling for the selected pairs, and the bar chart when `args.png`
+/// is set.
+pub fn sampling_report(args: &SamplingArgs) -> Result<Report> {
     let model = SuccessModel::load(&args.model)?;
     let labeller = PhysicsLabeller::from_info(&model.labeller)
         .map_err(anyhow::Error::msg)
@@ -160,7 +167,11 @@ pub fn run(args: SamplingArgs) -> Result<()> {
     if let Some(png) = &args.png {
         bar_chart(png, &report, &scs).with_context(|| format!("drawing {}", png.display()))?;
     }
-    if args.json {
+    Ok(report)
+}
+
+fn print_report(report: &Report, json: bool) -> Result<()> {
+    if json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
         println!(
