@@ -2,6 +2,8 @@
 //! every error is reported once, here, with its context, and exits non-zero.
 
 mod bench_cmd;
+mod bench_plan_cmd;
+mod bench_stomp;
 mod demo_cmd;
 mod figures;
 mod learn_cmd;

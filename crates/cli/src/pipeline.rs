@@ -94,13 +94,21 @@ pub fn plan_scenario(
     };
     bar.finish_and_clear();
     let summary = PlanSummary::from_outcome(&name, &outcome, &model_name);
-    let planned = match (&outcome.trajectory, outcome.succeeded) {
-        (Some(poly), true) => Planned::Plan(Box::new(TrajectoryFile {
+    let planned = match (
+        &outcome.trajectory,
+        &outcome.final_trajectory,
+        outcome.succeeded,
+    ) {
+        // As `movegrasp plan` writes it: the samples come from the trajectory the independent
+        // check passed (STOMP-spliced when STOMP's result was kept).
+        (Some(poly), Some(final_trajectory), true) => Planned::Plan(Box::new(TrajectoryFile {
             version: TRAJECTORY_FILE_VERSION,
             summary,
             scenario: embedded,
             polynomial: poly.clone(),
-            trajectory: SampledTrajectory::sample(poly, control_rate, width),
+            spliced: (final_trajectory.approach.is_some() || final_trajectory.depart.is_some())
+                .then(|| final_trajectory.clone()),
+            trajectory: SampledTrajectory::sample(final_trajectory, control_rate, width),
         })),
         _ => {
             let reason = failure_reason(&summary);

@@ -17,8 +17,10 @@ pub struct SimParams {
     /// Solver iterations per step (rapier's `num_solver_iterations`). Default 8: with 4 a plate held at
     /// its edge pivots in the pads.
     pub solver_iterations: usize,
-    /// Natural frequency of contacts between moving bodies (Hz). Default 1000: softer contacts let
-    /// the 50 N pads sink into the part (30 Hz, rapier's default, sinks through it).
+    /// Natural frequency of contacts between moving bodies (Hz). Default 300: the 50 N pads sink
+    /// 0.4 mm into the part (30 Hz, rapier's default, sinks through it); at 1000 Hz a plate held
+    /// at its edge chatters in the pads at 1/240 s (its far corner swings by up to 6 mm, 0.1 mm at
+    /// 1/960 s), which labels good grasps as slipped (README).
     pub contact_frequency_hz: f64,
     /// Natural frequency of contacts with fixed bodies (table, fixture) (Hz). Default 2000.
     pub static_contact_frequency_hz: f64,
@@ -41,9 +43,6 @@ pub struct SimParams {
     /// The grasp is judged this long after T2 (s): both pads must press on the part then, and
     /// slip is measured from then on. Default 0.05.
     pub grasp_settle_s: f64,
-    /// After T2 the approach speed ramps down to zero over this time (s), while the gripper
-    /// lifts. Default 0.03.
-    pub stop_time_s: f64,
     /// Vertical speed of the lift, from T2 on (m/s). Default 0.12.
     pub lift_speed_mps: f64,
     /// Duration of the lift, which is the hold period (s). Default 0.15 (18 mm): holding 0.5 s
@@ -74,7 +73,7 @@ impl Default for SimParams {
         Self {
             dt_s: 1.0 / 240.0,
             solver_iterations: 8,
-            contact_frequency_hz: 1000.0,
+            contact_frequency_hz: 300.0,
             static_contact_frequency_hz: 2000.0,
             length_unit_m: 0.1,
             grip_force_n: 50.0,
@@ -82,7 +81,6 @@ impl Default for SimParams {
             pad_friction: 1.0,
             start_clearance_m: 0.005,
             grasp_settle_s: 0.05,
-            stop_time_s: 0.03,
             lift_speed_mps: 0.12,
             lift_duration_s: 0.15,
             slip_threshold_m: 0.005,
@@ -156,7 +154,6 @@ impl SimParams {
             "0.001 to 1 m",
         )?;
         check_range("grasp_settle_s", self.grasp_settle_s, 0.0, 5.0, "0 to 5 s")?;
-        check_range("stop_time_s", self.stop_time_s, 1e-3, 5.0, "0.001 to 5 s")?;
         check_range(
             "lift_speed_mps",
             self.lift_speed_mps,

@@ -1,6 +1,6 @@
 //! A planned motion that is exactly the simulator's constant approach (base driving straight
-//! along n_g at S_g with the arm frozen at the grasp configuration, ramping down after T2 like
-//! the simulator does) must, once sampled at 100 Hz, interpolated, put through FK and replayed,
+//! along n_g at S_g with the arm frozen at the grasp configuration, after T2 moving on like the
+//! simulator's grasp strategy does) must, once sampled at 100 Hz, interpolated, put through FK and replayed,
 //! give the labels of the simulator's own constant-approach rollout.
 
 use std::path::Path;
@@ -9,7 +9,7 @@ use nalgebra::Vector3;
 use plan::output::TrajectorySample;
 use plan::Scenario;
 use robot::{IkSettings, RobotModel};
-use sim::{GraspSimulator, OutcomeKind, PartOffset, SimParams};
+use sim::{GraspSimulator, GraspStrategy, OutcomeKind, PartOffset, SimParams};
 use verify::{build_replay, builtin_part, PlannedGrasp, ReplaySettings};
 
 const T2_S: f64 = 3.0;
@@ -23,14 +23,16 @@ fn scenario(file: &str) -> Scenario {
     Scenario::from_file(&path).expect("shipped scenario")
 }
 
-/// Distance travelled along n_g at time tau after T2, and its rate: constant S_g before T2,
-/// then the simulator's linear ramp to rest over `stop_s`.
-fn along(tau: f64, sg: f64, stop_s: f64) -> (f64, f64) {
-    if tau <= 0.0 {
-        (sg * tau, sg)
-    } else {
-        let r = tau.min(stop_s);
-        (sg * (r - r * r / (2.0 * stop_s)), sg * (1.0 - r / stop_s))
+/// Distance travelled along n_g at time tau after T2, and its rate: constant S_g, except
+/// that a strategy with a hold advance d decelerates uniformly to rest over d after T2.
+fn along(tau: f64, sg: f64, hold_advance_m: Option<f64>) -> (f64, f64) {
+    match hold_advance_m {
+        Some(d) if tau > 0.0 => {
+            let stop_s = 2.0 * d / sg;
+            let r = tau.min(stop_s);
+            (sg * (r - r * r / (2.0 * stop_s)), sg * (1.0 - r / stop_s))
+        }
+        _ => (sg * tau, sg),
     }
 }
 
@@ -58,12 +60,12 @@ fn straight_drive(scenario: &Scenario, robot: &RobotModel, sg: f64, sc: f64) -> 
                 .map(|q| ([xy.x, xy.y], q))
         })
         .expect("a base pose from which the arm reaches the grasp");
-    let stop_s = SimParams::default().stop_time_s;
+    let hold_advance_m = GraspStrategy::builtin(builtin_part(scenario.part.kind)).hold_advance_m;
     let steps = (T_S * RATE_HZ).round() as usize;
     let samples = (0..=steps)
         .map(|k| {
             let t = k as f64 / RATE_HZ;
-            let (s, v) = along(t - T2_S, sg, stop_s);
+            let (s, v) = along(t - T2_S, sg, hold_advance_m);
             let mut position: [f64; 9] = arm.as_slice().try_into().unwrap();
             let mut velocity = [0.0; 9];
             position[0] = base_xy[0] + n_g.x * s;
