@@ -4,13 +4,21 @@
 mod bench_cmd;
 mod bench_plan_cmd;
 mod bench_stomp;
+mod demo_cmd;
+mod figures;
 mod learn_cmd;
+mod model_cache;
+mod paper_tables;
+mod pipeline;
 mod plan_cmd;
 mod probability_cmd;
+mod reproduce_cmd;
 mod robot_cmd;
 mod sampling_cmd;
 mod simulate_cmd;
 mod success_model;
+mod topdown_plot;
+mod verify_cmd;
 
 use clap::{Parser, Subcommand};
 
@@ -41,6 +49,14 @@ enum Command {
     Sampling(sampling_cmd::SamplingArgs),
     /// Plan a time-optimal pick-up trajectory for a scenario (successive refinement).
     Plan(plan_cmd::PlanArgs),
+    /// Replay a planned trajectory in the physics simulator against part offsets drawn from its sigma.
+    Verify(verify_cmd::VerifyArgs),
+    /// The paper's case 1 end to end: learn (or reuse) the P1 model, plan, verify in physics,
+    /// write the trajectory and a top-down picture.
+    Demo(demo_cmd::DemoArgs),
+    /// The paper's experiments: models, Tables I-IV beside the paper's, Fig. 3, Fig. 5, rho
+    /// surfaces, top-down views, the verification of every plan, results/report.md (resumable).
+    Reproduce(reproduce_cmd::ReproduceArgs),
 }
 
 fn main() {
@@ -60,6 +76,9 @@ fn main() {
         Command::Probability(args) => probability_cmd::run(args),
         Command::Sampling(args) => sampling_cmd::run(args),
         Command::Plan(args) => plan_cmd::run(args),
+        Command::Verify(args) => verify_cmd::run(args),
+        Command::Demo(args) => demo_cmd::run(args),
+        Command::Reproduce(args) => reproduce_cmd::run(args),
     };
     if let Err(err) = result {
         eprintln!("error: {err:#}");
