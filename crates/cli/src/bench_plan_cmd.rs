@@ -60,15 +60,22 @@ struct CaseFigures {
     /// Median wall time of `solve_sequential` over the repetitions (seed, stages, retries, check).
     planning_time_s: f64,
     planning_time_runs_s: Vec<f64>,
-    /// Sum of the stage records' solve times (both sequences when the retry ran).
+    /// Sum of the stage records' solve times (both sequences when the retry ran, and the
+    /// grasp-window stage 5 that fell back).
     stages_time_s: f64,
-    /// Planning time outside the NLP solves: first seed, collision sample refinement scans, the
-    /// independent check.
+    /// STOMP's wall time in the runs the outcome records: the final plan's and the last round
+    /// of the grasp-window attempt that fell back (earlier rounds' runs count as other time).
+    stomp_time_s: f64,
+    /// Planning time outside the recorded NLP solves and STOMP runs: first seed, collision
+    /// sample refinement scans, the independent checks, the first sequence's grasp-window
+    /// attempt when the arm re-seeded retry ran.
     other_time_s: f64,
     iterations: usize,
     stages: Vec<StageFigures>,
     /// Stages of the first sequence when the arm re-seeded retry ran.
     retried_stages: Vec<StageFigures>,
+    /// The grasp-window stage 5 that was tried first and did not give the plan.
+    grasp_window_stage: Option<StageFigures>,
 }
 
 #[derive(Serialize)]
@@ -133,18 +140,24 @@ fn bench_case(args: &PlanBenchArgs, case: u32) -> Result<CaseFigures> {
         last = Some(outcome);
     }
     let outcome = last.context("no repetition")?;
-    let stages_time_s: f64 = outcome
-        .stages
-        .iter()
-        .chain(&outcome.retried_stages)
-        .map(|s| s.solve_time_s)
-        .sum();
-    let iterations = outcome
-        .stages
-        .iter()
-        .chain(&outcome.retried_stages)
+    let window = outcome.grasp_window.as_ref();
+    let records = || {
+        outcome
+            .stages
+            .iter()
+            .chain(&outcome.retried_stages)
+            .chain(window.map(|w| &w.stage))
+    };
+    let stages_time_s: f64 = records().map(|s| s.solve_time_s).sum();
+    let iterations = records()
         .flat_map(|s| &s.attempts)
         .map(|a| a.iterations)
+        .sum();
+    let stomp_time_s: f64 = outcome
+        .stomp
+        .iter()
+        .chain(window.and_then(|w| w.stomp.as_ref()))
+        .map(|r| r.time_s)
         .sum();
     let planning_time_s = median(&runs);
     Ok(CaseFigures {
@@ -156,10 +169,13 @@ fn bench_case(args: &PlanBenchArgs, case: u32) -> Result<CaseFigures> {
         planning_time_s,
         planning_time_runs_s: runs,
         stages_time_s,
-        other_time_s: planning_time_s - stages_time_s,
+        stomp_time_s,
+        other_time_s: planning_time_s - stages_time_s - stomp_time_s,
         iterations,
         stages: stage_figures(&outcome.stages),
         retried_stages: stage_figures(&outcome.retried_stages),
+        grasp_window_stage: window
+            .and_then(|w| stage_figures(std::slice::from_ref(&w.stage)).pop()),
     })
 }
 
@@ -198,8 +214,8 @@ pub fn run(args: PlanBenchArgs) -> Result<()> {
         report.threads, report.repeats
     );
     println!(
-        "{:>4} {:>7} {:>9} {:>6} {:>10} {:>8} {:>8} {:>6}  stage times (s)",
-        "case", "planned", "T (s)", "check", "time (s)", "NLP (s)", "other", "iters"
+        "{:>4} {:>7} {:>9} {:>6} {:>10} {:>8} {:>8} {:>8} {:>6}  stage times (s)",
+        "case", "planned", "T (s)", "check", "time (s)", "NLP (s)", "STOMP", "other", "iters"
     );
     for c in &report.cases {
         let stages: Vec<String> = c
@@ -209,13 +225,14 @@ pub fn run(args: PlanBenchArgs) -> Result<()> {
             .map(|s| format!("{:.2}", s.solve_time_s))
             .collect();
         println!(
-            "{:>4} {:>7} {:>9} {:>6} {:>10.3} {:>8.3} {:>8.3} {:>6}  {}{}",
+            "{:>4} {:>7} {:>9} {:>6} {:>10.3} {:>8.3} {:>8.3} {:>8.3} {:>6}  {}{}",
             c.case,
             c.planned,
             c.duration_s.map_or("-".into(), |t| format!("{t:.2}")),
             c.check_passed,
             c.planning_time_s,
             c.stages_time_s,
+            c.stomp_time_s,
             c.other_time_s,
             c.iterations,
             if c.retried_stages.is_empty() {
