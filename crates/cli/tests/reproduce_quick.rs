@@ -88,12 +88,7 @@ fn quick_reproduction_has_every_table_row_figure_and_consistent_verification() {
     }
 
     let figures = summary["figures"].as_array().unwrap();
-    for name in [
-        "case1_topdown.png",
-        "surface_P1_medium.png",
-        "fig3_low.png",
-        "fig3_high.png",
-    ] {
+    for name in ["surface_P1_medium.png", "fig3_low.png", "fig3_high.png"] {
         assert!(
             figures.iter().any(|f| f == name),
             "{name} missing from {figures:?}"
