@@ -10,7 +10,8 @@ use crate::kinematics::Kinematics;
 use crate::parametrisation::DOF;
 
 /// One row per obstacle: the soft-min m - ln(sum exp(-k (d - m)))/k of the base spheres'
-/// signed distances (never above the true minimum), >= the margin. The check uses the minimum.
+/// signed distances (never above the true minimum), >= the margin. The dense check evaluates the
+/// same soft-min, so it is at least as strict as the true minimum.
 pub struct BaseClearance {
     pub obstacles: Vec<robot::BoxObstacle>,
     pub margin_m: f64,
@@ -82,22 +83,6 @@ impl PointConstraint for BaseClearance {
     }
     fn evaluate_values(&self, q: &[f64; DOF], _qd: &[f64; DOF], _sg: f64, out: &mut PointRows) {
         self.soft_min_rows(q, out, false);
-    }
-    fn exact_values(&self, q: &[f64; DOF], _qd: &[f64; DOF], _sg: f64, out: &mut PointRows) {
-        let n = self.obstacles.len();
-        self.kinematics
-            .with_distance_values(q, &self.obstacles, false, |d, _| {
-                for k in 0..n {
-                    out.values[k] = d
-                        .obstacle
-                        .iter()
-                        .skip(k)
-                        .step_by(n)
-                        .filter(|d| self.base_spheres.binary_search(&d.sphere).is_ok())
-                        .map(|d| d.value_m)
-                        .fold(f64::MAX, f64::min);
-                }
-            });
     }
     /// 2 mm, as the full collision rows.
     fn check_tolerance(&self) -> f64 {

@@ -328,22 +328,6 @@ impl PointConstraint for CollisionAvoidance {
     fn evaluate_values(&self, q: &[f64; DOF], _qd: &[f64; DOF], _sg: f64, out: &mut PointRows) {
         self.soft_min_rows(q, out, false);
     }
-    fn exact_values(&self, q: &[f64; DOF], _qd: &[f64; DOF], _sg: f64, out: &mut PointRows) {
-        let n = self.obstacles.len();
-        self.kinematics
-            .with_distance_values(q, &self.obstacles, true, |d, _| {
-                for k in 0..n {
-                    out.values[k] = d
-                        .obstacle
-                        .iter()
-                        .skip(k)
-                        .step_by(n)
-                        .map(|d| d.value_m)
-                        .fold(f64::MAX, f64::min);
-                }
-                out.values[n] = d.own.iter().map(|d| d.value_m).fold(f64::MAX, f64::min);
-            });
-    }
     /// 2 mm of clearance lost between samples.
     fn check_tolerance(&self) -> f64 {
         2e-3

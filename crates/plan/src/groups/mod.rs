@@ -87,12 +87,6 @@ pub trait PointConstraint: Send + Sync {
     fn uses_sg(&self) -> bool {
         false
     }
-    /// The values the independent check compares with the bounds. Default: the NLP rows; a
-    /// group whose rows are a conservative smooth surrogate (collision soft-min) gives the
-    /// quantity itself.
-    fn exact_values(&self, q: &[f64; DOF], qd: &[f64; DOF], sg_mps: f64, out: &mut PointRows) {
-        self.evaluate(q, qd, sg_mps, out);
-    }
 }
 
 /// Violation of `values` beyond `[lower, upper]`.
