@@ -133,18 +133,7 @@ fn agreement(cells: &[RolloutCase], params: SimParams) -> Result<AgreementReport
 }
 
 fn bench_sim(args: SimBenchArgs) -> Result<()> {
-    let params = match &args.params {
-        Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("cannot read --params {}", path.display()))?;
-            let p = serde_json::from_str::<SimParams>(&text)
-                .with_context(|| format!("invalid --params {}", path.display()))?;
-            p.validate()
-                .with_context(|| format!("invalid --params {}", path.display()))?;
-            p
-        }
-        None => SimParams::default(),
-    };
+    let params = crate::simulate_cmd::read_sim_params(args.params.as_deref())?;
     let mix = bench_mix();
     let mut per_s = Vec::new();
     let mut ms = Vec::new();

@@ -56,15 +56,7 @@ pub struct SimulateArgs {
 }
 
 pub fn run(args: SimulateArgs) -> Result<()> {
-    let params = match &args.params {
-        Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("cannot read --params {}", path.display()))?;
-            serde_json::from_str::<SimParams>(&text)
-                .with_context(|| format!("invalid --params {}", path.display()))?
-        }
-        None => SimParams::default(),
-    };
+    let params = read_sim_params(args.params.as_deref())?;
     let sim = load_simulator(&args.part, params)?;
     let batch = args.offsets_csv.is_some()
         || args.grid_dx_mm.is_some()
@@ -113,6 +105,21 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         out.display()
     );
     Ok(())
+}
+
+/// `--params`: a JSON object of `SimParams` fields, validated; the defaults without it.
+pub fn read_sim_params(path: Option<&Path>) -> Result<SimParams> {
+    let Some(path) = path else {
+        return Ok(SimParams::default());
+    };
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read --params {}", path.display()))?;
+    let params = serde_json::from_str::<SimParams>(&text)
+        .with_context(|| format!("invalid --params {}", path.display()))?;
+    params
+        .validate()
+        .with_context(|| format!("invalid --params {}", path.display()))?;
+    Ok(params)
 }
 
 /// A built-in part by name, or a part file.

@@ -6,7 +6,6 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use plan::output::TrajectoryFile;
-use sim::SimParams;
 use verify::{HoldMotion, ReplaySettings, VerificationReport, VerifySettings};
 
 #[derive(clap::Args)]
@@ -37,15 +36,7 @@ pub struct VerifyArgs {
 }
 
 pub fn run(args: VerifyArgs) -> Result<()> {
-    let sim = match &args.params {
-        Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("cannot read --params {}", path.display()))?;
-            serde_json::from_str::<SimParams>(&text)
-                .with_context(|| format!("invalid --params {}", path.display()))?
-        }
-        None => SimParams::default(),
-    };
+    let sim = crate::simulate_cmd::read_sim_params(args.params.as_deref())?;
     if args.rollouts == 0 {
         bail!("--rollouts = 0 is out of range: allowed >= 1");
     }
