@@ -177,6 +177,7 @@ mod tests {
                 t2_s: 2.0,
                 sg_mps: 0.1,
             },
+            parametrisation: Default::default(),
         }
     }
 

@@ -25,25 +25,75 @@ pub const DOF: usize = 9;
 /// Polynomial degree per DOF.
 pub const DEGREES: [usize; DOF] = [5, 5, 5, 5, 5, 5, 3, 3, 3];
 
-/// Where each piece of the decision vector lives.
-#[derive(Debug, Clone, PartialEq, Eq)]
+/// How the trajectory of the nine DOF is parametrised by the decision vector.
+///
+/// An enum rather than a trait object: the set is closed and chosen by the scenario, the choice
+/// travels inside the trajectory file (serde) so a file says how to evaluate itself, it is
+/// `Copy` so every group carries it by value, and the per-sample inner loops dispatch
+/// statically. It also keeps the paper's code path literally the code it was, so its results
+/// stay bit-identical (`tests/paper_bit_identity.rs`).
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Parametrisation {
+    /// The paper's: one polynomial in tau = t/T per DOF, degrees [`DEGREES`].
+    #[default]
+    Paper,
+}
+
+/// Where each piece of the decision vector lives, for one [`Parametrisation`]: the per-DOF
+/// blocks, then T, T1, T2, S_g.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DecisionLayout {
+    parametrisation: Parametrisation,
     offsets: [usize; DOF + 1],
 }
 
 impl Default for DecisionLayout {
+    /// The paper's parametrisation.
     fn default() -> Self {
-        let mut offsets = [0; DOF + 1];
-        for i in 0..DOF {
-            offsets[i + 1] = offsets[i] + DEGREES[i] + 1;
-        }
-        Self { offsets }
+        Self::new(Parametrisation::Paper)
     }
 }
 
 impl DecisionLayout {
+    pub fn new(parametrisation: Parametrisation) -> Self {
+        let sizes: [usize; DOF] = match parametrisation {
+            Parametrisation::Paper => std::array::from_fn(|i| DEGREES[i] + 1),
+        };
+        let mut offsets = [0; DOF + 1];
+        for i in 0..DOF {
+            offsets[i + 1] = offsets[i] + sizes[i];
+        }
+        Self {
+            parametrisation,
+            offsets,
+        }
+    }
+    pub fn parametrisation(&self) -> Parametrisation {
+        self.parametrisation
+    }
+    /// The decision variables of DOF `dof`'s own block (polynomial coefficients for the paper).
     pub fn coefficients(&self, dof: usize) -> Range<usize> {
         self.offsets[dof]..self.offsets[dof + 1]
+    }
+    /// The non-time columns DOF `dof`'s position or rate at `sample` may depend on, for any
+    /// admissible timing 0 <= T1 <= T2 <= T (the structural sparsity of a sampled row).
+    pub fn columns(&self, dof: usize, _sample: &SampleTime) -> Range<usize> {
+        match self.parametrisation {
+            Parametrisation::Paper => self.coefficients(dof),
+        }
+    }
+    /// Box bounds of the block variables: +-`abs` for every coefficient.
+    pub fn block_bounds(&self, abs: f64, lower: &mut [f64], upper: &mut [f64]) {
+        lower[..self.num_coefficients()].fill(-abs);
+        upper[..self.num_coefficients()].fill(abs);
+    }
+    /// A decision vector of this parametrisation from one of the paper's (the planner builds
+    /// its seeds as polynomials): the identity for the paper.
+    pub fn from_paper(&self, paper_x: &[f64]) -> Vec<f64> {
+        match self.parametrisation {
+            Parametrisation::Paper => paper_x.to_vec(),
+        }
     }
     pub fn num_coefficients(&self) -> usize {
         self.offsets[DOF]
@@ -146,9 +196,13 @@ pub struct Timing {
 /// only this plain description, which is what the independent check and the output rely on.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PolynomialTrajectory {
-    /// coefficients[i][k] multiplies tau^k for DOF i.
+    /// The decision blocks per DOF: coefficients[i][k] multiplies tau^k for DOF i (paper).
     pub coefficients: Vec<Vec<f64>>,
     pub timing: Timing,
+    /// How `coefficients` are evaluated (absent in files written before the choice existed:
+    /// the paper's).
+    #[serde(default)]
+    pub parametrisation: Parametrisation,
 }
 
 impl PolynomialTrajectory {
@@ -164,6 +218,7 @@ impl PolynomialTrajectory {
                 t2_s: x[layout.t2()],
                 sg_mps: x[layout.sg()],
             },
+            parametrisation: layout.parametrisation(),
         }
     }
 

@@ -320,15 +320,17 @@ impl PlanningProblem {
         };
         let closing = GRIPPER_FULL_OPENING_M - scenario.part.kind.width_at_grasp_m();
         let g = &scenario.goal;
+        let layout = DecisionLayout::default();
         let groups = GroupCatalogue {
-            timing: Arc::new(TimingOrder::new(scenario.grasp_duration_range_s())),
-            start: Arc::new(StartState::new(start)),
+            timing: Arc::new(TimingOrder::new(scenario.grasp_duration_range_s(), layout)),
+            start: Arc::new(StartState::new(start, layout)),
             goal: Arc::new(GoalRegionGroup::new(
                 g.base_xy_m,
                 g.base_yaw_rad,
                 g.position_tolerance_m,
                 g.yaw_tolerance_rad,
                 g.at_rest,
+                layout,
             )),
             nonholonomic: Arc::new(SampledGroup::new(
                 NonHolonomic {
@@ -337,6 +339,7 @@ impl PlanningProblem {
                 },
                 &ALL_INTERVALS,
                 m,
+                layout,
             )),
             base_speed: Arc::new(SampledGroup::new(
                 BaseSpeed {
@@ -344,6 +347,7 @@ impl PlanningProblem {
                 },
                 &ALL_INTERVALS,
                 m,
+                layout,
             )),
             grasp_area: Arc::new(SampledGroup::new(
                 GraspAreaMembership {
@@ -351,6 +355,7 @@ impl PlanningProblem {
                 },
                 &[Interval::Grasp],
                 m,
+                layout,
             )),
             joint_limits: Arc::new(SampledGroup::new(
                 JointLimits {
@@ -359,6 +364,7 @@ impl PlanningProblem {
                 },
                 &ALL_INTERVALS,
                 m,
+                layout,
             )),
             joint_rates: Arc::new(SampledGroup::new(
                 JointRates {
@@ -366,8 +372,9 @@ impl PlanningProblem {
                 },
                 &ALL_INTERVALS,
                 m,
+                layout,
             )),
-            grasp_pose: Arc::new(GraspPose::new(grasp_pose_world, kinematics.clone())),
+            grasp_pose: Arc::new(GraspPose::new(grasp_pose_world, kinematics.clone(), layout)),
             grasp_velocity: Arc::new(SampledGroup::new(
                 GraspVelocity::new(
                     scenario.approach_vector(),
@@ -378,11 +385,13 @@ impl PlanningProblem {
                 ),
                 &[Interval::Grasp],
                 m,
+                layout,
             )),
             uncertainty: Arc::new(UncertaintyThreshold::new(
                 gamma,
                 closing,
                 probability.clone(),
+                layout,
             )),
             collision: Arc::new(SampledGroup::new(
                 CollisionAvoidance::new(
@@ -392,6 +401,7 @@ impl PlanningProblem {
                 ),
                 &ALL_INTERVALS,
                 scenario.discretisation.collision_samples_per_interval,
+                layout,
             )),
         };
         let bounds = VariableBounds {
@@ -408,12 +418,12 @@ impl PlanningProblem {
             bounds,
             start,
             arm_planning_limits_rad: limits_rad,
-            layout: DecisionLayout::default(),
+            layout,
         })
     }
 
     pub fn program(&self, groups: Vec<Arc<dyn ConstraintGroup>>) -> TrajectoryProgram {
-        TrajectoryProgram::new(groups, self.bounds.clone())
+        TrajectoryProgram::new(self.layout, groups, self.bounds.clone())
     }
 
     fn settings(&self) -> SolverSettings {
@@ -749,6 +759,7 @@ impl PlanningProblem {
                     &ALL_INTERVALS,
                     n,
                     arm_extra,
+                    self.layout,
                 )),
                 None,
             ),
@@ -777,12 +788,14 @@ impl PlanningProblem {
                         &[Interval::Grasp],
                         n,
                         &samples,
+                        self.layout,
                     )),
                     Some(Arc::new(SampledGroup::with_extra_samples(
                         base,
                         &ALL_INTERVALS,
                         n,
                         base_extra,
+                        self.layout,
                     ))),
                 )
             }
@@ -884,6 +897,7 @@ impl PlanningProblem {
             ),
             &[Interval::Approach, Interval::Depart],
             self.scenario.discretisation.collision_samples_per_interval,
+            self.layout,
         );
         group.dense_violation_instants(polynomial, self.scenario.discretisation.check_rate_hz)
     }

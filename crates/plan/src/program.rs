@@ -10,7 +10,8 @@ use crate::parametrisation::DecisionLayout;
 /// Box bounds of the decision vector.
 #[derive(Debug, Clone, PartialEq)]
 pub struct VariableBounds {
-    /// |c_ik| <= this for every coefficient (a joint displacement in rad or m).
+    /// |c_ik| <= this for every block variable (a joint displacement in rad or m), within
+    /// the parametrisation's own bounds ([`DecisionLayout::block_bounds`]).
     pub coefficient_abs: f64,
     pub duration_s: [f64; 2],
     pub sg_mps: [f64; 2],
@@ -52,14 +53,18 @@ impl EvaluationCache {
 }
 
 impl TrajectoryProgram {
-    pub fn new(groups: Vec<Arc<dyn ConstraintGroup>>, bounds: VariableBounds) -> Self {
+    pub fn new(
+        layout: DecisionLayout,
+        groups: Vec<Arc<dyn ConstraintGroup>>,
+        bounds: VariableBounds,
+    ) -> Self {
         let mut row_offsets = vec![0];
         for g in &groups {
             row_offsets.push(row_offsets.last().unwrap() + g.num_rows());
         }
         let sparsity = groups.iter().map(|g| g.sparsity()).collect();
         Self {
-            layout: DecisionLayout::default(),
+            layout,
             groups,
             bounds,
             row_offsets,
@@ -97,8 +102,7 @@ impl NlpProblem for TrajectoryProgram {
 
     fn variable_bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
         let l = &self.layout;
-        lower[..l.num_coefficients()].fill(-self.bounds.coefficient_abs);
-        upper[..l.num_coefficients()].fill(self.bounds.coefficient_abs);
+        l.block_bounds(self.bounds.coefficient_abs, lower, upper);
         lower[l.duration()] = self.bounds.duration_s[0];
         upper[l.duration()] = self.bounds.duration_s[1];
         lower[l.t1()] = 0.0;

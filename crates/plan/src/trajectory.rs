@@ -6,7 +6,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::parametrisation::{PolynomialTrajectory, Timing, DEGREES, DOF};
+use crate::parametrisation::{Parametrisation, PolynomialTrajectory, Timing, DEGREES, DOF};
 
 /// A trajectory of the 9 DOF (x, y, phi, theta_1..6) on [0, T] with the grasp interval
 /// [T1, T2] and the gripper speed S_g.
@@ -49,6 +49,7 @@ pub fn tangent_polynomial(trajectory: &dyn JointTrajectory, t_s: f64) -> Polynom
     PolynomialTrajectory {
         coefficients,
         timing,
+        parametrisation: Parametrisation::Paper,
     }
 }
 
@@ -306,6 +307,7 @@ mod tests {
                 t2_s: 6.5,
                 sg_mps: 0.2,
             },
+            parametrisation: Parametrisation::Paper,
         }
     }
 

@@ -100,6 +100,7 @@ fn path_groups_match_finite_differences() {
             },
             &ALL_INTERVALS,
             m,
+            DecisionLayout::default(),
         ),
         1,
         1e-6,
@@ -112,6 +113,7 @@ fn path_groups_match_finite_differences() {
             },
             &ALL_INTERVALS,
             m,
+            DecisionLayout::default(),
         ),
         2,
         1e-6,
@@ -123,12 +125,18 @@ fn path_groups_match_finite_differences() {
             },
             &ALL_INTERVALS,
             m,
+            DecisionLayout::default(),
         ),
         3,
         1e-6,
     );
     assert_jacobian(
-        &SampledGroup::new(BaseSpeed { limit_mps: 2.0 }, &ALL_INTERVALS, m),
+        &SampledGroup::new(
+            BaseSpeed { limit_mps: 2.0 },
+            &ALL_INTERVALS,
+            m,
+            DecisionLayout::default(),
+        ),
         4,
         1e-6,
     );
@@ -138,25 +146,29 @@ fn path_groups_match_finite_differences() {
 fn point_groups_match_finite_differences() {
     let mut start = [0.0; DOF];
     start[2] = 0.5;
-    assert_jacobian(&StartState::new(start), 5, 1e-7);
+    assert_jacobian(&StartState::new(start, DecisionLayout::default()), 5, 1e-7);
     assert_jacobian(
-        &GoalRegionGroup::new([8.0, 0.0], 0.0, 0.5, 0.78, false),
+        &GoalRegionGroup::new([8.0, 0.0], 0.0, 0.5, 0.78, false, DecisionLayout::default()),
         6,
         1e-6,
     );
     assert_jacobian(
-        &GoalRegionGroup::new([8.0, 0.0], 0.0, 0.5, 0.78, true),
+        &GoalRegionGroup::new([8.0, 0.0], 0.0, 0.5, 0.78, true, DecisionLayout::default()),
         7,
         1e-6,
     );
-    assert_jacobian(&TimingOrder::new([0.3, 2.25]), 8, 1e-7);
+    assert_jacobian(
+        &TimingOrder::new([0.3, 2.25], DecisionLayout::default()),
+        8,
+        1e-7,
+    );
     let model = LogisticStandIn::for_uncertainty(&UncertaintySpec {
         sigma_r_m: 0.007,
         sigma_phi_rad: 0.1745,
         gamma: 0.96,
     });
     assert_jacobian(
-        &UncertaintyThreshold::new(0.96, 0.045, Arc::new(model)),
+        &UncertaintyThreshold::new(0.96, 0.045, Arc::new(model), DecisionLayout::default()),
         9,
         1e-6,
     );
@@ -165,9 +177,17 @@ fn point_groups_match_finite_differences() {
 #[test]
 fn kinematic_groups_match_finite_differences() {
     let kin = Kinematics::builtin();
-    assert_jacobian(&GraspPose::new(target(), kin.clone()), 10, 1e-6);
+    assert_jacobian(
+        &GraspPose::new(target(), kin.clone(), DecisionLayout::default()),
+        10,
+        1e-6,
+    );
     let v = GraspVelocity::new(Vector3::new(0.6, 0.8, 0.0), 0.01, 0.02, 1.5, kin.clone());
-    assert_jacobian(&SampledGroup::new(v, &[Interval::Grasp], 5), 11, 1e-6);
+    assert_jacobian(
+        &SampledGroup::new(v, &[Interval::Grasp], 5, DecisionLayout::default()),
+        11,
+        1e-6,
+    );
     let table = robot::BoxObstacle {
         name: "table".into(),
         center_m: [3.2, 4.2, 0.375],
@@ -175,5 +195,9 @@ fn kinematic_groups_match_finite_differences() {
         half_extents_m: [0.3, 0.3, 0.375],
     };
     let c = CollisionAvoidance::new(vec![table], 0.01, kin);
-    assert_jacobian(&SampledGroup::new(c, &ALL_INTERVALS, 3), 12, 1e-5);
+    assert_jacobian(
+        &SampledGroup::new(c, &ALL_INTERVALS, 3, DecisionLayout::default()),
+        12,
+        1e-5,
+    );
 }

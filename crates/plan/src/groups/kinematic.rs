@@ -35,11 +35,11 @@ pub struct GraspPose {
 }
 
 impl GraspPose {
-    pub fn new(target: Isometry3<f64>, kinematics: Kinematics) -> Self {
+    pub fn new(target: Isometry3<f64>, kinematics: Kinematics, layout: DecisionLayout) -> Self {
         Self {
             target,
             kinematics,
-            layout: DecisionLayout::default(),
+            layout,
         }
     }
 
@@ -109,7 +109,12 @@ impl ConstraintGroup for GraspPose {
         }
     }
     fn dense_violation(&self, trajectory: &dyn JointTrajectory, _rate_hz: f64) -> f64 {
-        point_group_violation(self, trajectory, trajectory.timing().t2_s)
+        let paper = Self::new(
+            self.target,
+            self.kinematics.clone(),
+            DecisionLayout::default(),
+        );
+        point_group_violation(&paper, trajectory, trajectory.timing().t2_s)
     }
     /// 0.1 mm / 0.1 mrad.
     fn check_tolerance(&self) -> f64 {

@@ -113,7 +113,7 @@ pub struct SampledGroup<C: PointConstraint> {
 }
 
 impl<C: PointConstraint> SampledGroup<C> {
-    pub fn new(constraint: C, intervals: &[Interval], m: usize) -> Self {
+    pub fn new(constraint: C, intervals: &[Interval], m: usize, layout: DecisionLayout) -> Self {
         let samples = intervals
             .iter()
             .flat_map(|&iv| (0..m).map(move |j| SampleTime::uniform(iv, j, m)))
@@ -122,7 +122,7 @@ impl<C: PointConstraint> SampledGroup<C> {
             constraint,
             intervals: intervals.to_vec(),
             samples,
-            layout: DecisionLayout::default(),
+            layout,
         }
     }
 
@@ -133,8 +133,9 @@ impl<C: PointConstraint> SampledGroup<C> {
         intervals: &[Interval],
         m: usize,
         extra: &[SampleTime],
+        layout: DecisionLayout,
     ) -> Self {
-        let mut group = Self::new(constraint, intervals, m);
+        let mut group = Self::new(constraint, intervals, m, layout);
         group.samples.extend_from_slice(extra);
         group
     }
@@ -209,26 +210,26 @@ impl<C: PointConstraint> ConstraintGroup for SampledGroup<C> {
 
     fn sparsity(&self) -> Vec<Vec<usize>> {
         let r = self.constraint.rows();
-        let per_row: Vec<Vec<usize>> = (0..r)
-            .map(|k| {
-                let mut cols: Vec<usize> = self
-                    .constraint
-                    .row_dofs(k)
-                    .into_iter()
-                    .flat_map(|d| self.layout.coefficients(d))
-                    .chain(self.layout.time_columns())
-                    .collect();
-                if self.constraint.uses_sg() {
-                    cols.push(self.layout.sg());
-                }
-                cols.sort_unstable();
-                cols.dedup();
-                cols
-            })
-            .collect();
-        (0..self.samples.len())
-            .flat_map(|_| per_row.iter().cloned())
-            .collect()
+        let per_row = |sample: &SampleTime| -> Vec<Vec<usize>> {
+            (0..r)
+                .map(|k| {
+                    let mut cols: Vec<usize> = self
+                        .constraint
+                        .row_dofs(k)
+                        .into_iter()
+                        .flat_map(|d| self.layout.columns(d, sample))
+                        .chain(self.layout.time_columns())
+                        .collect();
+                    if self.constraint.uses_sg() {
+                        cols.push(self.layout.sg());
+                    }
+                    cols.sort_unstable();
+                    cols.dedup();
+                    cols
+                })
+                .collect()
+        };
+        self.samples.iter().flat_map(per_row).collect()
     }
 
     fn evaluate(&self, x: &[f64], values: &mut [f64], mut jacobian: Option<&mut [f64]>) {
@@ -288,7 +289,8 @@ impl<C: PointConstraint> ConstraintGroup for SampledGroup<C> {
 
 /// Exact-instant violation for groups that are not sampled over time: their rows depend only
 /// on the state at `t_s` and on the timing, so they are evaluated on the trajectory's tangent
-/// polynomial there.
+/// polynomial there. `group` must be laid out for the paper's parametrisation (groups of
+/// another parametrisation pass their paper twin: same rows, paper layout).
 pub(crate) fn point_group_violation(
     group: &dyn ConstraintGroup,
     trajectory: &dyn JointTrajectory,

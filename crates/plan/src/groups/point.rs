@@ -20,11 +20,8 @@ pub struct StartState {
 }
 
 impl StartState {
-    pub fn new(start: [f64; DOF]) -> Self {
-        Self {
-            start,
-            layout: DecisionLayout::default(),
-        }
+    pub fn new(start: [f64; DOF], layout: DecisionLayout) -> Self {
+        Self { start, layout }
     }
 }
 
@@ -96,6 +93,7 @@ impl GoalRegionGroup {
         position_tolerance_m: f64,
         yaw_tolerance_rad: f64,
         at_rest: bool,
+        layout: DecisionLayout,
     ) -> Self {
         Self {
             goal_xy_m,
@@ -103,7 +101,7 @@ impl GoalRegionGroup {
             position_tolerance_m,
             yaw_tolerance_rad,
             at_rest,
-            layout: DecisionLayout::default(),
+            layout,
         }
     }
 
@@ -150,7 +148,7 @@ impl ConstraintGroup for GoalRegionGroup {
         let with_times = |dofs: &[usize]| {
             let mut c: Vec<usize> = dofs
                 .iter()
-                .flat_map(|&d| l.coefficients(d))
+                .flat_map(|&d| l.columns(d, &SampleTime::at_end()))
                 .chain(l.time_columns())
                 .collect();
             c.sort_unstable();
@@ -206,10 +204,10 @@ pub struct TimingOrder {
 }
 
 impl TimingOrder {
-    pub fn new(grasp_duration_range_s: [f64; 2]) -> Self {
+    pub fn new(grasp_duration_range_s: [f64; 2], layout: DecisionLayout) -> Self {
         Self {
             grasp_duration_range_s,
-            layout: DecisionLayout::default(),
+            layout,
         }
     }
 }
@@ -250,7 +248,8 @@ impl ConstraintGroup for TimingOrder {
     }
     fn dense_violation(&self, trajectory: &dyn JointTrajectory, _rate_hz: f64) -> f64 {
         let t1 = trajectory.timing().t1_s;
-        point_group_violation(self, trajectory, 0.0).max(-t1)
+        let paper = Self::new(self.grasp_duration_range_s, DecisionLayout::default());
+        point_group_violation(&paper, trajectory, 0.0).max(-t1)
     }
     fn check_tolerance(&self) -> f64 {
         POINT_CHECK_TOLERANCE
@@ -267,12 +266,17 @@ pub struct UncertaintyThreshold {
 }
 
 impl UncertaintyThreshold {
-    pub fn new(gamma: f64, closing_distance_m: f64, model: Arc<dyn SuccessProbability>) -> Self {
+    pub fn new(
+        gamma: f64,
+        closing_distance_m: f64,
+        model: Arc<dyn SuccessProbability>,
+        layout: DecisionLayout,
+    ) -> Self {
         Self {
             gamma,
             closing_distance_m,
             model,
-            layout: DecisionLayout::default(),
+            layout,
         }
     }
 }
@@ -309,7 +313,13 @@ impl ConstraintGroup for UncertaintyThreshold {
         }
     }
     fn dense_violation(&self, trajectory: &dyn JointTrajectory, _rate_hz: f64) -> f64 {
-        point_group_violation(self, trajectory, 0.0)
+        let paper = Self::new(
+            self.gamma,
+            self.closing_distance_m,
+            self.model.clone(),
+            DecisionLayout::default(),
+        );
+        point_group_violation(&paper, trajectory, 0.0)
     }
     fn check_tolerance(&self) -> f64 {
         POINT_CHECK_TOLERANCE
