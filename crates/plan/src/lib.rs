@@ -10,6 +10,7 @@
 pub mod base_clearance;
 pub mod check;
 pub mod error;
+pub mod flat;
 pub mod free_segments;
 pub mod groups;
 pub mod kinematics;

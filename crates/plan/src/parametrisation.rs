@@ -19,6 +19,8 @@
 
 use std::ops::Range;
 
+pub use crate::flat::FlatSpline;
+
 /// Degrees of freedom: x, y, phi, theta_1..theta_6.
 pub const DOF: usize = 9;
 
@@ -38,6 +40,9 @@ pub enum Parametrisation {
     /// The paper's: one polynomial in tau = t/T per DOF, degrees [`DEGREES`].
     #[default]
     Paper,
+    /// B-splines in tau for x, y and the arm, the heading derived from the base velocity
+    /// ([`crate::flat`]).
+    Flat(FlatSpline),
 }
 
 /// Where each piece of the decision vector lives, for one [`Parametrisation`]: the per-DOF
@@ -59,6 +64,7 @@ impl DecisionLayout {
     pub fn new(parametrisation: Parametrisation) -> Self {
         let sizes: [usize; DOF] = match parametrisation {
             Parametrisation::Paper => std::array::from_fn(|i| DEGREES[i] + 1),
+            Parametrisation::Flat(f) => f.block_sizes(),
         };
         let mut offsets = [0; DOF + 1];
         for i in 0..DOF {
@@ -78,21 +84,72 @@ impl DecisionLayout {
     }
     /// The non-time columns DOF `dof`'s position or rate at `sample` may depend on, for any
     /// admissible timing 0 <= T1 <= T2 <= T (the structural sparsity of a sampled row).
-    pub fn columns(&self, dof: usize, _sample: &SampleTime) -> Range<usize> {
-        match self.parametrisation {
-            Parametrisation::Paper => self.coefficients(dof),
+    /// For the paper every coefficient of the DOF; for B-splines only the control points whose
+    /// support meets the range of tau = t/T the sample can take (t = w1 T1 + w2 T2 + w3 T is
+    /// linear in (T1/T, T2/T), which lie in the triangle 0 <= T1/T <= T2/T <= 1, so the range is
+    /// spanned by its values at the three vertices): an approach sample at fraction s touches
+    /// tau in [0, s], a depart sample [s, 1], the start and the end only their own spans.
+    pub fn columns(&self, dof: usize, sample: &SampleTime) -> Vec<usize> {
+        match &self.parametrisation {
+            Parametrisation::Paper => self.coefficients(dof).collect(),
+            Parametrisation::Flat(f) => {
+                let [w1, w2, w3] = sample.weights;
+                let vertices = [w3, w2 + w3, w1 + w2 + w3];
+                let lo = vertices.iter().copied().fold(f64::INFINITY, f64::min);
+                let hi = vertices.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                f.columns(&self.offsets, dof, lo.clamp(0.0, 1.0), hi.clamp(0.0, 1.0))
+            }
         }
     }
-    /// Box bounds of the block variables: +-`abs` for every coefficient.
+    /// Box bounds of the block variables: +-`abs` for every coefficient or control point; the
+    /// flat base's start-ray distances d2, d3 at least [`crate::flat::MIN_RAY_M`].
     pub fn block_bounds(&self, abs: f64, lower: &mut [f64], upper: &mut [f64]) {
         lower[..self.num_coefficients()].fill(-abs);
         upper[..self.num_coefficients()].fill(abs);
+        if let Parametrisation::Flat(_) = self.parametrisation {
+            let d = self.offsets[0];
+            lower[d] = crate::flat::MIN_RAY_M;
+            lower[d + 1] = crate::flat::MIN_RAY_M;
+        }
     }
     /// A decision vector of this parametrisation from one of the paper's (the planner builds
-    /// its seeds as polynomials): the identity for the paper.
+    /// its seeds as polynomials): the identity for the paper; for B-splines a least-squares fit
+    /// of every DOF to the polynomial's path sampled at 10 n instants (the heading follows
+    /// from the fitted base), with the same timing.
     pub fn from_paper(&self, paper_x: &[f64]) -> Vec<f64> {
-        match self.parametrisation {
+        match &self.parametrisation {
             Parametrisation::Paper => paper_x.to_vec(),
+            Parametrisation::Flat(f) => {
+                let paper = DecisionLayout::default();
+                let polynomial = PolynomialTrajectory::from_decision(&paper, paper_x);
+                let big_t = polynomial.timing.duration_s;
+                let mut x = vec![0.0; self.len()];
+                let state = |tau: f64| polynomial.state(tau * big_t).0;
+                f.fit_base(
+                    &self.offsets,
+                    &|tau| {
+                        let q = state(tau);
+                        [q[0], q[1]]
+                    },
+                    &mut x,
+                );
+                for dof in 3..DOF {
+                    f.fit_joint(&self.offsets, dof, &|tau| state(tau)[dof], &mut x);
+                }
+                for k in 0..4 {
+                    x[self.duration() + k] = paper_x[paper.duration() + k];
+                }
+                x
+            }
+        }
+    }
+    /// Set arm joint `joint` (0..6) of `x` to the polynomial `c` in tau (c_0 its start value):
+    /// copied for the paper, fitted (at rest at the start) for B-splines.
+    pub fn set_joint_polynomial(&self, x: &mut [f64], joint: usize, c: &[f64]) {
+        let dof = 3 + joint;
+        match &self.parametrisation {
+            Parametrisation::Paper => x[self.coefficients(dof)].copy_from_slice(c),
+            Parametrisation::Flat(f) => f.fit_joint(&self.offsets, dof, &|tau| horner(c, tau).0, x),
         }
     }
     pub fn num_coefficients(&self) -> usize {
@@ -236,6 +293,13 @@ impl PolynomialTrajectory {
 
     /// Positions and velocities at time t (seconds).
     pub fn state(&self, t: f64) -> ([f64; DOF], [f64; DOF]) {
+        if let Parametrisation::Flat(f) = &self.parametrisation {
+            let layout = DecisionLayout::new(self.parametrisation);
+            let x = self.to_decision(&layout);
+            let big_t = self.timing.duration_s;
+            let s = f.evaluate(&x, &layout.offsets, t / big_t, big_t, [0.0; 3], false);
+            return (s.q, s.qd);
+        }
         let big_t = self.timing.duration_s;
         let tau = t / big_t;
         let mut q = [0.0; DOF];
@@ -246,6 +310,29 @@ impl PolynomialTrajectory {
             qd[i] = dp / big_t;
         }
         (q, qd)
+    }
+}
+
+impl PolynomialTrajectory {
+    /// Arm joint accelerations (rad/s^2) at time t.
+    pub fn arm_acceleration(&self, t_s: f64) -> [f64; 6] {
+        let big_t = self.timing.duration_s;
+        let tau = t_s / big_t;
+        if let Parametrisation::Flat(f) = &self.parametrisation {
+            let layout = DecisionLayout::new(self.parametrisation);
+            let x = self.to_decision(&layout);
+            return f.arm_acceleration(&x, &layout.offsets, tau, big_t);
+        }
+        std::array::from_fn(|j| {
+            let c = &self.coefficients[3 + j];
+            let second: f64 = c
+                .iter()
+                .enumerate()
+                .skip(2)
+                .map(|(k, ck)| (k * (k - 1)) as f64 * ck * tau.powi(k as i32 - 2))
+                .sum();
+            second / (big_t * big_t)
+        })
     }
 }
 
@@ -272,6 +359,9 @@ pub struct SampleState {
     pub dq_dtime: [[f64; 3]; DOF],
     pub dqd_dtime: [[f64; 3]; DOF],
     duration_s: f64,
+    /// B-splines: per DOF the (column, dq/dcolumn, dqd/dcolumn) terms; None for the paper,
+    /// whose partials are the powers of tau computed in `accumulate`.
+    terms: Option<[Vec<(usize, f64, f64)>; DOF]>,
 }
 
 impl SampleState {
@@ -286,6 +376,18 @@ impl SampleState {
             sample.weights[1] / big_t,
             sample.weights[2] / big_t - t / (big_t * big_t),
         ];
+        if let Parametrisation::Flat(f) = &layout.parametrisation {
+            let s = f.evaluate(x, &layout.offsets, tau, big_t, dtau, true);
+            return Self {
+                tau,
+                q: s.q,
+                qd: s.qd,
+                dq_dtime: s.dq_dtime,
+                dqd_dtime: s.dqd_dtime,
+                duration_s: big_t,
+                terms: Some(s.terms),
+            };
+        }
         let mut q = [0.0; DOF];
         let mut qd = [0.0; DOF];
         let mut dq_dtime = [[0.0; 3]; DOF];
@@ -307,6 +409,7 @@ impl SampleState {
             dq_dtime,
             dqd_dtime,
             duration_s: big_t,
+            terms: None,
         }
     }
 
@@ -320,6 +423,21 @@ impl SampleState {
         row: &mut [f64],
     ) {
         let time_cols = layout.time_columns();
+        if let Some(terms) = &self.terms {
+            for i in 0..DOF {
+                let (a, b) = (dr_dq[i], dr_dqd[i]);
+                if a == 0.0 && b == 0.0 {
+                    continue;
+                }
+                for &(col, dq, dqd) in &terms[i] {
+                    row[col] += a * dq + b * dqd;
+                }
+                for k in 0..3 {
+                    row[time_cols[k]] += a * self.dq_dtime[i][k] + b * self.dqd_dtime[i][k];
+                }
+            }
+            return;
+        }
         for i in 0..DOF {
             let (a, b) = (dr_dq[i], dr_dqd[i]);
             if a == 0.0 && b == 0.0 {
@@ -346,7 +464,7 @@ mod tests {
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
 
-    fn random_decision(rng: &mut ChaCha8Rng, layout: &DecisionLayout) -> Vec<f64> {
+    pub(crate) fn random_decision(rng: &mut ChaCha8Rng, layout: &DecisionLayout) -> Vec<f64> {
         let mut x: Vec<f64> = (0..layout.len())
             .map(|_| rng.gen_range(-1.0..1.0))
             .collect();
@@ -424,6 +542,166 @@ mod tests {
                     }
                 }
             }
+        }
+    }
+
+    pub(crate) fn flat_layout(n: usize) -> DecisionLayout {
+        DecisionLayout::new(Parametrisation::Flat(FlatSpline {
+            control_points: n,
+            start_xy_m: [0.0, 0.0],
+            start_yaw_rad: std::f64::consts::FRAC_PI_6,
+        }))
+    }
+
+    /// A flat decision vector whose base drives ~8 m forwards with a bend, arm near a working
+    /// pose, timing as in `random_decision`.
+    pub(crate) fn random_flat_decision(rng: &mut ChaCha8Rng, layout: &DecisionLayout) -> Vec<f64> {
+        let mut x = random_decision(rng, layout);
+        let n = layout.coefficients(3).len();
+        let xb = layout.coefficients(0).start;
+        x[xb] = rng.gen_range(0.3..1.0);
+        x[xb + 1] = rng.gen_range(1.2..2.0);
+        for i in 4..n {
+            let s = i as f64 / (n - 1) as f64;
+            x[xb + 2 + i - 4] = 8.0 * s + rng.gen_range(-0.2..0.2);
+            x[layout.coefficients(1).start + i - 4] =
+                3.0 * (std::f64::consts::PI * s).sin() + rng.gen_range(-0.2..0.2);
+        }
+        x
+    }
+
+    #[test]
+    fn flat_sample_derivatives_match_finite_differences() {
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        for n in [8, 15] {
+            let layout = flat_layout(n);
+            let x = random_flat_decision(&mut rng, &layout);
+            let samples = ALL_INTERVALS
+                .iter()
+                .flat_map(|&iv| [1, 4, 6].map(|j| SampleTime::uniform(iv, j, 7)))
+                .chain([SampleTime::at_t2(), SampleTime::at_end()]);
+            for sample in samples {
+                let s = SampleState::evaluate(&layout, &x, &sample);
+                for dof in 0..DOF {
+                    let cols = layout.columns(dof, &sample);
+                    for velocity in [false, true] {
+                        let mut dr_dq = [0.0; DOF];
+                        let mut dr_dqd = [0.0; DOF];
+                        if velocity {
+                            dr_dqd[dof] = 1.0;
+                        } else {
+                            dr_dq[dof] = 1.0;
+                        }
+                        let mut row = vec![0.0; layout.len()];
+                        s.accumulate(&layout, &dr_dq, &dr_dqd, &mut row);
+                        for (col, analytic) in row.iter().enumerate() {
+                            let h = 1e-6;
+                            let (mut xp, mut xm) = (x.clone(), x.clone());
+                            xp[col] += h;
+                            xm[col] -= h;
+                            let sp = SampleState::evaluate(&layout, &xp, &sample);
+                            let sm = SampleState::evaluate(&layout, &xm, &sample);
+                            let fd = if velocity {
+                                (sp.qd[dof] - sm.qd[dof]) / (2.0 * h)
+                            } else {
+                                (sp.q[dof] - sm.q[dof]) / (2.0 * h)
+                            };
+                            assert!(
+                                (analytic - fd).abs() < 1e-6 * (1.0 + fd.abs()),
+                                "n {n} {sample:?} dof {dof} vel {velocity} col {col}: {analytic} vs {fd}"
+                            );
+                            let structural =
+                                cols.contains(&col) || layout.time_columns().contains(&col);
+                            assert!(
+                                structural || fd.abs() < 1e-9,
+                                "n {n} {sample:?} dof {dof} col {col} missing from the structure"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn flat_base_has_no_lateral_velocity_on_a_dense_grid() {
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        let layout = flat_layout(12);
+        let x = random_flat_decision(&mut rng, &layout);
+        let traj = PolynomialTrajectory::from_decision(&layout, &x);
+        let big_t = traj.timing.duration_s;
+        let steps = (big_t * 1000.0).ceil() as usize;
+        let mut worst = 0.0f64;
+        let mut fastest = 0.0f64;
+        for k in 0..=steps {
+            let (q, qd) = traj.state(big_t * k as f64 / steps as f64);
+            let (s, c) = q[2].sin_cos();
+            worst = worst.max((qd[0] * s - qd[1] * c).abs());
+            fastest = fastest.max(qd[0].hypot(qd[1]));
+        }
+        assert!(fastest > 0.3, "the base moves ({fastest} m/s)");
+        assert!(worst <= 1e-9, "lateral velocity {worst:e} m/s");
+    }
+
+    #[test]
+    fn flat_base_starts_at_rest_along_the_start_heading() {
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let layout = flat_layout(10);
+        let x = random_flat_decision(&mut rng, &layout);
+        let traj = PolynomialTrajectory::from_decision(&layout, &x);
+        let phi0 = std::f64::consts::FRAC_PI_6;
+        let (q, qd) = traj.state(0.0);
+        assert_eq!(q[2], phi0);
+        assert_eq!([q[0], q[1], qd[0], qd[1], qd[2]], [0.0; 5]);
+        // phi(t) -> phi0 as O(t^2) and the yaw rate -> 0 as t -> 0.
+        let mut previous = f64::INFINITY;
+        for e in 1..=6 {
+            let t = 10f64.powi(-e);
+            let (q, qd) = traj.state(t);
+            let err = (q[2] - phi0).abs();
+            assert!(err <= 1e3 * t * t + 1e-15, "t {t}: heading error {err:e}");
+            assert!(err <= previous, "t {t}: heading error grows");
+            assert!(qd[2].abs() <= 1e3 * t, "t {t}: yaw rate {}", qd[2]);
+            assert!(qd[0].hypot(qd[1]) > 0.0);
+            previous = err;
+        }
+    }
+
+    #[test]
+    fn flat_fit_of_a_paper_seed_keeps_timing_and_follows_the_path() {
+        let mut rng = ChaCha8Rng::seed_from_u64(6);
+        let paper = DecisionLayout::default();
+        let mut xp = random_decision(&mut rng, &paper);
+        // At rest at the start, small higher coefficients: a path a spline of 20 points follows.
+        for dof in 0..DOF {
+            let r = paper.coefficients(dof);
+            xp[r.start + 1] = 0.0;
+        }
+        xp[paper.coefficients(0).start] = 0.0;
+        xp[paper.coefficients(1).start] = 0.0;
+        let layout = flat_layout(20);
+        let xf = layout.from_paper(&xp);
+        let (tp, tf) = (
+            PolynomialTrajectory::from_decision(&paper, &xp),
+            PolynomialTrajectory::from_decision(&layout, &xf),
+        );
+        assert_eq!(tp.timing, tf.timing);
+        for k in 0..=50 {
+            let t = tp.timing.duration_s * k as f64 / 50.0;
+            let (a, b) = (tp.state(t).0, tf.state(t).0);
+            for dof in 3..DOF {
+                assert!(
+                    (a[dof] - b[dof]).abs() < 1e-2,
+                    "dof {dof} at {t}: {} vs {}",
+                    a[dof],
+                    b[dof]
+                );
+            }
+        }
+        let (q0, qd0) = tf.state(0.0);
+        assert_eq!(qd0, [0.0; DOF]);
+        for dof in 3..DOF {
+            assert_eq!(q0[dof], xp[paper.coefficients(dof).start]);
         }
     }
 }

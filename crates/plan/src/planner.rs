@@ -320,7 +320,7 @@ impl PlanningProblem {
         };
         let closing = GRIPPER_FULL_OPENING_M - scenario.part.kind.width_at_grasp_m();
         let g = &scenario.goal;
-        let layout = DecisionLayout::default();
+        let layout = DecisionLayout::new(scenario.parametrisation());
         let groups = GroupCatalogue {
             timing: Arc::new(TimingOrder::new(scenario.grasp_duration_range_s(), layout)),
             start: Arc::new(StartState::new(start, layout)),
@@ -1067,7 +1067,9 @@ impl PlanningProblem {
             if obstacle.iter().chain(&own).any(|d| d.value_m < margin) {
                 continue;
             }
-            return Ok(self.assemble_seed(base, tau_g, &qa));
+            return Ok(self
+                .layout
+                .from_paper(&self.assemble_seed(base, tau_g, &qa)));
         }
         Err(PlanError::Infeasible(format!(
             "part out of reach: no base pose 0.45-0.85 m around the grasp point {:.3?} lets the arm reach the grasp pose inside the grasping area without collision",
@@ -1174,7 +1176,8 @@ impl PlanningProblem {
     }
 
     fn assemble_seed(&self, base: BasePath, tau_g: f64, q_grasp: &[f64; DOF]) -> Vec<f64> {
-        let l = &self.layout;
+        // Seeds are built as the paper's polynomials; `initial_seed` converts them.
+        let l = &DecisionLayout::default();
         let sc = &self.scenario;
         let mut x = vec![0.0; l.len()];
         x[l.coefficients(0)].copy_from_slice(&base[0]);
@@ -1231,20 +1234,21 @@ impl PlanningProblem {
         x[l.t2()] = t2.max(grasp_duration + 1e-3);
         x[l.t1()] = x[l.t2()] - grasp_duration;
         x[l.sg()] = sg;
-        self.fit_arm(&mut x, tau_g, q_grasp, Some(&arm_rates));
+        self.fit_arm(l, &mut x, tau_g, q_grasp, Some(&arm_rates));
         x
     }
 
     /// Arm polynomials through the grasp configuration at tau_g with `arm_rates` (rad/s) there,
-    /// holding it to the end, at rest at the start; T from `x`.
+    /// holding it to the end, at rest at the start; T from `x`, written in layout `l` (fitted
+    /// by B-splines for the flat parametrisation).
     fn fit_arm(
         &self,
+        l: &DecisionLayout,
         x: &mut [f64],
         tau_g: f64,
         q_grasp: &[f64; DOF],
         arm_rates: Option<&[f64; 6]>,
     ) {
-        let l = &self.layout;
         let big_t = x[l.duration()];
         for j in 0..6 {
             let dof = 3 + j;
@@ -1261,7 +1265,7 @@ impl PlanningProblem {
                 (1.0, 1, 0.0, 1.0),
             ];
             let c = fit_polynomial(DEGREES[dof], self.start[dof], &conditions);
-            x[l.coefficients(dof)].copy_from_slice(&c);
+            l.set_joint_polynomial(x, j, &c);
         }
     }
 
@@ -1291,7 +1295,7 @@ impl PlanningProblem {
             return None;
         }
         let mut out = x.to_vec();
-        self.fit_arm(&mut out, t2 / x[l.duration()], &q_grasp, None);
+        self.fit_arm(l, &mut out, t2 / x[l.duration()], &q_grasp, None);
         Some(out)
     }
 
@@ -1338,7 +1342,7 @@ impl PlanningProblem {
     /// the angles), T uniform in [5, 40] s, then T1 < T2 <= T uniform within the closing-time
     /// range, S_g uniform in its range.
     pub fn random_seed(&self, rng: &mut ChaCha8Rng) -> Vec<f64> {
-        let l = &self.layout;
+        let l = &DecisionLayout::default();
         let mut x = vec![0.0; l.len()];
         for dof in 0..DOF {
             let range = l.coefficients(dof);
@@ -1360,7 +1364,7 @@ impl PlanningProblem {
         x[l.t2()] = t1 + d;
         let [slo, shi] = self.scenario.limits.sg_range_mps;
         x[l.sg()] = rng.gen_range(slo..shi);
-        x
+        self.layout.from_paper(&x)
     }
 
     /// The no-sequencing baseline over `seeds` random seeds (seed k uses ChaCha8 seeded with

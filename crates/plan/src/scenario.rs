@@ -43,6 +43,38 @@ pub struct Scenario {
     /// refinement of the free segments.
     #[serde(default)]
     pub refinement: RefinementSpec,
+    /// How the trajectory is parametrised: the paper's polynomials or the flat B-splines.
+    #[serde(default)]
+    pub parametrisation: ParametrisationSpec,
+}
+
+/// The trajectory parametrisation (`[parametrisation]`).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ParametrisationKind {
+    /// One polynomial per DOF (paper Sec. V, with the crate README's degree changes).
+    #[default]
+    Paper,
+    /// Differentially flat base and B-spline arm ([`crate::flat`]).
+    Flat,
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(deny_unknown_fields, default)]
+pub struct ParametrisationSpec {
+    pub kind: ParametrisationKind,
+    /// B-spline control points per DOF (`flat` only), within
+    /// [`crate::flat::CONTROL_POINTS_RANGE`].
+    pub control_points: usize,
+}
+
+impl Default for ParametrisationSpec {
+    fn default() -> Self {
+        Self {
+            kind: ParametrisationKind::Paper,
+            control_points: 16,
+        }
+    }
 }
 
 /// Which URDF describes the robot. Relative paths are resolved against the scenario file.
@@ -413,6 +445,19 @@ impl Scenario {
     }
 
     /// Every field checked; the first problem found is reported with its name, value and range.
+    /// The parametrisation the planner uses, with the start pose the flat base is built on.
+    pub fn parametrisation(&self) -> crate::parametrisation::Parametrisation {
+        use crate::parametrisation::{FlatSpline, Parametrisation};
+        match self.parametrisation.kind {
+            ParametrisationKind::Paper => Parametrisation::Paper,
+            ParametrisationKind::Flat => Parametrisation::Flat(FlatSpline {
+                control_points: self.parametrisation.control_points,
+                start_xy_m: self.start.base_xy_m,
+                start_yaw_rad: self.start.base_yaw_rad,
+            }),
+        }
+    }
+
     pub fn validate(&self) -> Result<(), PlanError> {
         if self.version != SCENARIO_VERSION {
             return Err(invalid(
@@ -579,6 +624,24 @@ impl Scenario {
             0.01,
             3600.0,
         )?;
+        if self.parametrisation.kind == ParametrisationKind::Flat {
+            let [lo, hi] = crate::flat::CONTROL_POINTS_RANGE;
+            let n = self.parametrisation.control_points;
+            if !(lo..=hi).contains(&n) {
+                return Err(invalid(
+                    "parametrisation.control_points",
+                    n,
+                    format!("{lo}..={hi} (B-spline control points per DOF)"),
+                ));
+            }
+            if self.goal.at_rest {
+                return Err(invalid(
+                    "goal.at_rest",
+                    true,
+                    "false with parametrisation.kind = \"flat\" (the heading at a stop is not defined by the base velocity)",
+                ));
+            }
+        }
         Ok(())
     }
 }

@@ -243,22 +243,10 @@ fn arm_state_and_acceleration(
     t_s: f64,
 ) -> ([f64; 6], [f64; 6], [f64; 6]) {
     let (q, qd) = polynomial.state(t_s);
-    let big_t = polynomial.timing.duration_s;
-    let tau = t_s / big_t;
-    let acc = std::array::from_fn(|j| {
-        let c = &polynomial.coefficients[3 + j];
-        let second: f64 = c
-            .iter()
-            .enumerate()
-            .skip(2)
-            .map(|(k, ck)| (k * (k - 1)) as f64 * ck * tau.powi(k as i32 - 2))
-            .sum();
-        second / (big_t * big_t)
-    });
     (
         std::array::from_fn(|j| q[3 + j]),
         std::array::from_fn(|j| qd[3 + j]),
-        acc,
+        polynomial.arm_acceleration(t_s),
     )
 }
 

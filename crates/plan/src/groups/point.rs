@@ -8,7 +8,7 @@ use std::sync::Arc;
 pub const POINT_CHECK_TOLERANCE: f64 = 1e-5;
 
 use super::{point_group_violation, ConstraintGroup, PointRows};
-use crate::parametrisation::{DecisionLayout, SampleState, SampleTime, DOF};
+use crate::parametrisation::{DecisionLayout, Parametrisation, SampleState, SampleTime, DOF};
 use crate::probability::SuccessProbability;
 use crate::trajectory::JointTrajectory;
 
@@ -25,30 +25,68 @@ impl StartState {
     }
 }
 
+impl StartState {
+    /// The DOFs with start rows: all nine for the paper; the arm for B-splines, whose base
+    /// starts at the start pose, at rest and along its heading by construction.
+    fn dofs(&self) -> std::ops::Range<usize> {
+        match self.layout.parametrisation() {
+            Parametrisation::Paper => 0..DOF,
+            Parametrisation::Flat(_) => 3..DOF,
+        }
+    }
+}
+
 impl ConstraintGroup for StartState {
     fn name(&self) -> &str {
         "start"
     }
     fn num_rows(&self) -> usize {
-        2 * DOF
+        2 * self.dofs().len()
     }
     fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
-        for i in 0..DOF {
-            lower[i] = self.start[i];
-            upper[i] = self.start[i];
-            lower[DOF + i] = 0.0;
-            upper[DOF + i] = 0.0;
+        let d = self.dofs().len();
+        for (r, i) in self.dofs().enumerate() {
+            lower[r] = self.start[i];
+            upper[r] = self.start[i];
+            lower[d + r] = 0.0;
+            upper[d + r] = 0.0;
         }
     }
     fn sparsity(&self) -> Vec<Vec<usize>> {
         let c0 = |i: usize| self.layout.coefficients(i).start;
-        (0..DOF)
-            .map(|i| vec![c0(i)])
-            .chain((0..DOF).map(|i| vec![c0(i) + 1]))
-            .collect()
+        match self.layout.parametrisation() {
+            Parametrisation::Paper => (0..DOF)
+                .map(|i| vec![c0(i)])
+                .chain((0..DOF).map(|i| vec![c0(i) + 1]))
+                .collect(),
+            // Rest: P1 - P0 = 0 (the velocity at tau = 0 is proportional to it).
+            Parametrisation::Flat(_) => self
+                .dofs()
+                .map(|i| vec![c0(i)])
+                .chain(self.dofs().map(|i| vec![c0(i), c0(i) + 1]))
+                .collect(),
+        }
     }
     fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>) {
         let n = self.layout.len();
+        if let Parametrisation::Flat(_) = self.layout.parametrisation() {
+            let d = self.dofs().len();
+            for (r, i) in self.dofs().enumerate() {
+                let c0 = self.layout.coefficients(i).start;
+                values[r] = x[c0];
+                values[d + r] = x[c0 + 1] - x[c0];
+            }
+            if let Some(j) = jacobian {
+                j.fill(0.0);
+                for (r, i) in self.dofs().enumerate() {
+                    let c0 = self.layout.coefficients(i).start;
+                    j[r * n + c0] = 1.0;
+                    j[(d + r) * n + c0] = -1.0;
+                    j[(d + r) * n + c0 + 1] = 1.0;
+                }
+            }
+            return;
+        }
         for i in 0..DOF {
             let c0 = self.layout.coefficients(i).start;
             values[i] = x[c0];
