@@ -9,7 +9,7 @@ use plan::output::{
     write_atomically, PlanSummary, SampledTrajectory, TrajectoryFile, TRAJECTORY_FILE_VERSION,
 };
 use plan::probability::{LogisticStandIn, SuccessProbability};
-use plan::scenario::{ArmCollisionScope, SolverBackend};
+use plan::scenario::{ArmCollisionScope, ParametrisationKind, SolverBackend};
 use plan::{PlanError, PlanningProblem, Scenario};
 
 use crate::success_model::LearnedSurface;
@@ -43,6 +43,14 @@ pub struct PlanArgs {
     /// refinement.stage5_arm_collisions).
     #[arg(long, value_parser = ["all_intervals", "grasp_window"])]
     stage5_arm_collisions: Option<String>,
+    /// Trajectory parametrisation (overrides the scenario's parametrisation.kind): the paper's
+    /// polynomials or the differentially flat base with B-spline arm.
+    #[arg(long, value_parser = ["paper", "flat"])]
+    parametrisation: Option<String>,
+    /// B-spline control points per DOF for the flat parametrisation (overrides the scenario's
+    /// parametrisation.control_points; validated with the scenario).
+    #[arg(long)]
+    control_points: Option<usize>,
     /// Trajectory output (JSON); a CSV with the same stem is written beside it.
     #[arg(long)]
     out: Option<PathBuf>,
@@ -74,6 +82,19 @@ pub fn run(args: PlanArgs) -> Result<()> {
             ArmCollisionScope::AllIntervals
         };
     }
+    if let Some(p) = &args.parametrisation {
+        scenario.parametrisation.kind = if p == "flat" {
+            ParametrisationKind::Flat
+        } else {
+            ParametrisationKind::Paper
+        };
+    }
+    if let Some(n) = args.control_points {
+        scenario.parametrisation.control_points = n;
+    }
+    scenario
+        .validate()
+        .context("the scenario with the command-line overrides")?;
     if args.no_sequencing && args.seeds == 0 {
         bail!("--seeds = 0 is out of range: allowed >= 1");
     }
@@ -220,7 +241,16 @@ fn baseline_stats(runs: &[plan::PlanOutcome]) -> serde_json::Value {
 }
 
 pub fn print_human(s: &PlanSummary) {
-    println!("scenario {} ({}): {}", s.scenario, s.method, s.status);
+    let parametrisation = match &s.parametrisation {
+        plan::parametrisation::Parametrisation::Paper => "paper".to_string(),
+        plan::parametrisation::Parametrisation::Flat(f) => {
+            format!("flat, {} control points per DOF", f.control_points)
+        }
+    };
+    println!(
+        "scenario {} ({}, parametrisation {}): {}",
+        s.scenario, s.method, parametrisation, s.status
+    );
     for st in &s.stages {
         let last = st.attempts.last();
         println!(

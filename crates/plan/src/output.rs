@@ -242,6 +242,10 @@ pub struct PlanSummary {
     /// and obstacle clearance before and after, and time; `null` with `--no-stomp`.
     #[serde(default)]
     pub stomp: Option<crate::planner::StompRun>,
+    /// The trajectory parametrisation of this result (`paper` or `flat` with its control
+    /// points).
+    #[serde(default)]
+    pub parametrisation: crate::parametrisation::Parametrisation,
 }
 
 fn default_scope() -> crate::scenario::ArmCollisionScope {
@@ -285,6 +289,11 @@ impl PlanSummary {
             stage5_arm_collisions: outcome.stage5_arm_collisions,
             grasp_window: outcome.grasp_window.clone(),
             stomp: outcome.stomp.clone(),
+            parametrisation: outcome
+                .trajectory
+                .as_ref()
+                .map(|t| t.parametrisation)
+                .unwrap_or_default(),
         }
     }
 }

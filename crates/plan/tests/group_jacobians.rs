@@ -6,7 +6,9 @@ use std::sync::Arc;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use plan::groups::*;
 use plan::kinematics::Kinematics;
-use plan::parametrisation::{DecisionLayout, Interval, ALL_INTERVALS, DOF};
+use plan::parametrisation::{
+    DecisionLayout, FlatSpline, Interval, Parametrisation, ALL_INTERVALS, DOF,
+};
 use plan::probability::LogisticStandIn;
 use plan::scenario::UncertaintySpec;
 use rand::{Rng, SeedableRng};
@@ -200,4 +202,151 @@ fn kinematic_groups_match_finite_differences() {
         12,
         1e-5,
     );
+}
+
+fn flat_layout(n: usize) -> DecisionLayout {
+    DecisionLayout::new(Parametrisation::Flat(FlatSpline {
+        control_points: n,
+        start_xy_m: [0.0, 0.0],
+        start_yaw_rad: std::f64::consts::FRAC_PI_6,
+    }))
+}
+
+/// A flat decision vector: the base drives ~8 m forwards past (3, 3), arm near a working pose.
+fn random_flat_decision(rng: &mut ChaCha8Rng, layout: &DecisionLayout) -> Vec<f64> {
+    let mut x: Vec<f64> = (0..layout.len())
+        .map(|_| rng.gen_range(-0.6..0.6))
+        .collect();
+    let n = layout.coefficients(3).len();
+    let xb = layout.coefficients(0).start;
+    x[xb] = rng.gen_range(0.3..1.0);
+    x[xb + 1] = rng.gen_range(1.2..2.0);
+    for i in 4..n {
+        let s = i as f64 / (n - 1) as f64;
+        x[xb + 2 + i - 4] = 8.0 * s + rng.gen_range(-0.2..0.2);
+        x[layout.coefficients(1).start + i - 4] =
+            3.0 * (std::f64::consts::PI * s).sin() + rng.gen_range(-0.2..0.2);
+    }
+    let home = [0.0, -1.2, 1.6, -0.4, 1.57, 0.0];
+    for j in 0..6 {
+        for k in layout.coefficients(3 + j) {
+            x[k] += home[j];
+        }
+    }
+    x[layout.duration()] = rng.gen_range(10.0..20.0);
+    x[layout.t1()] = rng.gen_range(3.0..5.0);
+    x[layout.t2()] = rng.gen_range(5.5..7.0);
+    x[layout.sg()] = rng.gen_range(0.1..0.5);
+    x
+}
+
+fn assert_flat_jacobian(group: &dyn ConstraintGroup, layout: &DecisionLayout, seed: u64, tol: f64) {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    for _ in 0..2 {
+        let x = random_flat_decision(&mut rng, layout);
+        let err = jacobian_error(group, &x, 1e-6);
+        assert!(err < tol, "flat {}: Jacobian error {err:e}", group.name());
+    }
+}
+
+/// Every group laid out for the flat parametrisation: exact Jacobians (the heading's partials
+/// through the base control points included) and structural columns that cover the
+/// non-zeros (per-sample B-spline supports).
+#[test]
+fn every_group_matches_finite_differences_with_the_flat_parametrisation() {
+    let l = flat_layout(12);
+    let m = 5;
+    let kin = Kinematics::builtin();
+    let sampled: Vec<(Box<dyn ConstraintGroup>, f64)> = vec![
+        (
+            Box::new(SampledGroup::new(
+                NonHolonomic {
+                    band_mps: 0.02,
+                    check_slack: 1.5,
+                },
+                &ALL_INTERVALS,
+                m,
+                l,
+            )),
+            1e-6,
+        ),
+        (
+            Box::new(SampledGroup::new(
+                JointLimits {
+                    limits_rad: [(-6.0, 6.0); 6],
+                    sampling_margin_rad: 0.02,
+                },
+                &ALL_INTERVALS,
+                m,
+                l,
+            )),
+            1e-6,
+        ),
+        (
+            Box::new(SampledGroup::new(
+                JointRates {
+                    limit_radps: std::f64::consts::PI,
+                },
+                &ALL_INTERVALS,
+                m,
+                l,
+            )),
+            1e-6,
+        ),
+        (
+            Box::new(SampledGroup::new(
+                BaseSpeed { limit_mps: 2.0 },
+                &ALL_INTERVALS,
+                m,
+                l,
+            )),
+            1e-6,
+        ),
+        (
+            Box::new(StartState::new(
+                [0.0, 0.0, 0.5, 0.0, -1.2, 1.6, -0.4, 1.57, 0.0],
+                l,
+            )),
+            1e-7,
+        ),
+        (
+            Box::new(GoalRegionGroup::new([8.0, 0.0], 0.0, 0.5, 0.78, false, l)),
+            1e-6,
+        ),
+        (Box::new(TimingOrder::new([0.3, 2.25], l)), 1e-7),
+        (Box::new(GraspPose::new(target(), kin.clone(), l)), 1e-6),
+        (
+            Box::new(SampledGroup::new(
+                GraspVelocity::new(Vector3::new(0.6, 0.8, 0.0), 0.01, 0.02, 1.5, kin.clone()),
+                &[Interval::Grasp],
+                m,
+                l,
+            )),
+            1e-6,
+        ),
+    ];
+    for (k, (group, tol)) in sampled.iter().enumerate() {
+        assert_flat_jacobian(group.as_ref(), &l, 20 + k as u64, *tol);
+    }
+    let table = robot::BoxObstacle {
+        name: "table".into(),
+        center_m: [3.2, 4.2, 0.375],
+        yaw_rad: 0.3,
+        half_extents_m: [0.3, 0.3, 0.375],
+    };
+    let c = CollisionAvoidance::new(vec![table], 0.01, kin);
+    assert_flat_jacobian(&SampledGroup::new(c, &ALL_INTERVALS, 3, l), &l, 40, 1e-5);
+    // The B-spline rows are sparse: an approach sample near the start touches none of the
+    // control points of the last spans.
+    let g = SampledGroup::new(
+        JointLimits {
+            limits_rad: [(-6.0, 6.0); 6],
+            sampling_margin_rad: 0.02,
+        },
+        &[Interval::Approach],
+        m,
+        l,
+    );
+    let first = &g.sparsity()[6]; // sample 1 (fraction 0.25), joint 1
+    assert!(first.len() < l.coefficients(3).len(), "{first:?}");
 }
