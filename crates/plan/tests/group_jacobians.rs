@@ -228,9 +228,9 @@ fn random_flat_decision(rng: &mut ChaCha8Rng, layout: &DecisionLayout) -> Vec<f6
             3.0 * (std::f64::consts::PI * s).sin() + rng.gen_range(-0.2..0.2);
     }
     let home = [0.0, -1.2, 1.6, -0.4, 1.57, 0.0];
-    for j in 0..6 {
+    for (j, h) in home.iter().enumerate() {
         for k in layout.coefficients(3 + j) {
-            x[k] += home[j];
+            x[k] += h;
         }
     }
     x[layout.duration()] = rng.gen_range(10.0..20.0);
