@@ -120,6 +120,14 @@ pub fn run(args: PlanArgs) -> Result<()> {
         Err(e) => return Err(e).context("building the planning problem"),
     };
 
+    let sc = &problem.scenario;
+    let bound = plan::lower_bound::shortest_route(
+        &problem.grasp_area,
+        sc.start.base_xy_m,
+        sc.goal.base_xy_m,
+        sc.goal.position_tolerance_m,
+        sc.limits.base_speed_mps,
+    );
     let (outcome, baseline) = if args.no_sequencing {
         let runs = problem.solve_no_sequencing(args.seeds);
         let stats = baseline_stats(&runs);
@@ -169,12 +177,17 @@ pub fn run(args: PlanArgs) -> Result<()> {
     }
     if args.json {
         let mut v = serde_json::to_value(&summary)?;
+        v["lower_bound"] = serde_json::to_value(bound)?;
         if let Some(b) = baseline {
             v["no_sequencing"] = b;
         }
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
         print_human(&summary);
+        println!(
+            "  lower bound on T: {:.3} s (shortest base route through the grasping area {:.3} m at the speed limit)",
+            bound.duration_s, bound.length_m
+        );
         if let Some(b) = baseline {
             println!("no-sequencing baseline: {}", serde_json::to_string(&b)?);
         }

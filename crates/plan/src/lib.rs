@@ -14,6 +14,7 @@ pub mod flat;
 pub mod free_segments;
 pub mod groups;
 pub mod kinematics;
+pub mod lower_bound;
 pub mod nlp;
 pub mod output;
 pub mod parametrisation;

@@ -152,6 +152,17 @@ impl DecisionLayout {
             Parametrisation::Flat(f) => f.fit_joint(&self.offsets, dof, &|tau| horner(c, tau).0, x),
         }
     }
+    /// Samples per interval for the path rows given the scenario's `m`: `m` for the paper; for
+    /// B-splines at least two per control point, since a spline of n control points can turn
+    /// between sparser samples (measured on case 1 with n = 16 and m = 10: stages 1-4 met every
+    /// row at the samples while the 1 kHz check found the base speed 0.47 m/s and the joint
+    /// rates 1.1 rad/s above their limits between them).
+    pub fn samples_per_interval(&self, m: usize) -> usize {
+        match &self.parametrisation {
+            Parametrisation::Paper => m,
+            Parametrisation::Flat(f) => m.max(2 * f.control_points),
+        }
+    }
     pub fn num_coefficients(&self) -> usize {
         self.offsets[DOF]
     }

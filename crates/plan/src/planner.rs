@@ -304,7 +304,8 @@ impl PlanningProblem {
                 });
             }
         }
-        let m = scenario.discretisation.samples_per_interval;
+        let layout = DecisionLayout::new(scenario.parametrisation());
+        let m = layout.samples_per_interval(scenario.discretisation.samples_per_interval);
         let tol = &scenario.tolerances;
         let grasp_pose_world = scenario.grasp_pose_world();
         let grasp_area = match robot::GraspingArea::compute(
@@ -320,7 +321,6 @@ impl PlanningProblem {
         };
         let closing = GRIPPER_FULL_OPENING_M - scenario.part.kind.width_at_grasp_m();
         let g = &scenario.goal;
-        let layout = DecisionLayout::new(scenario.parametrisation());
         let groups = GroupCatalogue {
             timing: Arc::new(TimingOrder::new(scenario.grasp_duration_range_s(), layout)),
             start: Arc::new(StartState::new(start, layout)),
