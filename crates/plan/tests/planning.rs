@@ -228,3 +228,44 @@ fn a_start_outside_the_planning_ranges_is_refused() {
         Ok(_) => panic!("expected an invalid-field error, got a problem"),
     }
 }
+
+#[test]
+fn parametrisation_fields_are_validated_and_named() {
+    let text = case(1).to_toml_string();
+    let flat = |extra: &str| {
+        format!("{text}\n[parametrisation]\nkind = \"flat\"\n{extra}").replace(
+            "[parametrisation]\nkind = \"paper\"\ncontrol_points = 16\n",
+            "",
+        )
+    };
+    let ok = Scenario::from_toml_str(&flat("control_points = 12")).expect("valid flat scenario");
+    assert!(matches!(
+        ok.parametrisation(),
+        plan::parametrisation::Parametrisation::Flat(f) if f.control_points == 12
+            && f.start_yaw_rad == ok.start.base_yaw_rad
+    ));
+    for bad in [3, 7, 41] {
+        match Scenario::from_toml_str(&flat(&format!("control_points = {bad}"))) {
+            Err(PlanError::InvalidField {
+                field,
+                value,
+                allowed,
+            }) => {
+                assert_eq!(field, "parametrisation.control_points");
+                assert_eq!(value, bad.to_string());
+                assert!(allowed.contains("8..=40"), "{allowed}");
+            }
+            other => {
+                panic!("control_points = {bad}: expected an invalid-field error, got {other:?}")
+            }
+        }
+    }
+    let at_rest = flat("").replace("at_rest = false", "at_rest = true");
+    assert!(
+        matches!(Scenario::from_toml_str(&at_rest), Err(PlanError::InvalidField { field, .. }) if field == "goal.at_rest")
+    );
+    let unknown = flat("").replace("kind = \"flat\"", "kind = \"spline\"");
+    assert!(
+        matches!(Scenario::from_toml_str(&unknown), Err(PlanError::Parse { message }) if message.contains("spline"))
+    );
+}
