@@ -387,16 +387,7 @@ impl CollisionModel {
         data: &mut KinematicsData<f64>,
         out: &mut Vec<SignedDistance>,
     ) {
-        model.tcp_pose_and_jacobian(q, data);
-        let mut buffers = DistanceBuffers::default();
-        self.fill_centers(data, &mut buffers);
-        self.obstacle_values(obstacles, &mut buffers);
-        out.extend(
-            buffers
-                .obstacle
-                .iter()
-                .map(|v| self.with_gradient(model, data, &buffers, v)),
-        );
+        self.distances_with_gradients(model, q, Some(obstacles), data, out);
     }
 
     /// Signed distance between the spheres of non-adjacent bodies, appended to `out`.
@@ -407,13 +398,33 @@ impl CollisionModel {
         data: &mut KinematicsData<f64>,
         out: &mut Vec<SignedDistance>,
     ) {
+        self.distances_with_gradients(model, q, None, data, out);
+    }
+
+    /// The obstacle distances (`Some`) or the self distances (`None`) with their gradients.
+    fn distances_with_gradients(
+        &self,
+        model: &RobotModel,
+        q: &JointVector<f64>,
+        obstacles: Option<&[BoxObstacle]>,
+        data: &mut KinematicsData<f64>,
+        out: &mut Vec<SignedDistance>,
+    ) {
         model.tcp_pose_and_jacobian(q, data);
         let mut buffers = DistanceBuffers::default();
         self.fill_centers(data, &mut buffers);
-        self.self_values(data, &mut buffers);
+        let values = match obstacles {
+            Some(obstacles) => {
+                self.obstacle_values(obstacles, &mut buffers);
+                &buffers.obstacle
+            }
+            None => {
+                self.self_values(data, &mut buffers);
+                &buffers.own
+            }
+        };
         out.extend(
-            buffers
-                .own
+            values
                 .iter()
                 .map(|v| self.with_gradient(model, data, &buffers, v)),
         );
