@@ -595,11 +595,14 @@ impl CollisionModel {
         data: &mut KinematicsData<f64>,
     ) -> (f64, f64) {
         model.forward_kinematics(q, data);
+        // Each centre once, not once per pair it is in (same values, same summation order).
+        let centers: Vec<Vector3<f64>> = (0..self.spheres.len())
+            .map(|i| self.sphere_center(data, i))
+            .collect();
         let mut obstacle = 0.0;
-        for (i, s) in self.spheres.iter().enumerate() {
-            let c = self.sphere_center(data, i);
+        for (s, c) in self.spheres.iter().zip(&centers) {
             for o in obstacles {
-                obstacle += (obstacle_margin_m - (o.signed_distance(&c).0 - s.radius_m)).max(0.0);
+                obstacle += (obstacle_margin_m - (o.signed_distance(c).0 - s.radius_m)).max(0.0);
             }
         }
         let mut own = 0.0;
@@ -607,7 +610,7 @@ impl CollisionModel {
             let body = &self.bodies[*a];
             let frame = &data.joint_frames[body.joint];
             for &j in others {
-                let c = self.sphere_center(data, j);
+                let c = centers[j];
                 let local = frame.rotation.transpose() * (c - frame.translation);
                 let outside = (body.box_min - local)
                     .sup(&(local - body.box_max))
@@ -616,7 +619,7 @@ impl CollisionModel {
                     continue;
                 }
                 for &i in &body.spheres {
-                    let d = (self.sphere_center(data, i) - c).norm()
+                    let d = (centers[i] - c).norm()
                         - self.spheres[i].radius_m
                         - self.spheres[j].radius_m;
                     own += (self_margin_m - d).max(0.0);
