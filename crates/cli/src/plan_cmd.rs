@@ -233,6 +233,18 @@ pub fn print_human(s: &PlanSummary) {
             last.map(|a| a.status.clone()),
             st.solve_time_s
         );
+        for run in &st.seed_collisions {
+            println!(
+                "    seed collides ({}, {:?}) {:.2}-{:.2} s: worst {:.4} m at {:.2} s ({})",
+                run.kind,
+                run.interval,
+                run.start_s,
+                run.end_s,
+                run.worst_distance_m,
+                run.worst_s,
+                run.pair
+            );
+        }
     }
     if let Some(m) = &s.metrics {
         println!(

@@ -9,6 +9,7 @@
 
 pub mod base_clearance;
 pub mod check;
+pub mod collision_runs;
 pub mod error;
 pub mod free_segments;
 pub mod groups;

@@ -24,6 +24,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::base_clearance::BaseClearance;
 use crate::check::{check_trajectory, CheckReport};
+use crate::collision_runs::{collision_runs, CollisionRun};
 use crate::error::PlanError;
 use crate::free_segments::{refine_free_segments, SegmentRecord};
 use crate::groups::*;
@@ -138,6 +139,10 @@ pub struct StageRecord {
     /// [`PlanningProblem::solve_sequential_until`]).
     #[serde(default)]
     pub refined_samples: usize,
+    /// Stage 5 only: where the stage's seed (stage 4's result) collides, on the check's grid;
+    /// what the collision rows ask of the stage before it starts.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub seed_collisions: Vec<CollisionRun>,
     /// Largest row violation of each of this stage's groups at the stage's result.
     pub group_violations: Vec<(String, f64)>,
     pub solve_time_s: f64,
@@ -488,6 +493,7 @@ impl PlanningProblem {
             converged,
             attempts,
             refined_samples: 0,
+            seed_collisions: Vec::new(),
             group_violations: program.group_violations(&best),
             solve_time_s: started.elapsed().as_secs_f64(),
             trajectory: Some(PolynomialTrajectory::from_decision(&self.layout, &best)),
@@ -691,6 +697,13 @@ impl PlanningProblem {
             Some(b) => self.solve_groups_with(b, stage.number(), &name, groups, x4),
             None => self.solve_groups(stage.number(), &name, groups, x4),
         };
+        record.seed_collisions = collision_runs(
+            &self.kinematics,
+            &self.scenario.obstacles,
+            self.scenario.limits.collision_margin_m,
+            &PolynomialTrajectory::from_decision(&self.layout, x4),
+            rate,
+        );
         for _ in 0..MAX_SAMPLE_REFINEMENTS {
             if !record.converged {
                 break;
