@@ -35,7 +35,7 @@ use crate::parametrisation::{
     DecisionLayout, Interval, PolynomialTrajectory, SampleTime, ALL_INTERVALS, DEGREES, DOF,
 };
 use crate::probability::SuccessProbability;
-use crate::program::{TrajectoryProgram, VariableBounds};
+use crate::program::{Objective, TrajectoryProgram, VariableBounds};
 use crate::scenario::{ArmCollisionScope, Scenario, SolverBackend, GRIPPER_FULL_OPENING_M};
 use crate::stomp::StompProblem;
 use crate::trajectory::{JointTrajectory, SplicedTrajectory};
@@ -237,6 +237,9 @@ pub const MAX_STOMP_ROUNDS: usize = 1;
 /// STOMP runs at doubled timestep density (and tripled iteration limit) after a spliced
 /// trajectory fails the check.
 const STOMP_DENSITY_RETRIES: usize = 1;
+
+/// Grid rate (Hz) of the collision scan that ranks arm seeds.
+const SEED_SCAN_RATE_HZ: f64 = 20.0;
 
 /// Row violation below which a failed attempt's point seeds the other backend (a polish)
 /// instead of the stage's seed.
@@ -450,9 +453,23 @@ impl PlanningProblem {
         groups: Vec<Arc<dyn ConstraintGroup>>,
         x0: &[f64],
     ) -> (StageRecord, Vec<f64>) {
-        let started = Instant::now();
         let program = self.program(groups);
+        self.solve_program_with(primary, stage, name, program, x0)
+    }
+
+    /// As [`PlanningProblem::solve_groups_with`] on a built program (another objective or
+    /// bounds).
+    fn solve_program_with(
+        &self,
+        primary: SolverBackend,
+        stage: usize,
+        name: &str,
+        program: TrajectoryProgram,
+        x0: &[f64],
+    ) -> (StageRecord, Vec<f64>) {
+        let started = Instant::now();
         let settings = self.settings();
+        let duration = self.layout.duration();
         let mut attempts = Vec::new();
         let run = |backend: SolverBackend, start: &[f64], attempts: &mut Vec<Attempt>| {
             let solver = solver_for(backend);
@@ -463,7 +480,7 @@ impl PlanningProblem {
                 status: sol.status.clone(),
                 iterations: sol.iterations,
                 solve_time_s: sol.solve_time_s,
-                duration_s: sol.objective,
+                duration_s: sol.x[duration],
                 max_violation: sol.max_violation,
             });
             sol
@@ -693,9 +710,32 @@ impl PlanningProblem {
             (groups, arm, base)
         };
         let (groups, mut arm, mut base) = groups_for(&arm_extra, &base_extra);
-        let (mut record, mut next) = match primary {
-            Some(b) => self.solve_groups_with(b, stage.number(), &name, groups, x4),
-            None => self.solve_groups(stage.number(), &name, groups, x4),
+        let primary = primary.unwrap_or(self.scenario.solver.backend);
+        let feasibility = self
+            .scenario
+            .refinement
+            .stage5_feasibility
+            .then(|| self.feasibility_phase(stage.number(), &name, groups.clone(), x4));
+        let (mut record, mut next) = match feasibility {
+            Some((found, x)) if found.converged => {
+                let (mut record, next) =
+                    self.solve_groups_with(primary, stage.number(), &name, groups, &x);
+                let mut attempts = found.attempts;
+                attempts.append(&mut record.attempts);
+                record.attempts = attempts;
+                record.solve_time_s += found.solve_time_s;
+                (record, next)
+            }
+            Some((failed, _)) => {
+                let (mut record, next) =
+                    self.solve_groups_with(primary, stage.number(), &name, groups, x4);
+                let mut attempts = failed.attempts;
+                attempts.append(&mut record.attempts);
+                record.attempts = attempts;
+                record.solve_time_s += failed.solve_time_s;
+                (record, next)
+            }
+            None => self.solve_groups_with(primary, stage.number(), &name, groups, x4),
         };
         record.seed_collisions = collision_runs(
             &self.kinematics,
@@ -735,6 +775,41 @@ impl PlanningProblem {
             next = after;
         }
         (record, next, arm_extra)
+    }
+
+    /// Stage 5's feasibility phase: the point nearest `x4` (stage 4's result) in the weighted
+    /// norm of [`Objective::Proximal`] that meets every row of stage 5, with T at most
+    /// `refinement.feasibility_duration_factor` x stage 4's. Minimising T from an infeasible
+    /// point lets the solver trade clearance against T at once; from the feasible point T is
+    /// then minimised by the usual stage 5 (crate README, "Stage 5 from a feasible point").
+    fn feasibility_phase(
+        &self,
+        stage: usize,
+        name: &str,
+        groups: Vec<Arc<dyn ConstraintGroup>>,
+        x4: &[f64],
+    ) -> (StageRecord, Vec<f64>) {
+        let l = &self.layout;
+        let t4 = x4[l.duration()];
+        let mut weights = vec![1.0; l.len()];
+        for c in l.time_columns() {
+            weights[c] = 1.0 / (t4 * t4);
+        }
+        weights[l.sg()] = 1.0 / (x4[l.sg()] * x4[l.sg()]);
+        let mut bounds = self.bounds.clone();
+        let factor = self.scenario.refinement.feasibility_duration_factor;
+        bounds.duration_s[1] = (factor * t4).min(bounds.duration_s[1]);
+        let program = TrajectoryProgram::new(groups, bounds).with_objective(Objective::Proximal {
+            target: x4.to_vec(),
+            weights,
+        });
+        self.solve_program_with(
+            self.scenario.solver.backend,
+            stage,
+            &format!("{name}(feasibility)"),
+            program,
+            x4,
+        )
     }
 
     /// The arm's collision rows on `scope` with `arm_extra` refined instants, and with
@@ -1243,6 +1318,19 @@ impl PlanningProblem {
         q_grasp: &[f64; DOF],
         arm_rates: Option<&[f64; 6]>,
     ) {
+        self.fit_arm_to(x, tau_g, q_grasp, arm_rates, q_grasp);
+    }
+
+    /// As [`Self::fit_arm`], towards `end` (at rest) at T instead of holding the grasp
+    /// configuration.
+    fn fit_arm_to(
+        &self,
+        x: &mut [f64],
+        tau_g: f64,
+        q_grasp: &[f64; DOF],
+        arm_rates: Option<&[f64; 6]>,
+        end: &[f64; DOF],
+    ) {
         let l = &self.layout;
         let big_t = x[l.duration()];
         for j in 0..6 {
@@ -1256,7 +1344,7 @@ impl PlanningProblem {
             let conditions = [
                 (tau_g, 0, q_grasp[dof], 100.0),
                 (tau_g, 1, rate * big_t, rate_weight),
-                (1.0, 0, q_grasp[dof], 10.0),
+                (1.0, 0, end[dof], 10.0),
                 (1.0, 1, 0.0, 1.0),
             ];
             let c = fit_polynomial(DEGREES[dof], self.start[dof], &conditions);
@@ -1266,32 +1354,94 @@ impl PlanningProblem {
 
     /// Stage 1 shapes the base path and the timing; the arm is only held to its limits and
     /// rates there, so its configuration at T2 is arbitrary. Before stage 2 the arm is seeded
-    /// again as in the first seed, by IK at the grasp pose from stage 1's base pose at T2, with
-    /// the joint rates that give the TCP twist (S_g n_g, 0). None when IK does not reach.
+    /// again, by IK at the grasp pose from stage 1's base pose at T2: every IK branch
+    /// ([`robot::ARM_IK_STARTS`] and the start configuration as IK starts), each moved by 2 pi
+    /// into the planning ranges, and the arm polynomials fitted through it, either holding it
+    /// to the end or returning to the start configuration at T. The candidate whose trajectory
+    /// collides least (summed shortfall below the margin, [`Self::collision_shortfall`]) is
+    /// the seed: stages 2-4 carry no collision rows and keep the arm near its seed, so a seed
+    /// in collision hands stage 5 a point it cannot leave (crate README, "Stage 5 and its
+    /// seed"). None when IK does not reach.
     fn reseed_arm(&self, x: &[f64]) -> Option<Vec<f64>> {
         let l = &self.layout;
-        let sc = &self.scenario;
         let trajectory = PolynomialTrajectory::from_decision(l, x);
         let t2 = trajectory.timing.t2_s;
         let (q, _) = trajectory.state(t2);
-        let ik_settings = robot::IkSettings {
-            restarts: 8,
+        let mut best: Option<(f64, Vec<f64>)> = None;
+        for q_grasp in self.grasp_configurations([q[0], q[1], q[2]]) {
+            for return_to_start in [false, true] {
+                let mut out = x.to_vec();
+                let end = if return_to_start { self.start } else { q_grasp };
+                self.fit_arm_to(&mut out, t2 / x[l.duration()], &q_grasp, None, &end);
+                let shortfall = self.collision_shortfall(
+                    &PolynomialTrajectory::from_decision(l, &out),
+                    SEED_SCAN_RATE_HZ,
+                );
+                if best.as_ref().is_none_or(|(b, _)| shortfall < *b) {
+                    best = Some((shortfall, out));
+                }
+            }
+        }
+        best.map(|(_, x)| x)
+    }
+
+    /// The arm configurations of every IK branch that reach the grasp pose from `base_pose`,
+    /// moved into the planning ranges (duplicates within 1 mrad dropped).
+    fn grasp_configurations(&self, base_pose: [f64; 3]) -> Vec<[f64; DOF]> {
+        let sc = &self.scenario;
+        let grasp = sc.grasp_pose_world();
+        let settings = robot::IkSettings {
+            restarts: 0,
             ..Default::default()
         };
-        let grasp = sc.grasp_pose_world();
-        let ik = self
-            .kinematics
-            .model()
-            .solve_arm_ik([q[0], q[1], q[2]], &grasp, &sc.start.arm_rad, &ik_settings)
-            .ok()?;
-        let mut q_grasp = [0.0; DOF];
-        q_grasp.copy_from_slice(ik.as_slice());
-        if !self.wrap_into_planning_ranges(&mut q_grasp) {
-            return None;
+        let mut out: Vec<[f64; DOF]> = Vec::new();
+        for start in std::iter::once(sc.start.arm_rad).chain(robot::ARM_IK_STARTS) {
+            let Ok(ik) = self
+                .kinematics
+                .model()
+                .solve_arm_ik(base_pose, &grasp, &start, &settings)
+            else {
+                continue;
+            };
+            let mut q = [0.0; DOF];
+            q.copy_from_slice(ik.as_slice());
+            if !self.wrap_into_planning_ranges(&mut q) {
+                continue;
+            }
+            let known = out.iter().any(|o| {
+                o.iter()
+                    .zip(&q)
+                    .all(|(a, b): (&f64, &f64)| (a - b).abs() < 1e-3)
+            });
+            if !known {
+                out.push(q);
+            }
         }
-        let mut out = x.to_vec();
-        self.fit_arm(&mut out, t2 / x[l.duration()], &q_grasp, None);
-        Some(out)
+        out
+    }
+
+    /// Integral over the trajectory (grid at `rate_hz`) of the summed shortfall of every
+    /// sphere-obstacle and self distance below the collision margin (m s): how much a seed
+    /// collides.
+    pub fn collision_shortfall(&self, trajectory: &dyn JointTrajectory, rate_hz: f64) -> f64 {
+        let margin = self.scenario.limits.collision_margin_m;
+        let duration = trajectory.duration_s();
+        let steps = ((duration * rate_hz).ceil() as usize).max(1);
+        let dt = duration / steps as f64;
+        (0..=steps)
+            .map(|k| {
+                let (q, _) = trajectory.state(duration * k as f64 / steps as f64);
+                self.kinematics
+                    .with_distance_values(&q, &self.scenario.obstacles, true, |d, _| {
+                        d.obstacle
+                            .iter()
+                            .chain(&d.own)
+                            .map(|v| (margin - v.value_m).max(0.0))
+                            .sum::<f64>()
+                    })
+            })
+            .sum::<f64>()
+            * dt
     }
 
     /// Arm joint rates that, with the base moving at `qd_base`, give the TCP twist

@@ -16,10 +16,21 @@ pub struct VariableBounds {
     pub sg_mps: [f64; 2],
 }
 
+/// What a program minimises.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Objective {
+    /// T, the paper's objective in every stage.
+    Duration,
+    /// sum_i w_i (x_i - target_i)^2: the feasibility phase of stage 5, which looks for the
+    /// collision-free point nearest the previous stage's result before T is minimised again.
+    Proximal { target: Vec<f64>, weights: Vec<f64> },
+}
+
 pub struct TrajectoryProgram {
     pub layout: DecisionLayout,
     pub groups: Vec<Arc<dyn ConstraintGroup>>,
     bounds: VariableBounds,
+    objective: Objective,
     row_offsets: Vec<usize>,
     /// Per group, per row: the structural columns.
     sparsity: Vec<Vec<Vec<usize>>>,
@@ -62,10 +73,17 @@ impl TrajectoryProgram {
             layout: DecisionLayout::default(),
             groups,
             bounds,
+            objective: Objective::Duration,
             row_offsets,
             sparsity,
             cache: Mutex::default(),
         }
+    }
+
+    /// The same rows with another objective.
+    pub fn with_objective(mut self, objective: Objective) -> Self {
+        self.objective = objective;
+        self
     }
 
     pub fn group_names(&self) -> Vec<String> {
@@ -110,12 +128,28 @@ impl NlpProblem for TrajectoryProgram {
     }
 
     fn objective(&self, x: &[f64]) -> f64 {
-        x[self.layout.duration()]
+        match &self.objective {
+            Objective::Duration => x[self.layout.duration()],
+            Objective::Proximal { target, weights } => x
+                .iter()
+                .zip(target.iter().zip(weights))
+                .map(|(v, (t, w))| w * (v - t) * (v - t))
+                .sum(),
+        }
     }
 
-    fn objective_gradient(&self, _x: &[f64], gradient: &mut [f64]) {
-        gradient.fill(0.0);
-        gradient[self.layout.duration()] = 1.0;
+    fn objective_gradient(&self, x: &[f64], gradient: &mut [f64]) {
+        match &self.objective {
+            Objective::Duration => {
+                gradient.fill(0.0);
+                gradient[self.layout.duration()] = 1.0;
+            }
+            Objective::Proximal { target, weights } => {
+                for (i, g) in gradient.iter_mut().enumerate() {
+                    *g = 2.0 * weights[i] * (x[i] - target[i]);
+                }
+            }
+        }
     }
 
     fn num_constraints(&self) -> usize {

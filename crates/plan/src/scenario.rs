@@ -270,6 +270,11 @@ pub struct RefinementSpec {
     pub stomp_nodes_per_s: f64,
     pub stomp_nodes_range: [usize; 2],
     pub stomp_settings: crate::stomp::StompSettings,
+    /// Stage 5 first looks for the collision-free point nearest stage 4's result (objective
+    /// a weighted distance, not T), then minimises T from there (crate README).
+    pub stage5_feasibility: bool,
+    /// Largest T of that feasibility phase, as a multiple of stage 4's T.
+    pub feasibility_duration_factor: f64,
 }
 
 impl Default for RefinementSpec {
@@ -288,6 +293,8 @@ impl Default for RefinementSpec {
                 self_clearance_margin_m: 0.02,
                 ..crate::stomp::StompSettings::default()
             },
+            stage5_feasibility: false,
+            feasibility_duration_factor: 1.5,
         }
     }
 }
@@ -512,6 +519,12 @@ impl Scenario {
             r.grasp_window_fraction,
             0.0,
             1.0,
+        )?;
+        in_range(
+            "refinement.feasibility_duration_factor",
+            r.feasibility_duration_factor,
+            1.0,
+            100.0,
         )?;
         in_range(
             "refinement.stomp_nodes_per_s",

@@ -46,8 +46,9 @@ pub enum IkError {
     },
 }
 
-/// Arm starts tried after the seed (rad): the UR5's eight IK branches, roughly.
-const RESTARTS: [[f64; ARM_DOF]; 8] = {
+/// Arm starts tried after the seed (rad): the UR5's eight IK branches, roughly. Public so a
+/// caller can enumerate the branches (one IK solve per start, `restarts: 0`).
+pub const ARM_IK_STARTS: [[f64; ARM_DOF]; 8] = {
     use std::f64::consts::{FRAC_PI_2 as H, PI};
     [
         [0.0, -1.2, 1.6, -0.4, H, 0.0],
@@ -115,7 +116,8 @@ impl RobotModel {
     ) -> Result<JointVector<f64>, IkError> {
         let target = Frame::from_isometry(target);
         let mut data = self.data::<f64>();
-        let starts = std::iter::once(*seed).chain(RESTARTS.iter().copied().take(settings.restarts));
+        let starts =
+            std::iter::once(*seed).chain(ARM_IK_STARTS.iter().copied().take(settings.restarts));
         let mut best = (f64::INFINITY, f64::INFINITY);
         let mut attempts = 0;
         for start in starts {

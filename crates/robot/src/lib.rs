@@ -21,7 +21,7 @@ pub use collision::{
 pub use error::RobotError;
 pub use frame::Frame;
 pub use grasping_area::{AreaRow, GraspingArea, GraspingAreaError, GraspingAreaSettings};
-pub use ik::{IkError, IkSettings};
+pub use ik::{IkError, IkSettings, ARM_IK_STARTS};
 
 pub use kinematics::KinematicsData;
 pub use model::{JointInfo, JointKind, LinkInfo, RobotModel};
