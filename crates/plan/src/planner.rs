@@ -809,10 +809,12 @@ impl PlanningProblem {
         let mut bounds = self.bounds.clone();
         let factor = self.scenario.refinement.feasibility_duration_factor;
         bounds.duration_s[1] = (factor * t4).min(bounds.duration_s[1]);
-        let program = TrajectoryProgram::new(groups, bounds).with_objective(Objective::Proximal {
-            target: x4.to_vec(),
-            weights,
-        });
+        let program = TrajectoryProgram::new(self.layout, groups, bounds).with_objective(
+            Objective::Proximal {
+                target: x4.to_vec(),
+                weights,
+            },
+        );
         self.solve_program_with(
             self.scenario.solver.backend,
             stage,
