@@ -9,6 +9,7 @@
 
 pub mod base_clearance;
 pub mod check;
+pub mod collision_runs;
 pub mod error;
 pub mod flat;
 pub mod free_segments;
