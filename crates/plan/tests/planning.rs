@@ -269,3 +269,45 @@ fn parametrisation_fields_are_validated_and_named() {
         matches!(Scenario::from_toml_str(&unknown), Err(PlanError::Parse { message }) if message.contains("spline"))
     );
 }
+
+/// Stage 1 of case 1 with the flat parametrisation (the stage that shapes the base path, T
+/// near the speed limit): it converges, and the base's lateral velocity on the 1 kHz grid of
+/// its trajectory is at rounding level while the base moves at up to its speed limit.
+#[test]
+fn flat_stages_keep_the_base_non_holonomic_on_a_dense_grid() {
+    let mut s = case(1);
+    s.parametrisation.kind = plan::scenario::ParametrisationKind::Flat;
+    let p = problem(s).unwrap();
+    let outcome = p.solve_sequential_until(Stage::BasePath).unwrap();
+    assert_eq!(outcome.stages.len(), 1);
+    for record in &outcome.stages {
+        assert!(
+            record.converged,
+            "stage {}: {:?}",
+            record.stage, record.attempts
+        );
+        let trajectory = record.trajectory.as_ref().unwrap();
+        let big_t = trajectory.duration_s();
+        let steps = (big_t * 1000.0).ceil() as usize;
+        let (mut worst, mut fastest) = (0.0f64, 0.0f64);
+        for k in 0..=steps {
+            let t = big_t * k as f64 / steps as f64;
+            let (q, qd) = trajectory.state(t);
+            let (sn, cs) = q[2].sin_cos();
+            worst = worst.max((qd[0] * sn - qd[1] * cs).abs());
+            fastest = fastest.max(qd[0].hypot(qd[1]));
+        }
+        assert!(fastest > 1.0, "the base drives ({fastest} m/s)");
+        assert!(
+            worst <= 1e-9,
+            "stage {}: lateral velocity {worst:e} m/s",
+            record.stage
+        );
+        let report = check_trajectory(&p.groups.stage(Stage::BasePath), trajectory, 1000.0);
+        let nonholonomic = report.groups.iter().find(|g| g.group == "nonholonomic");
+        assert!(
+            nonholonomic.is_some_and(|g| g.max_violation == 0.0),
+            "{report:?}"
+        );
+    }
+}
