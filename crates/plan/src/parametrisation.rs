@@ -163,6 +163,17 @@ impl DecisionLayout {
             Parametrisation::Flat(f) => m.max(2 * f.control_points),
         }
     }
+    /// How far inside the rate limit the rate rows sit at the samples: 0 for the paper; 8% of
+    /// the limit for B-splines, whose rates overshoot the samples' between them (measured on
+    /// case 1 with 10 control points and 20 samples per interval: all five stages converged at
+    /// T = 6.82 s with every rate row met, and the 1 kHz check found a joint rate 0.195 rad/s,
+    /// 6.2% of pi rad/s, above the limit).
+    pub fn rate_sampling_margin_radps(&self, limit_radps: f64) -> f64 {
+        match &self.parametrisation {
+            Parametrisation::Paper => 0.0,
+            Parametrisation::Flat(_) => 0.08 * limit_radps,
+        }
+    }
     pub fn num_coefficients(&self) -> usize {
         self.offsets[DOF]
     }

@@ -377,6 +377,8 @@ impl PlanningProblem {
             joint_rates: Arc::new(SampledGroup::new(
                 JointRates {
                     limit_radps: limits.joint_rate_radps,
+                    sampling_margin_radps: layout
+                        .rate_sampling_margin_radps(limits.joint_rate_radps),
                 },
                 &ALL_INTERVALS,
                 m,

@@ -72,7 +72,9 @@ impl Default for ParametrisationSpec {
     fn default() -> Self {
         Self {
             kind: ParametrisationKind::Paper,
-            control_points: 16,
+            // Measured on cases 1 and 4: with 16 the flat plans hit the 900 s time-out (200 s
+            // of CPU) before stage 5 finished; with 10 all five stages converged in 4-8 min.
+            control_points: 10,
         }
     }
 }

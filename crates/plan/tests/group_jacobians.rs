@@ -124,6 +124,7 @@ fn path_groups_match_finite_differences() {
         &SampledGroup::new(
             JointRates {
                 limit_radps: std::f64::consts::PI,
+                sampling_margin_radps: 0.0,
             },
             &ALL_INTERVALS,
             m,
@@ -286,6 +287,7 @@ fn every_group_matches_finite_differences_with_the_flat_parametrisation() {
             Box::new(SampledGroup::new(
                 JointRates {
                     limit_radps: std::f64::consts::PI,
+                    sampling_margin_radps: 0.25,
                 },
                 &ALL_INTERVALS,
                 m,

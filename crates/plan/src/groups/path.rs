@@ -76,9 +76,13 @@ impl PointConstraint for JointLimits {
     }
 }
 
-/// |rate| <= limit for the base yaw and the six arm joints.
+/// |rate| <= limit for the base yaw and the six arm joints. At the samples the rows use the
+/// limit narrowed by `sampling_margin_radps` (0 for the paper's polynomials; see
+/// [`crate::parametrisation::DecisionLayout::rate_sampling_margin_radps`]), and the dense check
+/// gives it back.
 pub struct JointRates {
     pub limit_radps: f64,
+    pub sampling_margin_radps: f64,
 }
 
 impl PointConstraint for JointRates {
@@ -92,8 +96,8 @@ impl PointConstraint for JointRates {
         7
     }
     fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
-        lower.fill(-self.limit_radps);
-        upper.fill(self.limit_radps);
+        lower.fill(-(self.limit_radps - self.sampling_margin_radps));
+        upper.fill(self.limit_radps - self.sampling_margin_radps);
     }
     fn evaluate(&self, _q: &[f64; DOF], qd: &[f64; DOF], _sg: f64, out: &mut PointRows) {
         for k in 0..7 {
@@ -101,9 +105,9 @@ impl PointConstraint for JointRates {
             out.d_qd[k][2 + k] = 1.0;
         }
     }
-    /// 1% of the limit between samples.
+    /// 1% of the limit between samples, beyond the sampling margin.
     fn check_tolerance(&self) -> f64 {
-        0.01 * self.limit_radps
+        self.sampling_margin_radps + 0.01 * self.limit_radps
     }
 }
 
