@@ -31,6 +31,14 @@ const EXPLOITATION_PARTNERS: usize = 3;
 /// Tangential moves tried from each pair point, and their largest length (scaled units).
 const SLIDES_PER_CANDIDATE: usize = 2;
 const MAX_SLIDE: f64 = 0.15;
+/// Draws from the pose uncertainty scored per refinement batch; the batch's exploitation offsets
+/// are those nearest the boundary.
+const REFINEMENT_CANDIDATES: usize = 400;
+/// Refinement offsets near the boundary closer than this (scaled units, 2 mm / 2.5 deg) to a
+/// labelled offset are skipped: a label there adds little.
+const REFINEMENT_SEPARATION: f64 = 0.05;
+/// Share of a refinement batch picked near the boundary; the rest explores the same mass.
+const REFINEMENT_EXPLOITATION_WEIGHT: f64 = 0.5;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ActiveLearningSettings {
@@ -61,6 +69,28 @@ pub struct ActiveLearningSettings {
     /// one; in between, refits reuse the chosen (gamma, C).
     pub reselect_growth: f64,
     pub hyperparams: HyperparamSelection,
+    /// Labelled offsets added after the stop, inside the pose uncertainty's probability mass
+    /// (see [`learn_boundary`]'s refinement phase), within the budget. 0: none (what model files
+    /// written before this field existed did, hence its serde default).
+    #[serde(default)]
+    pub refinement_samples: usize,
+    /// Offsets per refinement batch (one refit each). Larger than `batch_size`: the refinement
+    /// adds labels where they overlap most, so the C = 1000 fits there take ~0.1 s each, and the
+    /// boundary moves little between two batches of the same region.
+    #[serde(default = "refinement_batch_default")]
+    pub refinement_batch_size: usize,
+    /// The pose uncertainty whose mass the refinement samples: SPEC's high level by default, the
+    /// widest the planner is meant to face (its core contains the lower levels' cores).
+    #[serde(default = "high_sigma")]
+    pub refinement_sigma: Sigma,
+}
+
+fn high_sigma() -> Sigma {
+    Sigma::HIGH
+}
+
+fn refinement_batch_default() -> usize {
+    25
 }
 
 impl Default for ActiveLearningSettings {
@@ -78,6 +108,9 @@ impl Default for ActiveLearningSettings {
             min_separation: 0.01,
             reselect_growth: 1.25,
             hyperparams: HyperparamSelection::default(),
+            refinement_samples: 100,
+            refinement_batch_size: refinement_batch_default(),
+            refinement_sigma: Sigma::HIGH,
         }
     }
 }
@@ -154,6 +187,16 @@ impl ActiveLearningSettings {
             self.reselect_growth.to_string(),
             ">= 1",
         )?;
+        check(
+            self.refinement_batch_size >= 1,
+            "refinement_batch_size",
+            self.refinement_batch_size.to_string(),
+            ">= 1",
+        )?;
+        Sigma::new(
+            self.refinement_sigma.sigma_r_m,
+            self.refinement_sigma.sigma_phi_rad,
+        )?;
         self.hyperparams.validate()
     }
 }
@@ -166,12 +209,27 @@ pub enum StopReason {
     BudgetSpent,
 }
 
+/// Which part of the loop a batch belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Phase {
+    /// SPEC section 2's loop over the whole sampling box, up to its stop.
+    #[default]
+    Boundary,
+    /// After the stop: offsets inside the pose uncertainty's probability mass.
+    Refinement,
+}
+
 /// One iteration of the loop, recorded after its batch was labelled and the classifier refitted.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct IterationRecord {
     /// Labelled offsets so far (initial design included).
     pub samples: usize,
-    /// Windowed prediction accuracy; `None` until the window has filled.
+    #[serde(default)]
+    pub phase: Phase,
+    /// Boundary phase: windowed prediction accuracy, `None` until the window has filled.
+    /// Refinement phase: the share predicted right among all its exploration offsets so far
+    /// (drawn from the pose uncertainty, so an estimate of the accuracy where rho's mass is).
     pub prediction_accuracy: Option<f64>,
     /// Share of the batch drawn by exploration (1 - exploitation weight).
     pub exploration_weight: f64,
@@ -379,6 +437,9 @@ struct Learner<'a> {
     classifier: BoundaryClassifier,
     hyperparams: Option<SvmHyperparams>,
     selected_at: usize,
+    /// No new cross-validation at refits (the refinement phase reuses the boundary phase's
+    /// choice).
+    hyperparams_frozen: bool,
     seed: u64,
 }
 
@@ -394,6 +455,7 @@ impl Learner<'_> {
         let n = self.points.len();
         let stale = match self.hyperparams {
             None => true,
+            Some(_) if self.hyperparams_frozen => false,
             Some(_) => n as f64 >= self.selected_at as f64 * self.settings.reselect_growth,
         };
         // Cross-validation needs a few labels of each class in every fold.
@@ -466,20 +528,7 @@ impl Learner<'_> {
             })
             .collect();
         candidates.extend(slid);
-        let min_sep2 = self.settings.min_separation.powi(2);
-        let mut picked: Vec<ScaledPoint> = Vec::with_capacity(count);
-        while picked.len() < count {
-            let best = candidates
-                .iter()
-                .map(|c| (self.nearest_sample_dist2(c, &picked), c))
-                .filter(|(d2, _)| *d2 > min_sep2)
-                .max_by(|a, b| a.0.total_cmp(&b.0));
-            match best {
-                Some((_, c)) => picked.push(*c),
-                None => break,
-            }
-        }
-        picked
+        self.farthest_points(&candidates, count, &[])
     }
 
     fn exploration_points(
@@ -499,6 +548,107 @@ impl Learner<'_> {
                 .expect("at least one candidate");
             picked.push(best);
             out.push(best);
+        }
+        out
+    }
+
+    /// Offsets drawn from N(0, sigma) that fall inside the box (rho counts the rest as failures
+    /// without asking the classifier).
+    fn mass_draws(
+        count: usize,
+        sigma: &Sigma,
+        bounds: &OffsetBounds,
+        rng: &mut ChaCha8Rng,
+    ) -> Vec<ScaledPoint> {
+        let mut out = Vec::with_capacity(count);
+        while out.len() < count {
+            let p = bounds.scale(&sigma.draw(rng));
+            if crate::offset::in_box(&p) {
+                out.push(p);
+            }
+        }
+        out
+    }
+
+    /// Refinement exploitation: of REFINEMENT_CANDIDATES draws from the pose uncertainty, the
+    /// ones closest to the current boundary (first-order distance |f| / |grad f|), skipping any
+    /// within REFINEMENT_SEPARATION of a labelled or picked offset. These are the offsets whose
+    /// label the classifier is least sure of, in proportion to how much they weigh in rho (a
+    /// farthest-point spread would push them to the Gaussian's tails).
+    fn uncertain_points_in_mass(
+        &self,
+        count: usize,
+        sigma: &Sigma,
+        bounds: &OffsetBounds,
+        rng: &mut ChaCha8Rng,
+    ) -> Vec<ScaledPoint> {
+        let BoundaryClassifier::Svm(svm) = &self.classifier else {
+            return Vec::new();
+        };
+        let mut scored: Vec<(f64, ScaledPoint)> =
+            Self::mass_draws(REFINEMENT_CANDIDATES, sigma, bounds, rng)
+                .into_iter()
+                .map(|p| {
+                    let (f, g) = svm.value_and_gradient(&p);
+                    let gn = crate::offset::norm(&g);
+                    let d = if gn > 0.0 {
+                        f.abs() / gn
+                    } else {
+                        f64::INFINITY
+                    };
+                    (d, p)
+                })
+                .collect();
+        scored.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let sep2 = REFINEMENT_SEPARATION * REFINEMENT_SEPARATION;
+        let mut picked: Vec<ScaledPoint> = Vec::with_capacity(count);
+        for (_, p) in scored {
+            if picked.len() == count {
+                break;
+            }
+            if self.nearest_sample_dist2(&p, &picked) > sep2 {
+                picked.push(p);
+            }
+        }
+        picked
+    }
+
+    /// Refinement exploration: plain draws from the pose uncertainty (no bias toward empty
+    /// regions: within the Gaussian that would mean its tails), so that their prediction
+    /// accuracy estimates the classifier's accuracy where rho's mass is.
+    fn exploration_in_mass(
+        count: usize,
+        sigma: &Sigma,
+        bounds: &OffsetBounds,
+        rng: &mut ChaCha8Rng,
+    ) -> Vec<ScaledPoint> {
+        Self::mass_draws(count, sigma, bounds, rng)
+    }
+
+    /// Up to `count` of `candidates`, each the farthest from the labelled offsets and the ones
+    /// already picked, skipping any closer than `min_separation`.
+    fn farthest_points(
+        &self,
+        candidates: &[ScaledPoint],
+        count: usize,
+        already: &[ScaledPoint],
+    ) -> Vec<ScaledPoint> {
+        let min_sep2 = self.settings.min_separation.powi(2);
+        let mut picked: Vec<ScaledPoint> = already.to_vec();
+        let mut out = Vec::with_capacity(count);
+        while out.len() < count {
+            let best = candidates
+                .iter()
+                .map(|c| (self.nearest_sample_dist2(c, &picked), c))
+                .filter(|(d2, _)| *d2 > min_sep2)
+                .max_by(|a, b| a.0.total_cmp(&b.0));
+            match best {
+                Some((_, c)) => {
+                    picked.push(*c);
+                    out.push(*c);
+                }
+                None => break,
+            }
         }
         out
     }
@@ -526,6 +676,7 @@ pub fn learn_boundary(
         classifier: BoundaryClassifier::Constant { success: false },
         hyperparams: None,
         selected_at: 0,
+        hyperparams_frozen: false,
         seed,
     };
     learner.refit()?;
@@ -573,6 +724,7 @@ pub fn learn_boundary(
         }
         history.push(IterationRecord {
             samples: learner.points.len(),
+            phase: Phase::Boundary,
             prediction_accuracy: accuracy,
             exploration_weight: 1.0 - exploitation_weight,
             explored: explore.len(),
@@ -593,6 +745,16 @@ pub fn learn_boundary(
             break;
         }
     }
+    refine_in_mass(
+        &mut learner,
+        labeller,
+        sg_mps,
+        sc_mps,
+        bounds,
+        &mut rng,
+        holdout,
+        &mut history,
+    )?;
     Ok(LearnedBoundary {
         classifier: learner.classifier,
         points: learner.points,
@@ -600,4 +762,64 @@ pub fn learn_boundary(
         history,
         stop,
     })
+}
+
+/// The refinement phase: `refinement_samples` more labelled offsets (within the budget), all drawn
+/// from the pose uncertainty N(0, `refinement_sigma`), half picked near the current boundary
+/// (the draws it is least sure of), half exploring the same mass.
+///
+/// Why: rho integrates the success indicator against that Gaussian, so a boundary error costs rho
+/// in proportion to the Gaussian's density where it is made. The boundary phase samples the whole
+/// box, of which the high uncertainty's 1-sigma ellipsoid is about 1.4%: on P1 it stopped with
+/// 10-30 of ~220 labelled offsets there, and the classifier was right on only 86-94% of fresh
+/// rollouts from that Gaussian on the pairs where rho_AL fell more than 5 points below extensive
+/// sampling (false negatives and false positives in the core; D_FT was 0 on four of the five,
+/// so neither D_FT nor the probability estimate was at fault).
+#[allow(clippy::too_many_arguments)]
+fn refine_in_mass(
+    learner: &mut Learner<'_>,
+    labeller: &dyn Labeller,
+    sg_mps: f64,
+    sc_mps: f64,
+    bounds: &OffsetBounds,
+    rng: &mut ChaCha8Rng,
+    holdout: Option<&HeldOutSet>,
+    history: &mut Vec<IterationRecord>,
+) -> Result<(), LearnError> {
+    let settings = learner.settings;
+    let sigma = settings.refinement_sigma;
+    let until = (learner.points.len() + settings.refinement_samples).min(settings.budget);
+    // The boundary phase's cross-validated (gamma, C) is kept: a selection over ~300 labels,
+    // many of them overlapping near the boundary, costs ~1 s of C = 1000 fits, and on P1 the
+    // refinement's results did not change with re-selection.
+    learner.hyperparams_frozen = true;
+    let (mut explored_total, mut correct_total) = (0usize, 0usize);
+    while learner.points.len() < until {
+        let batch = settings
+            .refinement_batch_size
+            .min(until - learner.points.len());
+        let wanted = (REFINEMENT_EXPLOITATION_WEIGHT * batch as f64).round() as usize;
+        let exploit = learner.uncertain_points_in_mass(wanted, &sigma, bounds, rng);
+        let explore = Learner::exploration_in_mass(batch - exploit.len(), &sigma, bounds, rng);
+        let new_points: Vec<ScaledPoint> = exploit.iter().chain(&explore).copied().collect();
+        let new_labels = label(labeller, sg_mps, sc_mps, bounds, &new_points)?;
+        for (p, l) in explore.iter().zip(&new_labels[exploit.len()..]) {
+            explored_total += 1;
+            correct_total += usize::from(learner.classifier.predict(p) == *l);
+        }
+        learner.points.extend(new_points);
+        learner.labels.extend(new_labels);
+        learner.refit()?;
+        history.push(IterationRecord {
+            samples: learner.points.len(),
+            phase: Phase::Refinement,
+            prediction_accuracy: (explored_total > 0)
+                .then(|| correct_total as f64 / explored_total as f64),
+            exploration_weight: 1.0 - REFINEMENT_EXPLOITATION_WEIGHT,
+            explored: explore.len(),
+            exploited: exploit.len(),
+            holdout_accuracy: holdout.map(|h| h.accuracy(&learner.classifier)),
+        });
+    }
+    Ok(())
 }

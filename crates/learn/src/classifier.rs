@@ -34,7 +34,7 @@ pub struct SvmHyperparams {
 }
 
 /// How (gamma, C) is chosen at a refit: k-fold cross-validation over a small grid on the labelled
-/// set, best mean accuracy, ties to the smoother kernel (smaller gamma) then the smaller C.
+/// set, best `score`, ties to the smoother kernel (smaller gamma) then the smaller C.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct HyperparamSelection {
     pub gammas: Vec<f64>,
@@ -42,6 +42,27 @@ pub struct HyperparamSelection {
     pub folds: usize,
     /// SMO stopping tolerance (libsvm's default 1e-3; same support vectors as 1e-7, half the time).
     pub solver_eps: f64,
+    /// What the cross-validation maximises. Absent in model files written before the field
+    /// existed, which used plain accuracy.
+    #[serde(default)]
+    pub score: CvScore,
+}
+
+/// The cross-validation score of a (gamma, C) candidate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CvScore {
+    /// Share of held-out folds' labels predicted right.
+    #[default]
+    Accuracy,
+    /// Mean of the success and the failure recall. The labelled set's success share is an
+    /// artefact of the sampler (a box mostly of failures, plus boundary points), not the share
+    /// rho is asked about; plain accuracy then prefers a kernel that gives up a small success
+    /// region altogether (on P1 at S_g 0.5, S_c 0.03: 26 successes of 320 labels, 5.5% of the
+    /// high uncertainty's mass, and the most accurate candidate predicted none of them).
+    /// Balanced accuracy does not depend on the class shares; the count-conservative D_FT then
+    /// trims whatever over-prediction remains where rho's mass is.
+    BalancedAccuracy,
 }
 
 impl Default for HyperparamSelection {
@@ -51,6 +72,7 @@ impl Default for HyperparamSelection {
             cs: vec![10.0, 1000.0],
             folds: 4,
             solver_eps: 1e-3,
+            score: CvScore::BalancedAccuracy,
         }
     }
 }
@@ -110,25 +132,43 @@ impl HyperparamSelection {
             .iter()
             .flat_map(|&gamma| self.cs.iter().map(move |&c| SvmHyperparams { gamma, c }))
             .collect();
-        let scores: Vec<Result<usize, LearnError>> = candidates
+        let positives = labels.iter().filter(|&&l| l).count();
+        let negatives = n - positives;
+        let score = self.score;
+        let scores: Vec<Result<f64, LearnError>> = candidates
             .par_iter()
             .map(|h| {
-                let mut correct = 0;
+                let (mut true_pos, mut true_neg) = (0usize, 0usize);
                 for fold in 0..self.folds {
                     let (train, test): (Vec<usize>, Vec<usize>) =
                         (0..n).partition(|&i| fold_of[i] != fold);
                     let tp: Vec<_> = train.iter().map(|&i| points[i]).collect();
                     let tl: Vec<_> = train.iter().map(|&i| labels[i]).collect();
                     let model = BoundaryClassifier::fit(&tp, &tl, *h, self.solver_eps)?;
-                    correct += test
-                        .iter()
-                        .filter(|&&i| model.predict(&points[i]) == labels[i])
-                        .count();
+                    for &i in &test {
+                        match (model.predict(&points[i]), labels[i]) {
+                            (true, true) => true_pos += 1,
+                            (false, false) => true_neg += 1,
+                            _ => {}
+                        }
+                    }
                 }
-                Ok(correct)
+                Ok(match score {
+                    CvScore::Accuracy => (true_pos + true_neg) as f64 / n as f64,
+                    CvScore::BalancedAccuracy => {
+                        let recall = |hit: usize, of: usize| {
+                            if of == 0 {
+                                1.0
+                            } else {
+                                hit as f64 / of as f64
+                            }
+                        };
+                        0.5 * (recall(true_pos, positives) + recall(true_neg, negatives))
+                    }
+                })
             })
             .collect();
-        let mut best: Option<(usize, SvmHyperparams)> = None;
+        let mut best: Option<(f64, SvmHyperparams)> = None;
         // Candidates are ordered by gamma then C, ascending: a strict improvement is needed to move
         // to a rougher kernel.
         for (h, score) in candidates.iter().zip(scores) {
@@ -326,6 +366,42 @@ impl SvmBoundary {
 mod tests {
     use super::*;
     use rand::Rng;
+
+    /// A small success region among many failures: the balanced score keeps a kernel that
+    /// predicts it.
+    #[test]
+    fn balanced_selection_keeps_a_rare_success_region() {
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let centre = [0.1, -0.05, 0.0];
+        let inside = |p: &ScaledPoint| dist2(p, &centre) < 0.15 * 0.15;
+        let mut pts: Vec<ScaledPoint> = (0..240)
+            .map(|_| {
+                [
+                    rng.gen_range(-1.0..1.0),
+                    rng.gen_range(-1.0..1.0),
+                    rng.gen_range(-1.0..1.0),
+                ]
+            })
+            .collect();
+        // A few labels inside the region, as boundary sampling would find them.
+        pts.extend((0..14).map(|_| {
+            [
+                centre[0] + rng.gen_range(-0.1..0.1),
+                centre[1] + rng.gen_range(-0.1..0.1),
+                centre[2] + rng.gen_range(-0.1..0.1),
+            ]
+        }));
+        let labels: Vec<bool> = pts.iter().map(inside).collect();
+        let positives = labels.iter().filter(|&&l| l).count();
+        assert!((8..=20).contains(&positives), "{positives}");
+        let selection = HyperparamSelection::default();
+        assert_eq!(selection.score, CvScore::BalancedAccuracy);
+        let h = selection.select(&pts, &labels, 1).unwrap();
+        let model = BoundaryClassifier::fit(&pts, &labels, h, selection.solver_eps).unwrap();
+        assert!(model.predict(&centre), "{h:?} misses the region");
+        let far = [-0.8, 0.7, 0.6];
+        assert!(!model.predict(&far));
+    }
 
     /// Our support-vector evaluation must agree with linfa's own decision value.
     #[test]

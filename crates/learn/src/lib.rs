@@ -22,11 +22,11 @@ mod probability;
 mod surface;
 
 pub use active::{
-    learn_boundary, ActiveLearningSettings, HeldOutSet, IterationRecord, LearnedBoundary,
+    learn_boundary, ActiveLearningSettings, HeldOutSet, IterationRecord, LearnedBoundary, Phase,
     StopReason,
 };
 pub use classifier::{
-    BoundaryClassifier, DecisionFunction, HyperparamSelection, SvmBoundary, SvmHyperparams,
+    BoundaryClassifier, CvScore, DecisionFunction, HyperparamSelection, SvmBoundary, SvmHyperparams,
 };
 pub use depth::{is_deep_success, success_depth};
 pub use error::{LearnError, ModelFileError};

@@ -48,16 +48,26 @@ fn active_learning_reaches_96_percent_true_accuracy() {
         );
         let exact = exact_accuracy(&pair.classifier, 100 + seed);
         assert!(exact >= 0.96, "seed {seed}: exact accuracy {exact}");
-        // The record is complete and consistent.
+        // The record is complete and consistent: the boundary phase stopped on its accuracy,
+        // the refinement phase followed with its own batches.
+        let defaults = PairSettings::default().active_learning;
         let last = pair.history.last().unwrap();
         assert_eq!(last.samples, pair.samples);
-        assert!(last.prediction_accuracy.unwrap() >= 0.96);
+        let stop = pair
+            .history
+            .iter()
+            .rev()
+            .find(|r| r.phase == Phase::Boundary)
+            .unwrap();
+        assert!(stop.prediction_accuracy.unwrap() >= 0.96);
+        assert_eq!(pair.samples, stop.samples + defaults.refinement_samples);
         for r in &pair.history {
             assert!((0.0..=1.0).contains(&r.exploration_weight));
-            assert_eq!(
-                r.explored + r.exploited,
-                PairSettings::default().active_learning.batch_size
-            );
+            let batch = match r.phase {
+                Phase::Boundary => defaults.batch_size,
+                Phase::Refinement => defaults.refinement_batch_size,
+            };
+            assert_eq!(r.explored + r.exploited, batch);
         }
     }
 }

@@ -128,6 +128,58 @@ fn resume_refuses_a_file_built_with_other_settings() {
     assert!(err.to_string().contains("grid"), "{err}");
 }
 
+/// Files written before the refinement phase and the balanced cross-validation score existed
+/// have neither setting: they load as what they were built with (no refinement, plain accuracy,
+/// the boundary phase's history), and a build with today's defaults refuses to resume them,
+/// naming the settings, instead of mixing the two recipes.
+#[test]
+fn files_without_the_refinement_settings_load_as_built_and_are_not_resumed() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("model.json");
+    let mut small = spec();
+    small.grid = SpeedGrid::new(vec![0.2], vec![0.06]).unwrap();
+    build_model(&oracle(), &small, Some(&path), &|_| {}).unwrap();
+    let mut json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    let al = json["settings"]["active_learning"].as_object_mut().unwrap();
+    for field in [
+        "refinement_samples",
+        "refinement_batch_size",
+        "refinement_sigma",
+    ] {
+        assert!(al.remove(field).is_some(), "{field} is written");
+    }
+    assert!(al["hyperparams"]
+        .as_object_mut()
+        .unwrap()
+        .remove("score")
+        .is_some());
+    for record in json["pairs"][0]["history"].as_array_mut().unwrap() {
+        record.as_object_mut().unwrap().remove("phase");
+    }
+    std::fs::write(&path, serde_json::to_string(&json).unwrap()).unwrap();
+    let old = SuccessModel::load(&path).unwrap();
+    let al = &old.settings.active_learning;
+    assert_eq!(al.refinement_samples, 0);
+    assert_eq!(al.refinement_sigma, Sigma::HIGH);
+    assert_eq!(al.hyperparams.score, CvScore::Accuracy);
+    assert!(old.pairs[0]
+        .history
+        .iter()
+        .all(|r| r.phase == Phase::Boundary));
+    let err = build_model(&oracle(), &small, Some(&path), &|_| {}).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            LearnError::ModelFile(ModelFileError::Incompatible {
+                field: "settings",
+                ..
+            })
+        ),
+        "{err}"
+    );
+}
+
 #[test]
 fn bad_files_give_clear_errors() {
     let dir = tempfile::tempdir().unwrap();
