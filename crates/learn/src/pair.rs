@@ -27,6 +27,11 @@ pub struct PairSettings {
     /// (12 mm, 15 deg), the widest the planner is meant to face.
     #[serde(default = "high_sigma")]
     pub calibration_sigma: Sigma,
+    /// Margin of the D_FT rule in standard deviations of the calibration set's error balance
+    /// (see [`calibrate_d_ft`]). 0: the plain count balance (what model files written before
+    /// this field existed used, hence its serde default).
+    #[serde(default)]
+    pub d_ft_margin_sd: f64,
 }
 
 fn high_sigma() -> Sigma {
@@ -40,6 +45,7 @@ impl Default for PairSettings {
             holdout_samples: 300,
             calibration_samples: 300,
             calibration_sigma: Sigma::HIGH,
+            d_ft_margin_sd: 1.0,
         }
     }
 }
@@ -58,6 +64,13 @@ impl PairSettings {
                 field: "calibration_samples",
                 value: self.calibration_samples.to_string(),
                 allowed: "0 or >= 50",
+            });
+        }
+        if !(self.d_ft_margin_sd.is_finite() && (0.0..=5.0).contains(&self.d_ft_margin_sd)) {
+            return Err(LearnError::InvalidParameter {
+                field: "d_ft_margin_sd",
+                value: self.d_ft_margin_sd.to_string(),
+                allowed: "[0, 5]",
             });
         }
         Sigma::new(
@@ -139,13 +152,26 @@ impl PairModel {
 /// positive) is hostage to the classifier's own error a few hundred samples leave: on an ellipsoid
 /// learned to 98-99% it erodes rho by 5-30 points, far more than the boundary error it guards
 /// against. Balancing the two error counts keeps rho a lower estimate without that erosion.
-/// Zero when false negatives already outnumber false positives.
+/// Zero when false negatives already outnumber false positives by the margin.
 ///
 /// `holdout` is the calibration set when there is one: offsets drawn from the pose uncertainty
 /// rho is asked about, so that "never over-counts" holds where rho's mass is. (Calibrated on
 /// offsets uniform in the +-40 mm, +-50 deg box, most of which lie far from the nominal pose,
 /// the rule balanced errors made out there against those near it.)
-pub fn calibrate_d_ft(classifier: &BoundaryClassifier, holdout: &HeldOutSet) -> f64 {
+///
+/// `margin_sd` asks for more than a balance on this one sample: with A simulated failures
+/// admitted and R simulated successes turned away, the balance A - R is a sum of A + R errors of
+/// +-1, so its standard deviation over calibration samples is about sqrt(A + R); D_FT is the
+/// smallest d with A - R + margin_sd sqrt(A + R) <= 0, i.e. "no over-count" holds for the pair's
+/// true error balance with one-sided confidence Phi(margin_sd), not only on these 300 offsets.
+/// (With the balance alone, P1 at S_g 0.4, S_c 0.03 met it on a calibration set that happened to
+/// hold few false positives, and rho came out 1.9 points above extensive sampling, above its
+/// 95% interval.)
+pub fn calibrate_d_ft(
+    classifier: &BoundaryClassifier,
+    holdout: &HeldOutSet,
+    margin_sd: f64,
+) -> f64 {
     let BoundaryClassifier::Svm(svm) = classifier else {
         return 0.0;
     };
@@ -174,8 +200,12 @@ pub fn calibrate_d_ft(classifier: &BoundaryClassifier, holdout: &HeldOutSet) -> 
             (false, false) => {}
         }
     }
-    let admitted = |d: f64| fp_depths.iter().filter(|&&s| s >= d).count();
-    let rejected = |d: f64| false_negatives + tp_depths.iter().filter(|&&s| s < d).count();
+    let admitted = |d: f64| fp_depths.iter().filter(|&&s| s >= d).count() as f64;
+    let rejected = |d: f64| (false_negatives + tp_depths.iter().filter(|&&s| s < d).count()) as f64;
+    let balanced = |d: f64| {
+        let (a, r) = (admitted(d), rejected(d));
+        a - r + margin_sd * (a + r).sqrt() <= 0.0
+    };
     let mut candidates: Vec<f64> = fp_depths
         .iter()
         .filter(|s| s.is_finite())
@@ -184,7 +214,7 @@ pub fn calibrate_d_ft(classifier: &BoundaryClassifier, holdout: &HeldOutSet) -> 
     candidates.sort_by(f64::total_cmp);
     std::iter::once(0.0)
         .chain(candidates)
-        .find(|&d| admitted(d) <= rejected(d))
+        .find(|&d| balanced(d))
         .unwrap_or(0.0)
 }
 
@@ -235,7 +265,7 @@ pub fn learn_pair(
             settings.calibration_samples,
             split_seed(seed, 2),
         )?;
-        let d_ft = calibrate_d_ft(&learned.classifier, &set);
+        let d_ft = calibrate_d_ft(&learned.classifier, &set, settings.d_ft_margin_sd);
         let deep_successes = set
             .points
             .iter()
@@ -248,7 +278,10 @@ pub fn learn_pair(
         };
         (d_ft, Some(summary))
     } else {
-        (calibrate_d_ft(&learned.classifier, &holdout), None)
+        (
+            calibrate_d_ft(&learned.classifier, &holdout, settings.d_ft_margin_sd),
+            None,
+        )
     };
     Ok(PairModel {
         sg_mps,

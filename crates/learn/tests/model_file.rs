@@ -128,9 +128,9 @@ fn resume_refuses_a_file_built_with_other_settings() {
     assert!(err.to_string().contains("grid"), "{err}");
 }
 
-/// Files written before the refinement phase and the balanced cross-validation score existed
-/// have neither setting: they load as what they were built with (no refinement, plain accuracy,
-/// the boundary phase's history), and a build with today's defaults refuses to resume them,
+/// Files written before the refinement phase, the balanced cross-validation score and the D_FT
+/// margin existed have none of these settings: they load as what they were built with (no
+/// refinement, plain accuracy, no margin, the boundary phase's history), and a build with today's defaults refuses to resume them,
 /// naming the settings, instead of mixing the two recipes.
 #[test]
 fn files_without_the_refinement_settings_load_as_built_and_are_not_resumed() {
@@ -154,6 +154,11 @@ fn files_without_the_refinement_settings_load_as_built_and_are_not_resumed() {
         .unwrap()
         .remove("score")
         .is_some());
+    assert!(json["settings"]
+        .as_object_mut()
+        .unwrap()
+        .remove("d_ft_margin_sd")
+        .is_some());
     for record in json["pairs"][0]["history"].as_array_mut().unwrap() {
         record.as_object_mut().unwrap().remove("phase");
     }
@@ -163,6 +168,7 @@ fn files_without_the_refinement_settings_load_as_built_and_are_not_resumed() {
     assert_eq!(al.refinement_samples, 0);
     assert_eq!(al.refinement_sigma, Sigma::HIGH);
     assert_eq!(al.hyperparams.score, CvScore::Accuracy);
+    assert_eq!(old.settings.d_ft_margin_sd, 0.0);
     assert!(old.pairs[0]
         .history
         .iter()
