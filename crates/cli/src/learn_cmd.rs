@@ -54,6 +54,10 @@ pub struct LearnArgs {
     /// (not counted in the budget); 0 calibrates on the uniform held-out set.
     #[arg(long, default_value_t = 300)]
     pub calibration: usize,
+    /// Offsets per pair added after the stop, drawn from N(0, 12 mm / 15 deg) (half nearest the
+    /// boundary), within the budget; 0 skips the refinement.
+    #[arg(long, default_value_t = 100)]
+    pub refinement: usize,
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
     /// Print a JSON summary instead of a table.
@@ -145,6 +149,7 @@ pub fn run(args: LearnArgs) -> Result<()> {
     };
     settings.active_learning.budget = args.budget;
     settings.active_learning.target_accuracy = args.target_accuracy;
+    settings.active_learning.refinement_samples = args.refinement;
     settings.validate()?;
     let spec = BuildSpec {
         bounds,
