@@ -1141,7 +1141,33 @@ impl PlanningProblem {
             if obstacle.iter().chain(&own).any(|d| d.value_m < margin) {
                 continue;
             }
-            return Ok(self.assemble_seed(base, tau_g, &qa));
+            // Every collision-free IK branch at this base pose (the solution above first),
+            // holding the grasp configuration or returning to the start pose at T: the seed
+            // whose trajectory collides least (as in [`Self::reseed_arm`]).
+            let mut best: Option<(f64, Vec<f64>)> = None;
+            let branches =
+                std::iter::once(qa).chain(self.grasp_configurations(base_pose).into_iter().filter(
+                    |q| {
+                        self.kinematics
+                            .distances(q, &sc.obstacles, &mut obstacle, &mut own);
+                        obstacle.iter().chain(&own).all(|d| d.value_m >= margin)
+                    },
+                ));
+            for q_grasp in branches.collect::<Vec<_>>() {
+                for end in [q_grasp, self.start] {
+                    let x = self.assemble_seed(base.clone(), tau_g, &q_grasp, &end);
+                    let shortfall = self.collision_shortfall(
+                        &PolynomialTrajectory::from_decision(&self.layout, &x),
+                        SEED_SCAN_RATE_HZ,
+                    );
+                    if best.as_ref().is_none_or(|(b, _)| shortfall < *b) {
+                        best = Some((shortfall, x));
+                    }
+                }
+            }
+            if let Some((_, x)) = best {
+                return Ok(x);
+            }
         }
         Err(PlanError::Infeasible(format!(
             "part out of reach: no base pose 0.45-0.85 m around the grasp point {:.3?} lets the arm reach the grasp pose inside the grasping area without collision",
@@ -1247,7 +1273,15 @@ impl PlanningProblem {
         out
     }
 
-    fn assemble_seed(&self, base: BasePath, tau_g: f64, q_grasp: &[f64; DOF]) -> Vec<f64> {
+    /// The seed of [`Self::initial_seed`] for one base path and grasp configuration, the arm
+    /// arriving at `arm_end` (at rest) at T.
+    fn assemble_seed(
+        &self,
+        base: BasePath,
+        tau_g: f64,
+        q_grasp: &[f64; DOF],
+        arm_end: &[f64; DOF],
+    ) -> Vec<f64> {
         let l = &self.layout;
         let sc = &self.scenario;
         let mut x = vec![0.0; l.len()];
@@ -1305,25 +1339,13 @@ impl PlanningProblem {
         x[l.t2()] = t2.max(grasp_duration + 1e-3);
         x[l.t1()] = x[l.t2()] - grasp_duration;
         x[l.sg()] = sg;
-        self.fit_arm(&mut x, tau_g, q_grasp, Some(&arm_rates));
+        self.fit_arm(&mut x, tau_g, q_grasp, Some(&arm_rates), arm_end);
         x
     }
 
     /// Arm polynomials through the grasp configuration at tau_g with `arm_rates` (rad/s) there,
-    /// holding it to the end, at rest at the start; T from `x`.
+    /// at rest at the start and towards `end` (at rest) at T; T from `x`.
     fn fit_arm(
-        &self,
-        x: &mut [f64],
-        tau_g: f64,
-        q_grasp: &[f64; DOF],
-        arm_rates: Option<&[f64; 6]>,
-    ) {
-        self.fit_arm_to(x, tau_g, q_grasp, arm_rates, q_grasp);
-    }
-
-    /// As [`Self::fit_arm`], towards `end` (at rest) at T instead of holding the grasp
-    /// configuration.
-    fn fit_arm_to(
         &self,
         x: &mut [f64],
         tau_g: f64,
@@ -1372,7 +1394,7 @@ impl PlanningProblem {
             for return_to_start in [false, true] {
                 let mut out = x.to_vec();
                 let end = if return_to_start { self.start } else { q_grasp };
-                self.fit_arm_to(&mut out, t2 / x[l.duration()], &q_grasp, None, &end);
+                self.fit_arm(&mut out, t2 / x[l.duration()], &q_grasp, None, &end);
                 let shortfall = self.collision_shortfall(
                     &PolynomialTrajectory::from_decision(l, &out),
                     SEED_SCAN_RATE_HZ,

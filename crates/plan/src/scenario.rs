@@ -224,9 +224,14 @@ pub struct SolverSpec {
     pub backend: SolverBackend,
     /// Retry a failed stage with the other backend (counted in the per-stage records).
     pub fallback: bool,
+    /// The budget of every solve (Ipopt iterations; SLSQP gets 3x this many evaluations):
+    /// what makes a plan independent of machine load.
     pub max_iterations: usize,
     /// Constraint violation accepted as feasible (in each row's own units).
     pub constraint_tolerance: f64,
+    /// A safety net only (Ipopt CPU time, SLSQP wall time), far above what the iteration
+    /// budget takes: a solve stopped by it depends on the machine's load, and its record says
+    /// `time_limit`.
     pub max_time_per_stage_s: f64,
     /// Seed for every random choice (no-sequencing seeds, seed perturbations).
     pub seed: u64,
@@ -239,7 +244,7 @@ impl Default for SolverSpec {
             fallback: true,
             max_iterations: 1000,
             constraint_tolerance: 1e-6,
-            max_time_per_stage_s: 30.0,
+            max_time_per_stage_s: 600.0,
             seed: 0,
         }
     }
