@@ -1141,33 +1141,10 @@ impl PlanningProblem {
             if obstacle.iter().chain(&own).any(|d| d.value_m < margin) {
                 continue;
             }
-            // Every collision-free IK branch at this base pose (the solution above first),
-            // holding the grasp configuration or returning to the start pose at T: the seed
-            // whose trajectory collides least (as in [`Self::reseed_arm`]).
-            let mut best: Option<(f64, Vec<f64>)> = None;
-            let branches =
-                std::iter::once(qa).chain(self.grasp_configurations(base_pose).into_iter().filter(
-                    |q| {
-                        self.kinematics
-                            .distances(q, &sc.obstacles, &mut obstacle, &mut own);
-                        obstacle.iter().chain(&own).all(|d| d.value_m >= margin)
-                    },
-                ));
-            for q_grasp in branches.collect::<Vec<_>>() {
-                for end in [q_grasp, self.start] {
-                    let x = self.assemble_seed(base.clone(), tau_g, &q_grasp, &end);
-                    let shortfall = self.collision_shortfall(
-                        &PolynomialTrajectory::from_decision(&self.layout, &x),
-                        SEED_SCAN_RATE_HZ,
-                    );
-                    if best.as_ref().is_none_or(|(b, _)| shortfall < *b) {
-                        best = Some((shortfall, x));
-                    }
-                }
-            }
-            if let Some((_, x)) = best {
-                return Ok(x);
-            }
+            // Ranking the IK branches here by the seed's collision shortfall, as the arm
+            // re-seed does, was measured to break case 1 with the stand-in (stage 2 failed,
+            // then stage 5): this seed stays the first collision-free solution.
+            return Ok(self.assemble_seed(base, tau_g, &qa, &qa));
         }
         Err(PlanError::Infeasible(format!(
             "part out of reach: no base pose 0.45-0.85 m around the grasp point {:.3?} lets the arm reach the grasp pose inside the grasping area without collision",
