@@ -140,3 +140,35 @@ fn verify_rejects_bad_input_clearly() {
         "--rollouts = 0",
     );
 }
+
+/// The README's first command end to end: the P1 model learned with `movegrasp learn`'s
+/// defaults, case 1 planned with it (the plan passes the independent check), and the plan
+/// verified in physics. Ignored in CI: learning the model takes ~2 min and planning ~1 min in
+/// a release build (`cargo test --release -p movegrasp --test cli -- --ignored demo`); the
+/// crate README of `plan` records the measured figures.
+#[test]
+#[ignore = "learns a model and plans case 1: minutes"]
+fn demo_plans_case1_and_verifies_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    let report = stdout_json(&movegrasp(&[
+        "demo",
+        "--out",
+        out,
+        "--rollouts",
+        "100",
+        "--json",
+    ]));
+    let plan = &report["plan"];
+    assert_eq!(plan["status"], "planned", "{plan}");
+    assert_eq!(plan["check_passed"], true);
+    let t = plan["T_s"].as_f64().unwrap();
+    assert!(t > plan["T2_s"].as_f64().unwrap() && t < 120.0, "T {t}");
+    let verification = &report["verification"];
+    assert_eq!(verification["rollouts"], 100);
+    // The gripper closes on the part in physics in most rollouts (measured 0.94 of 1000).
+    assert!(
+        verification["success_rate"].as_f64().unwrap() > 0.5,
+        "{verification}"
+    );
+}

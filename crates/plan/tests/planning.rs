@@ -228,3 +228,50 @@ fn a_start_outside_the_planning_ranges_is_refused() {
         Ok(_) => panic!("expected an invalid-field error, got a problem"),
     }
 }
+
+/// The collision runs stage 5 records at its seed: a base driven straight through the table
+/// gives one table run, on the interval and around the instant where the base crosses it, with
+/// a penetration deeper than the base's half width; the same drive 3 m to the side gives none.
+#[test]
+fn collision_runs_find_a_drive_through_the_table_where_it_happens() {
+    use plan::collision_runs::collision_runs;
+    use plan::parametrisation::{DecisionLayout, Interval, PolynomialTrajectory};
+    let s = case(1);
+    let kinematics = Kinematics::for_scenario(&s.robot).unwrap();
+    let table = s.obstacles[0].clone();
+    let layout = DecisionLayout::default();
+    let drive = |offset_y_m: f64| {
+        let mut x = vec![0.0; layout.len()];
+        // x(tau) = 6 tau m, y = the table's centre line (+ offset), heading 0, arm at the start.
+        x[layout.coefficients(0).start + 1] = 6.0;
+        x[layout.coefficients(1).start] = table.center_m[1] + offset_y_m;
+        for (j, q) in s.start.arm_rad.iter().enumerate() {
+            x[layout.coefficients(3 + j).start] = *q;
+        }
+        x[layout.duration()] = 10.0;
+        x[layout.t1()] = 3.0;
+        x[layout.t2()] = 4.0;
+        x[layout.sg()] = 0.1;
+        PolynomialTrajectory::from_decision(&layout, &x)
+    };
+    let runs = collision_runs(&kinematics, &s.obstacles, 0.01, &drive(0.0), 1000.0);
+    let through: Vec<_> = runs.iter().filter(|r| r.kind == table.name).collect();
+    assert_eq!(through.len(), 1, "{runs:?}");
+    let run = through[0];
+    assert_eq!(run.interval, Interval::Depart);
+    // The base centre crosses the table centre at x = 3.27 m, i.e. t = 5.45 s: the run is
+    // centred there (the base is symmetric front to back) and holds its worst instant.
+    assert!(
+        (0.5 * (run.start_s + run.end_s) - 5.45).abs() < 0.1,
+        "{run:?}"
+    );
+    assert!(
+        run.start_s <= run.worst_s && run.worst_s <= run.end_s,
+        "{run:?}"
+    );
+    assert!(run.worst_distance_m < -0.2, "{run:?}");
+    assert!((run.shortfall_m - (0.01 - run.worst_distance_m)).abs() < 1e-12);
+    assert!(run.pair.ends_with(&table.name), "{}", run.pair);
+    let beside = collision_runs(&kinematics, &s.obstacles, 0.01, &drive(3.0), 1000.0);
+    assert!(beside.iter().all(|r| r.kind != table.name), "{beside:?}");
+}
