@@ -536,10 +536,17 @@ impl PlanningProblem {
     pub fn solve_sequential(&self) -> Result<PlanOutcome, PlanError> {
         let started = Instant::now();
         let first = self.solve_sequential_until(Stage::Collision)?;
-        if first.succeeded {
+        if first.succeeded && !self.scenario.refinement.both_sequences {
             return Ok(first);
         }
         let mut second = self.solve_sequential_until_with(Stage::Collision, true)?;
+        let duration = |o: &PlanOutcome| o.metrics.as_ref().map_or(f64::INFINITY, |m| m.duration_s);
+        if first.succeeded && (!second.succeeded || duration(&first) <= duration(&second)) {
+            let mut first = first;
+            first.retried_stages = second.stages;
+            first.solve_time_s = started.elapsed().as_secs_f64();
+            return Ok(first);
+        }
         second.retried_stages = first.stages;
         second.solve_time_s = started.elapsed().as_secs_f64();
         Ok(second)
@@ -1157,7 +1164,10 @@ impl PlanningProblem {
             if obstacle.iter().chain(&own).any(|d| d.value_m < margin) {
                 continue;
             }
-            return Ok(self.assemble_seed(base, tau_g, &qa));
+            // Ranking the IK branches here by the seed's collision shortfall, as the arm
+            // re-seed does, was measured to break case 1 with the stand-in (stage 2 failed,
+            // then stage 5): this seed stays the first collision-free solution.
+            return Ok(self.assemble_seed(base, tau_g, &qa, &qa));
         }
         Err(PlanError::Infeasible(format!(
             "part out of reach: no base pose 0.45-0.85 m around the grasp point {:.3?} lets the arm reach the grasp pose inside the grasping area without collision",
@@ -1263,7 +1273,15 @@ impl PlanningProblem {
         out
     }
 
-    fn assemble_seed(&self, base: BasePath, tau_g: f64, q_grasp: &[f64; DOF]) -> Vec<f64> {
+    /// The seed of [`Self::initial_seed`] for one base path and grasp configuration, the arm
+    /// arriving at `arm_end` (at rest) at T.
+    fn assemble_seed(
+        &self,
+        base: BasePath,
+        tau_g: f64,
+        q_grasp: &[f64; DOF],
+        arm_end: &[f64; DOF],
+    ) -> Vec<f64> {
         let l = &self.layout;
         let sc = &self.scenario;
         let mut x = vec![0.0; l.len()];
@@ -1321,25 +1339,13 @@ impl PlanningProblem {
         x[l.t2()] = t2.max(grasp_duration + 1e-3);
         x[l.t1()] = x[l.t2()] - grasp_duration;
         x[l.sg()] = sg;
-        self.fit_arm(&mut x, tau_g, q_grasp, Some(&arm_rates));
+        self.fit_arm(&mut x, tau_g, q_grasp, Some(&arm_rates), arm_end);
         x
     }
 
     /// Arm polynomials through the grasp configuration at tau_g with `arm_rates` (rad/s) there,
-    /// holding it to the end, at rest at the start; T from `x`.
+    /// at rest at the start and towards `end` (at rest) at T; T from `x`.
     fn fit_arm(
-        &self,
-        x: &mut [f64],
-        tau_g: f64,
-        q_grasp: &[f64; DOF],
-        arm_rates: Option<&[f64; 6]>,
-    ) {
-        self.fit_arm_to(x, tau_g, q_grasp, arm_rates, q_grasp);
-    }
-
-    /// As [`Self::fit_arm`], towards `end` (at rest) at T instead of holding the grasp
-    /// configuration.
-    fn fit_arm_to(
         &self,
         x: &mut [f64],
         tau_g: f64,
@@ -1388,7 +1394,7 @@ impl PlanningProblem {
             for return_to_start in [false, true] {
                 let mut out = x.to_vec();
                 let end = if return_to_start { self.start } else { q_grasp };
-                self.fit_arm_to(&mut out, t2 / x[l.duration()], &q_grasp, None, &end);
+                self.fit_arm(&mut out, t2 / x[l.duration()], &q_grasp, None, &end);
                 let shortfall = self.collision_shortfall(
                     &PolynomialTrajectory::from_decision(l, &out),
                     SEED_SCAN_RATE_HZ,

@@ -224,9 +224,14 @@ pub struct SolverSpec {
     pub backend: SolverBackend,
     /// Retry a failed stage with the other backend (counted in the per-stage records).
     pub fallback: bool,
+    /// The budget of every solve (Ipopt iterations; SLSQP gets 3x this many evaluations):
+    /// what makes a plan independent of machine load.
     pub max_iterations: usize,
     /// Constraint violation accepted as feasible (in each row's own units).
     pub constraint_tolerance: f64,
+    /// A safety net only (Ipopt CPU time, SLSQP wall time), far above what the iteration
+    /// budget takes: a solve stopped by it depends on the machine's load, and its record says
+    /// `time_limit`.
     pub max_time_per_stage_s: f64,
     /// Seed for every random choice (no-sequencing seeds, seed perturbations).
     pub seed: u64,
@@ -239,7 +244,7 @@ impl Default for SolverSpec {
             fallback: true,
             max_iterations: 1000,
             constraint_tolerance: 1e-6,
-            max_time_per_stage_s: 30.0,
+            max_time_per_stage_s: 600.0,
             seed: 0,
         }
     }
@@ -275,6 +280,9 @@ pub struct RefinementSpec {
     pub stage5_feasibility: bool,
     /// Largest T of that feasibility phase, as a multiple of stage 4's T.
     pub feasibility_duration_factor: f64,
+    /// Run the arm re-seeded sequence even when the first one plans, and keep the plan with the
+    /// smaller T (the other's stages go to `retried_stages`).
+    pub both_sequences: bool,
 }
 
 impl Default for RefinementSpec {
@@ -295,6 +303,7 @@ impl Default for RefinementSpec {
             },
             stage5_feasibility: false,
             feasibility_duration_factor: 1.5,
+            both_sequences: false,
         }
     }
 }
