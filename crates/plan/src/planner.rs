@@ -24,6 +24,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::base_clearance::BaseClearance;
 use crate::check::{check_trajectory, CheckReport};
+use crate::collision_runs::{collision_runs, CollisionRun};
 use crate::error::PlanError;
 use crate::free_segments::{refine_free_segments, SegmentRecord};
 use crate::groups::*;
@@ -34,7 +35,7 @@ use crate::parametrisation::{
     DecisionLayout, Interval, PolynomialTrajectory, SampleTime, ALL_INTERVALS, DEGREES, DOF,
 };
 use crate::probability::SuccessProbability;
-use crate::program::{TrajectoryProgram, VariableBounds};
+use crate::program::{Objective, TrajectoryProgram, VariableBounds};
 use crate::scenario::{ArmCollisionScope, Scenario, SolverBackend, GRIPPER_FULL_OPENING_M};
 use crate::stomp::StompProblem;
 use crate::trajectory::{JointTrajectory, SplicedTrajectory};
@@ -138,6 +139,10 @@ pub struct StageRecord {
     /// [`PlanningProblem::solve_sequential_until`]).
     #[serde(default)]
     pub refined_samples: usize,
+    /// Stage 5 only: where the stage's seed (stage 4's result) collides, on the check's grid;
+    /// what the collision rows ask of the stage before it starts.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub seed_collisions: Vec<CollisionRun>,
     /// Largest row violation of each of this stage's groups at the stage's result.
     pub group_violations: Vec<(String, f64)>,
     pub solve_time_s: f64,
@@ -233,6 +238,9 @@ pub const MAX_STOMP_ROUNDS: usize = 1;
 /// trajectory fails the check.
 const STOMP_DENSITY_RETRIES: usize = 1;
 
+/// Grid rate (Hz) of the collision scan that ranks arm seeds.
+const SEED_SCAN_RATE_HZ: f64 = 20.0;
+
 /// Row violation below which a failed attempt's point seeds the other backend (a polish)
 /// instead of the stage's seed.
 const NEAR_FEASIBLE: f64 = 1e-3;
@@ -320,15 +328,17 @@ impl PlanningProblem {
         };
         let closing = GRIPPER_FULL_OPENING_M - scenario.part.kind.width_at_grasp_m();
         let g = &scenario.goal;
+        let layout = DecisionLayout::default();
         let groups = GroupCatalogue {
-            timing: Arc::new(TimingOrder::new(scenario.grasp_duration_range_s())),
-            start: Arc::new(StartState::new(start)),
+            timing: Arc::new(TimingOrder::new(scenario.grasp_duration_range_s(), layout)),
+            start: Arc::new(StartState::new(start, layout)),
             goal: Arc::new(GoalRegionGroup::new(
                 g.base_xy_m,
                 g.base_yaw_rad,
                 g.position_tolerance_m,
                 g.yaw_tolerance_rad,
                 g.at_rest,
+                layout,
             )),
             nonholonomic: Arc::new(SampledGroup::new(
                 NonHolonomic {
@@ -337,6 +347,7 @@ impl PlanningProblem {
                 },
                 &ALL_INTERVALS,
                 m,
+                layout,
             )),
             base_speed: Arc::new(SampledGroup::new(
                 BaseSpeed {
@@ -344,6 +355,7 @@ impl PlanningProblem {
                 },
                 &ALL_INTERVALS,
                 m,
+                layout,
             )),
             grasp_area: Arc::new(SampledGroup::new(
                 GraspAreaMembership {
@@ -351,6 +363,7 @@ impl PlanningProblem {
                 },
                 &[Interval::Grasp],
                 m,
+                layout,
             )),
             joint_limits: Arc::new(SampledGroup::new(
                 JointLimits {
@@ -359,6 +372,7 @@ impl PlanningProblem {
                 },
                 &ALL_INTERVALS,
                 m,
+                layout,
             )),
             joint_rates: Arc::new(SampledGroup::new(
                 JointRates {
@@ -366,8 +380,9 @@ impl PlanningProblem {
                 },
                 &ALL_INTERVALS,
                 m,
+                layout,
             )),
-            grasp_pose: Arc::new(GraspPose::new(grasp_pose_world, kinematics.clone())),
+            grasp_pose: Arc::new(GraspPose::new(grasp_pose_world, kinematics.clone(), layout)),
             grasp_velocity: Arc::new(SampledGroup::new(
                 GraspVelocity::new(
                     scenario.approach_vector(),
@@ -378,11 +393,13 @@ impl PlanningProblem {
                 ),
                 &[Interval::Grasp],
                 m,
+                layout,
             )),
             uncertainty: Arc::new(UncertaintyThreshold::new(
                 gamma,
                 closing,
                 probability.clone(),
+                layout,
             )),
             collision: Arc::new(SampledGroup::new(
                 CollisionAvoidance::new(
@@ -392,6 +409,7 @@ impl PlanningProblem {
                 ),
                 &ALL_INTERVALS,
                 scenario.discretisation.collision_samples_per_interval,
+                layout,
             )),
         };
         let bounds = VariableBounds {
@@ -408,12 +426,12 @@ impl PlanningProblem {
             bounds,
             start,
             arm_planning_limits_rad: limits_rad,
-            layout: DecisionLayout::default(),
+            layout,
         })
     }
 
     pub fn program(&self, groups: Vec<Arc<dyn ConstraintGroup>>) -> TrajectoryProgram {
-        TrajectoryProgram::new(groups, self.bounds.clone())
+        TrajectoryProgram::new(self.layout, groups, self.bounds.clone())
     }
 
     fn settings(&self) -> SolverSettings {
@@ -445,9 +463,23 @@ impl PlanningProblem {
         groups: Vec<Arc<dyn ConstraintGroup>>,
         x0: &[f64],
     ) -> (StageRecord, Vec<f64>) {
-        let started = Instant::now();
         let program = self.program(groups);
+        self.solve_program_with(primary, stage, name, program, x0)
+    }
+
+    /// As [`PlanningProblem::solve_groups_with`] on a built program (another objective or
+    /// bounds).
+    fn solve_program_with(
+        &self,
+        primary: SolverBackend,
+        stage: usize,
+        name: &str,
+        program: TrajectoryProgram,
+        x0: &[f64],
+    ) -> (StageRecord, Vec<f64>) {
+        let started = Instant::now();
         let settings = self.settings();
+        let duration = self.layout.duration();
         let mut attempts = Vec::new();
         let run = |backend: SolverBackend, start: &[f64], attempts: &mut Vec<Attempt>| {
             let solver = solver_for(backend);
@@ -458,7 +490,7 @@ impl PlanningProblem {
                 status: sol.status.clone(),
                 iterations: sol.iterations,
                 solve_time_s: sol.solve_time_s,
-                duration_s: sol.objective,
+                duration_s: sol.x[duration],
                 max_violation: sol.max_violation,
             });
             sol
@@ -488,6 +520,7 @@ impl PlanningProblem {
             converged,
             attempts,
             refined_samples: 0,
+            seed_collisions: Vec::new(),
             group_violations: program.group_violations(&best),
             solve_time_s: started.elapsed().as_secs_f64(),
             trajectory: Some(PolynomialTrajectory::from_decision(&self.layout, &best)),
@@ -503,10 +536,17 @@ impl PlanningProblem {
     pub fn solve_sequential(&self) -> Result<PlanOutcome, PlanError> {
         let started = Instant::now();
         let first = self.solve_sequential_until(Stage::Collision)?;
-        if first.succeeded {
+        if first.succeeded && !self.scenario.refinement.both_sequences {
             return Ok(first);
         }
         let mut second = self.solve_sequential_until_with(Stage::Collision, true)?;
+        let duration = |o: &PlanOutcome| o.metrics.as_ref().map_or(f64::INFINITY, |m| m.duration_s);
+        if first.succeeded && (!second.succeeded || duration(&first) <= duration(&second)) {
+            let mut first = first;
+            first.retried_stages = second.stages;
+            first.solve_time_s = started.elapsed().as_secs_f64();
+            return Ok(first);
+        }
         second.retried_stages = first.stages;
         second.solve_time_s = started.elapsed().as_secs_f64();
         Ok(second)
@@ -687,10 +727,40 @@ impl PlanningProblem {
             (groups, arm, base)
         };
         let (groups, mut arm, mut base) = groups_for(&arm_extra, &base_extra);
-        let (mut record, mut next) = match primary {
-            Some(b) => self.solve_groups_with(b, stage.number(), &name, groups, x4),
-            None => self.solve_groups(stage.number(), &name, groups, x4),
+        let primary = primary.unwrap_or(self.scenario.solver.backend);
+        let feasibility = self
+            .scenario
+            .refinement
+            .stage5_feasibility
+            .then(|| self.feasibility_phase(stage.number(), &name, groups.clone(), x4));
+        let (mut record, mut next) = match feasibility {
+            Some((found, x)) if found.converged => {
+                let (mut record, next) =
+                    self.solve_groups_with(primary, stage.number(), &name, groups, &x);
+                let mut attempts = found.attempts;
+                attempts.append(&mut record.attempts);
+                record.attempts = attempts;
+                record.solve_time_s += found.solve_time_s;
+                (record, next)
+            }
+            Some((failed, _)) => {
+                let (mut record, next) =
+                    self.solve_groups_with(primary, stage.number(), &name, groups, x4);
+                let mut attempts = failed.attempts;
+                attempts.append(&mut record.attempts);
+                record.attempts = attempts;
+                record.solve_time_s += failed.solve_time_s;
+                (record, next)
+            }
+            None => self.solve_groups_with(primary, stage.number(), &name, groups, x4),
         };
+        record.seed_collisions = collision_runs(
+            &self.kinematics,
+            &self.scenario.obstacles,
+            self.scenario.limits.collision_margin_m,
+            &PolynomialTrajectory::from_decision(&self.layout, x4),
+            rate,
+        );
         for _ in 0..MAX_SAMPLE_REFINEMENTS {
             if !record.converged {
                 break;
@@ -724,6 +794,43 @@ impl PlanningProblem {
         (record, next, arm_extra)
     }
 
+    /// Stage 5's feasibility phase: the point nearest `x4` (stage 4's result) in the weighted
+    /// norm of [`Objective::Proximal`] that meets every row of stage 5, with T at most
+    /// `refinement.feasibility_duration_factor` x stage 4's. Minimising T from an infeasible
+    /// point lets the solver trade clearance against T at once; from the feasible point T is
+    /// then minimised by the usual stage 5 (crate README, "Stage 5 from a feasible point").
+    fn feasibility_phase(
+        &self,
+        stage: usize,
+        name: &str,
+        groups: Vec<Arc<dyn ConstraintGroup>>,
+        x4: &[f64],
+    ) -> (StageRecord, Vec<f64>) {
+        let l = &self.layout;
+        let t4 = x4[l.duration()];
+        let mut weights = vec![1.0; l.len()];
+        for c in l.time_columns() {
+            weights[c] = 1.0 / (t4 * t4);
+        }
+        weights[l.sg()] = 1.0 / (x4[l.sg()] * x4[l.sg()]);
+        let mut bounds = self.bounds.clone();
+        let factor = self.scenario.refinement.feasibility_duration_factor;
+        bounds.duration_s[1] = (factor * t4).min(bounds.duration_s[1]);
+        let program = TrajectoryProgram::new(self.layout, groups, bounds).with_objective(
+            Objective::Proximal {
+                target: x4.to_vec(),
+                weights,
+            },
+        );
+        self.solve_program_with(
+            self.scenario.solver.backend,
+            stage,
+            &format!("{name}(feasibility)"),
+            program,
+            x4,
+        )
+    }
+
     /// The arm's collision rows on `scope` with `arm_extra` refined instants, and with
     /// `GraspWindow` the base's own clearance on the whole trajectory with `base_extra`.
     fn collision_groups(
@@ -749,6 +856,7 @@ impl PlanningProblem {
                     &ALL_INTERVALS,
                     n,
                     arm_extra,
+                    self.layout,
                 )),
                 None,
             ),
@@ -777,12 +885,14 @@ impl PlanningProblem {
                         &[Interval::Grasp],
                         n,
                         &samples,
+                        self.layout,
                     )),
                     Some(Arc::new(SampledGroup::with_extra_samples(
                         base,
                         &ALL_INTERVALS,
                         n,
                         base_extra,
+                        self.layout,
                     ))),
                 )
             }
@@ -884,6 +994,7 @@ impl PlanningProblem {
             ),
             &[Interval::Approach, Interval::Depart],
             self.scenario.discretisation.collision_samples_per_interval,
+            self.layout,
         );
         group.dense_violation_instants(polynomial, self.scenario.discretisation.check_rate_hz)
     }
@@ -1053,7 +1164,10 @@ impl PlanningProblem {
             if obstacle.iter().chain(&own).any(|d| d.value_m < margin) {
                 continue;
             }
-            return Ok(self.assemble_seed(base, tau_g, &qa));
+            // Ranking the IK branches here by the seed's collision shortfall, as the arm
+            // re-seed does, was measured to break case 1 with the stand-in (stage 2 failed,
+            // then stage 5): this seed stays the first collision-free solution.
+            return Ok(self.assemble_seed(base, tau_g, &qa, &qa));
         }
         Err(PlanError::Infeasible(format!(
             "part out of reach: no base pose 0.45-0.85 m around the grasp point {:.3?} lets the arm reach the grasp pose inside the grasping area without collision",
@@ -1159,7 +1273,15 @@ impl PlanningProblem {
         out
     }
 
-    fn assemble_seed(&self, base: BasePath, tau_g: f64, q_grasp: &[f64; DOF]) -> Vec<f64> {
+    /// The seed of [`Self::initial_seed`] for one base path and grasp configuration, the arm
+    /// arriving at `arm_end` (at rest) at T.
+    fn assemble_seed(
+        &self,
+        base: BasePath,
+        tau_g: f64,
+        q_grasp: &[f64; DOF],
+        arm_end: &[f64; DOF],
+    ) -> Vec<f64> {
         let l = &self.layout;
         let sc = &self.scenario;
         let mut x = vec![0.0; l.len()];
@@ -1217,18 +1339,19 @@ impl PlanningProblem {
         x[l.t2()] = t2.max(grasp_duration + 1e-3);
         x[l.t1()] = x[l.t2()] - grasp_duration;
         x[l.sg()] = sg;
-        self.fit_arm(&mut x, tau_g, q_grasp, Some(&arm_rates));
+        self.fit_arm(&mut x, tau_g, q_grasp, Some(&arm_rates), arm_end);
         x
     }
 
     /// Arm polynomials through the grasp configuration at tau_g with `arm_rates` (rad/s) there,
-    /// holding it to the end, at rest at the start; T from `x`.
+    /// at rest at the start and towards `end` (at rest) at T; T from `x`.
     fn fit_arm(
         &self,
         x: &mut [f64],
         tau_g: f64,
         q_grasp: &[f64; DOF],
         arm_rates: Option<&[f64; 6]>,
+        end: &[f64; DOF],
     ) {
         let l = &self.layout;
         let big_t = x[l.duration()];
@@ -1243,7 +1366,7 @@ impl PlanningProblem {
             let conditions = [
                 (tau_g, 0, q_grasp[dof], 100.0),
                 (tau_g, 1, rate * big_t, rate_weight),
-                (1.0, 0, q_grasp[dof], 10.0),
+                (1.0, 0, end[dof], 10.0),
                 (1.0, 1, 0.0, 1.0),
             ];
             let c = fit_polynomial(DEGREES[dof], self.start[dof], &conditions);
@@ -1253,32 +1376,94 @@ impl PlanningProblem {
 
     /// Stage 1 shapes the base path and the timing; the arm is only held to its limits and
     /// rates there, so its configuration at T2 is arbitrary. Before stage 2 the arm is seeded
-    /// again as in the first seed, by IK at the grasp pose from stage 1's base pose at T2, with
-    /// the joint rates that give the TCP twist (S_g n_g, 0). None when IK does not reach.
+    /// again, by IK at the grasp pose from stage 1's base pose at T2: every IK branch
+    /// ([`robot::ARM_IK_STARTS`] and the start configuration as IK starts), each moved by 2 pi
+    /// into the planning ranges, and the arm polynomials fitted through it, either holding it
+    /// to the end or returning to the start configuration at T. The candidate whose trajectory
+    /// collides least (summed shortfall below the margin, [`Self::collision_shortfall`]) is
+    /// the seed: stages 2-4 carry no collision rows and keep the arm near its seed, so a seed
+    /// in collision hands stage 5 a point it cannot leave (crate README, "Stage 5 and its
+    /// seed"). None when IK does not reach.
     fn reseed_arm(&self, x: &[f64]) -> Option<Vec<f64>> {
         let l = &self.layout;
-        let sc = &self.scenario;
         let trajectory = PolynomialTrajectory::from_decision(l, x);
         let t2 = trajectory.timing.t2_s;
         let (q, _) = trajectory.state(t2);
-        let ik_settings = robot::IkSettings {
-            restarts: 8,
+        let mut best: Option<(f64, Vec<f64>)> = None;
+        for q_grasp in self.grasp_configurations([q[0], q[1], q[2]]) {
+            for return_to_start in [false, true] {
+                let mut out = x.to_vec();
+                let end = if return_to_start { self.start } else { q_grasp };
+                self.fit_arm(&mut out, t2 / x[l.duration()], &q_grasp, None, &end);
+                let shortfall = self.collision_shortfall(
+                    &PolynomialTrajectory::from_decision(l, &out),
+                    SEED_SCAN_RATE_HZ,
+                );
+                if best.as_ref().is_none_or(|(b, _)| shortfall < *b) {
+                    best = Some((shortfall, out));
+                }
+            }
+        }
+        best.map(|(_, x)| x)
+    }
+
+    /// The arm configurations of every IK branch that reach the grasp pose from `base_pose`,
+    /// moved into the planning ranges (duplicates within 1 mrad dropped).
+    fn grasp_configurations(&self, base_pose: [f64; 3]) -> Vec<[f64; DOF]> {
+        let sc = &self.scenario;
+        let grasp = sc.grasp_pose_world();
+        let settings = robot::IkSettings {
+            restarts: 0,
             ..Default::default()
         };
-        let grasp = sc.grasp_pose_world();
-        let ik = self
-            .kinematics
-            .model()
-            .solve_arm_ik([q[0], q[1], q[2]], &grasp, &sc.start.arm_rad, &ik_settings)
-            .ok()?;
-        let mut q_grasp = [0.0; DOF];
-        q_grasp.copy_from_slice(ik.as_slice());
-        if !self.wrap_into_planning_ranges(&mut q_grasp) {
-            return None;
+        let mut out: Vec<[f64; DOF]> = Vec::new();
+        for start in std::iter::once(sc.start.arm_rad).chain(robot::ARM_IK_STARTS) {
+            let Ok(ik) = self
+                .kinematics
+                .model()
+                .solve_arm_ik(base_pose, &grasp, &start, &settings)
+            else {
+                continue;
+            };
+            let mut q = [0.0; DOF];
+            q.copy_from_slice(ik.as_slice());
+            if !self.wrap_into_planning_ranges(&mut q) {
+                continue;
+            }
+            let known = out.iter().any(|o| {
+                o.iter()
+                    .zip(&q)
+                    .all(|(a, b): (&f64, &f64)| (a - b).abs() < 1e-3)
+            });
+            if !known {
+                out.push(q);
+            }
         }
-        let mut out = x.to_vec();
-        self.fit_arm(&mut out, t2 / x[l.duration()], &q_grasp, None);
-        Some(out)
+        out
+    }
+
+    /// Integral over the trajectory (grid at `rate_hz`) of the summed shortfall of every
+    /// sphere-obstacle and self distance below the collision margin (m s): how much a seed
+    /// collides.
+    pub fn collision_shortfall(&self, trajectory: &dyn JointTrajectory, rate_hz: f64) -> f64 {
+        let margin = self.scenario.limits.collision_margin_m;
+        let duration = trajectory.duration_s();
+        let steps = ((duration * rate_hz).ceil() as usize).max(1);
+        let dt = duration / steps as f64;
+        (0..=steps)
+            .map(|k| {
+                let (q, _) = trajectory.state(duration * k as f64 / steps as f64);
+                self.kinematics
+                    .with_distance_values(&q, &self.scenario.obstacles, true, |d, _| {
+                        d.obstacle
+                            .iter()
+                            .chain(&d.own)
+                            .map(|v| (margin - v.value_m).max(0.0))
+                            .sum::<f64>()
+                    })
+            })
+            .sum::<f64>()
+            * dt
     }
 
     /// Arm joint rates that, with the base moving at `qd_base`, give the TCP twist

@@ -10,16 +10,28 @@ use crate::parametrisation::DecisionLayout;
 /// Box bounds of the decision vector.
 #[derive(Debug, Clone, PartialEq)]
 pub struct VariableBounds {
-    /// |c_ik| <= this for every coefficient (a joint displacement in rad or m).
+    /// |c_ik| <= this for every block variable (a joint displacement in rad or m), within
+    /// the parametrisation's own bounds ([`DecisionLayout::block_bounds`]).
     pub coefficient_abs: f64,
     pub duration_s: [f64; 2],
     pub sg_mps: [f64; 2],
+}
+
+/// What a program minimises.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Objective {
+    /// T, the paper's objective in every stage.
+    Duration,
+    /// sum_i w_i (x_i - target_i)^2: the feasibility phase of stage 5, which looks for the
+    /// collision-free point nearest the previous stage's result before T is minimised again.
+    Proximal { target: Vec<f64>, weights: Vec<f64> },
 }
 
 pub struct TrajectoryProgram {
     pub layout: DecisionLayout,
     pub groups: Vec<Arc<dyn ConstraintGroup>>,
     bounds: VariableBounds,
+    objective: Objective,
     row_offsets: Vec<usize>,
     /// Per group, per row: the structural columns.
     sparsity: Vec<Vec<Vec<usize>>>,
@@ -52,20 +64,31 @@ impl EvaluationCache {
 }
 
 impl TrajectoryProgram {
-    pub fn new(groups: Vec<Arc<dyn ConstraintGroup>>, bounds: VariableBounds) -> Self {
+    pub fn new(
+        layout: DecisionLayout,
+        groups: Vec<Arc<dyn ConstraintGroup>>,
+        bounds: VariableBounds,
+    ) -> Self {
         let mut row_offsets = vec![0];
         for g in &groups {
             row_offsets.push(row_offsets.last().unwrap() + g.num_rows());
         }
         let sparsity = groups.iter().map(|g| g.sparsity()).collect();
         Self {
-            layout: DecisionLayout::default(),
+            layout,
             groups,
             bounds,
+            objective: Objective::Duration,
             row_offsets,
             sparsity,
             cache: Mutex::default(),
         }
+    }
+
+    /// The same rows with another objective.
+    pub fn with_objective(mut self, objective: Objective) -> Self {
+        self.objective = objective;
+        self
     }
 
     pub fn group_names(&self) -> Vec<String> {
@@ -97,8 +120,7 @@ impl NlpProblem for TrajectoryProgram {
 
     fn variable_bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
         let l = &self.layout;
-        lower[..l.num_coefficients()].fill(-self.bounds.coefficient_abs);
-        upper[..l.num_coefficients()].fill(self.bounds.coefficient_abs);
+        l.block_bounds(self.bounds.coefficient_abs, lower, upper);
         lower[l.duration()] = self.bounds.duration_s[0];
         upper[l.duration()] = self.bounds.duration_s[1];
         lower[l.t1()] = 0.0;
@@ -110,12 +132,28 @@ impl NlpProblem for TrajectoryProgram {
     }
 
     fn objective(&self, x: &[f64]) -> f64 {
-        x[self.layout.duration()]
+        match &self.objective {
+            Objective::Duration => x[self.layout.duration()],
+            Objective::Proximal { target, weights } => x
+                .iter()
+                .zip(target.iter().zip(weights))
+                .map(|(v, (t, w))| w * (v - t) * (v - t))
+                .sum(),
+        }
     }
 
-    fn objective_gradient(&self, _x: &[f64], gradient: &mut [f64]) {
-        gradient.fill(0.0);
-        gradient[self.layout.duration()] = 1.0;
+    fn objective_gradient(&self, x: &[f64], gradient: &mut [f64]) {
+        match &self.objective {
+            Objective::Duration => {
+                gradient.fill(0.0);
+                gradient[self.layout.duration()] = 1.0;
+            }
+            Objective::Proximal { target, weights } => {
+                for (i, g) in gradient.iter_mut().enumerate() {
+                    *g = 2.0 * weights[i] * (x[i] - target[i]);
+                }
+            }
+        }
     }
 
     fn num_constraints(&self) -> usize {

@@ -224,9 +224,14 @@ pub struct SolverSpec {
     pub backend: SolverBackend,
     /// Retry a failed stage with the other backend (counted in the per-stage records).
     pub fallback: bool,
+    /// The budget of every solve (Ipopt iterations; SLSQP gets 3x this many evaluations):
+    /// what makes a plan independent of machine load.
     pub max_iterations: usize,
     /// Constraint violation accepted as feasible (in each row's own units).
     pub constraint_tolerance: f64,
+    /// A safety net only (Ipopt CPU time, SLSQP wall time), far above what the iteration
+    /// budget takes: a solve stopped by it depends on the machine's load, and its record says
+    /// `time_limit`.
     pub max_time_per_stage_s: f64,
     /// Seed for every random choice (no-sequencing seeds, seed perturbations).
     pub seed: u64,
@@ -239,7 +244,7 @@ impl Default for SolverSpec {
             fallback: true,
             max_iterations: 1000,
             constraint_tolerance: 1e-6,
-            max_time_per_stage_s: 30.0,
+            max_time_per_stage_s: 600.0,
             seed: 0,
         }
     }
@@ -270,6 +275,14 @@ pub struct RefinementSpec {
     pub stomp_nodes_per_s: f64,
     pub stomp_nodes_range: [usize; 2],
     pub stomp_settings: crate::stomp::StompSettings,
+    /// Stage 5 first looks for the collision-free point nearest stage 4's result (objective
+    /// a weighted distance, not T), then minimises T from there (crate README).
+    pub stage5_feasibility: bool,
+    /// Largest T of that feasibility phase, as a multiple of stage 4's T.
+    pub feasibility_duration_factor: f64,
+    /// Run the arm re-seeded sequence even when the first one plans, and keep the plan with the
+    /// smaller T (the other's stages go to `retried_stages`).
+    pub both_sequences: bool,
 }
 
 impl Default for RefinementSpec {
@@ -288,6 +301,9 @@ impl Default for RefinementSpec {
                 self_clearance_margin_m: 0.02,
                 ..crate::stomp::StompSettings::default()
             },
+            stage5_feasibility: false,
+            feasibility_duration_factor: 1.5,
+            both_sequences: false,
         }
     }
 }
@@ -512,6 +528,12 @@ impl Scenario {
             r.grasp_window_fraction,
             0.0,
             1.0,
+        )?;
+        in_range(
+            "refinement.feasibility_duration_factor",
+            r.feasibility_duration_factor,
+            1.0,
+            100.0,
         )?;
         in_range(
             "refinement.stomp_nodes_per_s",
