@@ -526,17 +526,10 @@ impl PlanningProblem {
     pub fn solve_sequential(&self) -> Result<PlanOutcome, PlanError> {
         let started = Instant::now();
         let first = self.solve_sequential_until(Stage::Collision)?;
-        if first.succeeded && !self.scenario.refinement.both_sequences {
+        if first.succeeded {
             return Ok(first);
         }
         let mut second = self.solve_sequential_until_with(Stage::Collision, true)?;
-        let duration = |o: &PlanOutcome| o.metrics.as_ref().map_or(f64::INFINITY, |m| m.duration_s);
-        if first.succeeded && (!second.succeeded || duration(&first) <= duration(&second)) {
-            let mut first = first;
-            first.retried_stages = second.stages;
-            first.solve_time_s = started.elapsed().as_secs_f64();
-            return Ok(first);
-        }
         second.retried_stages = first.stages;
         second.solve_time_s = started.elapsed().as_secs_f64();
         Ok(second)

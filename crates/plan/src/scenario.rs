@@ -280,9 +280,6 @@ pub struct RefinementSpec {
     pub stage5_feasibility: bool,
     /// Largest T of that feasibility phase, as a multiple of stage 4's T.
     pub feasibility_duration_factor: f64,
-    /// Run the arm re-seeded sequence even when the first one plans, and keep the plan with the
-    /// smaller T (the other's stages go to `retried_stages`).
-    pub both_sequences: bool,
 }
 
 impl Default for RefinementSpec {
@@ -303,7 +300,6 @@ impl Default for RefinementSpec {
             },
             stage5_feasibility: false,
             feasibility_duration_factor: 1.5,
-            both_sequences: false,
         }
     }
 }
