@@ -328,15 +328,17 @@ impl PlanningProblem {
         };
         let closing = GRIPPER_FULL_OPENING_M - scenario.part.kind.width_at_grasp_m();
         let g = &scenario.goal;
+        let layout = DecisionLayout::default();
         let groups = GroupCatalogue {
-            timing: Arc::new(TimingOrder::new(scenario.grasp_duration_range_s())),
-            start: Arc::new(StartState::new(start)),
+            timing: Arc::new(TimingOrder::new(scenario.grasp_duration_range_s(), layout)),
+            start: Arc::new(StartState::new(start, layout)),
             goal: Arc::new(GoalRegionGroup::new(
                 g.base_xy_m,
                 g.base_yaw_rad,
                 g.position_tolerance_m,
                 g.yaw_tolerance_rad,
                 g.at_rest,
+                layout,
             )),
             nonholonomic: Arc::new(SampledGroup::new(
                 NonHolonomic {
@@ -345,6 +347,7 @@ impl PlanningProblem {
                 },
                 &ALL_INTERVALS,
                 m,
+                layout,
             )),
             base_speed: Arc::new(SampledGroup::new(
                 BaseSpeed {
@@ -352,6 +355,7 @@ impl PlanningProblem {
                 },
                 &ALL_INTERVALS,
                 m,
+                layout,
             )),
             grasp_area: Arc::new(SampledGroup::new(
                 GraspAreaMembership {
@@ -359,6 +363,7 @@ impl PlanningProblem {
                 },
                 &[Interval::Grasp],
                 m,
+                layout,
             )),
             joint_limits: Arc::new(SampledGroup::new(
                 JointLimits {
@@ -367,6 +372,7 @@ impl PlanningProblem {
                 },
                 &ALL_INTERVALS,
                 m,
+                layout,
             )),
             joint_rates: Arc::new(SampledGroup::new(
                 JointRates {
@@ -374,8 +380,9 @@ impl PlanningProblem {
                 },
                 &ALL_INTERVALS,
                 m,
+                layout,
             )),
-            grasp_pose: Arc::new(GraspPose::new(grasp_pose_world, kinematics.clone())),
+            grasp_pose: Arc::new(GraspPose::new(grasp_pose_world, kinematics.clone(), layout)),
             grasp_velocity: Arc::new(SampledGroup::new(
                 GraspVelocity::new(
                     scenario.approach_vector(),
@@ -386,11 +393,13 @@ impl PlanningProblem {
                 ),
                 &[Interval::Grasp],
                 m,
+                layout,
             )),
             uncertainty: Arc::new(UncertaintyThreshold::new(
                 gamma,
                 closing,
                 probability.clone(),
+                layout,
             )),
             collision: Arc::new(SampledGroup::new(
                 CollisionAvoidance::new(
@@ -400,6 +409,7 @@ impl PlanningProblem {
                 ),
                 &ALL_INTERVALS,
                 scenario.discretisation.collision_samples_per_interval,
+                layout,
             )),
         };
         let bounds = VariableBounds {
@@ -416,12 +426,12 @@ impl PlanningProblem {
             bounds,
             start,
             arm_planning_limits_rad: limits_rad,
-            layout: DecisionLayout::default(),
+            layout,
         })
     }
 
     pub fn program(&self, groups: Vec<Arc<dyn ConstraintGroup>>) -> TrajectoryProgram {
-        TrajectoryProgram::new(groups, self.bounds.clone())
+        TrajectoryProgram::new(self.layout, groups, self.bounds.clone())
     }
 
     fn settings(&self) -> SolverSettings {
@@ -799,10 +809,12 @@ impl PlanningProblem {
         let mut bounds = self.bounds.clone();
         let factor = self.scenario.refinement.feasibility_duration_factor;
         bounds.duration_s[1] = (factor * t4).min(bounds.duration_s[1]);
-        let program = TrajectoryProgram::new(groups, bounds).with_objective(Objective::Proximal {
-            target: x4.to_vec(),
-            weights,
-        });
+        let program = TrajectoryProgram::new(self.layout, groups, bounds).with_objective(
+            Objective::Proximal {
+                target: x4.to_vec(),
+                weights,
+            },
+        );
         self.solve_program_with(
             self.scenario.solver.backend,
             stage,
@@ -837,6 +849,7 @@ impl PlanningProblem {
                     &ALL_INTERVALS,
                     n,
                     arm_extra,
+                    self.layout,
                 )),
                 None,
             ),
@@ -865,12 +878,14 @@ impl PlanningProblem {
                         &[Interval::Grasp],
                         n,
                         &samples,
+                        self.layout,
                     )),
                     Some(Arc::new(SampledGroup::with_extra_samples(
                         base,
                         &ALL_INTERVALS,
                         n,
                         base_extra,
+                        self.layout,
                     ))),
                 )
             }
@@ -972,6 +987,7 @@ impl PlanningProblem {
             ),
             &[Interval::Approach, Interval::Depart],
             self.scenario.discretisation.collision_samples_per_interval,
+            self.layout,
         );
         group.dense_violation_instants(polynomial, self.scenario.discretisation.check_rate_hz)
     }
