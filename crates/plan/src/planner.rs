@@ -1159,9 +1159,12 @@ impl PlanningProblem {
             if obstacle.iter().chain(&own).any(|d| d.value_m < margin) {
                 continue;
             }
+            // Ranking the IK branches here by the seed's collision shortfall, as the arm
+            // re-seed does, was measured to break case 1 with the stand-in (stage 2 failed,
+            // then stage 5): this seed stays the first collision-free solution.
             return Ok(self
                 .layout
-                .from_paper(&self.assemble_seed(base, tau_g, &qa)));
+                .from_paper(&self.assemble_seed(base, tau_g, &qa, &qa)));
         }
         Err(PlanError::Infeasible(format!(
             "part out of reach: no base pose 0.45-0.85 m around the grasp point {:.3?} lets the arm reach the grasp pose inside the grasping area without collision",
@@ -1267,7 +1270,15 @@ impl PlanningProblem {
         out
     }
 
-    fn assemble_seed(&self, base: BasePath, tau_g: f64, q_grasp: &[f64; DOF]) -> Vec<f64> {
+    /// The seed of [`Self::initial_seed`] for one base path and grasp configuration, the arm
+    /// arriving at `arm_end` (at rest) at T.
+    fn assemble_seed(
+        &self,
+        base: BasePath,
+        tau_g: f64,
+        q_grasp: &[f64; DOF],
+        arm_end: &[f64; DOF],
+    ) -> Vec<f64> {
         // Seeds are built as the paper's polynomials; `initial_seed` converts them.
         let l = &DecisionLayout::default();
         let sc = &self.scenario;
@@ -1326,27 +1337,14 @@ impl PlanningProblem {
         x[l.t2()] = t2.max(grasp_duration + 1e-3);
         x[l.t1()] = x[l.t2()] - grasp_duration;
         x[l.sg()] = sg;
-        self.fit_arm(l, &mut x, tau_g, q_grasp, Some(&arm_rates));
+        self.fit_arm(l, &mut x, tau_g, q_grasp, Some(&arm_rates), arm_end);
         x
     }
 
     /// Arm polynomials through the grasp configuration at tau_g with `arm_rates` (rad/s) there,
-    /// holding it to the end, at rest at the start; T from `x`, written in layout `l` (fitted
-    /// by B-splines for the flat parametrisation).
+    /// at rest at the start and towards `end` (at rest) at T; T from `x`, written in layout `l`
+    /// (fitted by B-splines for the flat parametrisation).
     fn fit_arm(
-        &self,
-        l: &DecisionLayout,
-        x: &mut [f64],
-        tau_g: f64,
-        q_grasp: &[f64; DOF],
-        arm_rates: Option<&[f64; 6]>,
-    ) {
-        self.fit_arm_to(l, x, tau_g, q_grasp, arm_rates, q_grasp);
-    }
-
-    /// As [`Self::fit_arm`], towards `end` (at rest) at T instead of holding the grasp
-    /// configuration.
-    fn fit_arm_to(
         &self,
         l: &DecisionLayout,
         x: &mut [f64],
@@ -1395,7 +1393,7 @@ impl PlanningProblem {
             for return_to_start in [false, true] {
                 let mut out = x.to_vec();
                 let end = if return_to_start { self.start } else { q_grasp };
-                self.fit_arm_to(l, &mut out, t2 / x[l.duration()], &q_grasp, None, &end);
+                self.fit_arm(l, &mut out, t2 / x[l.duration()], &q_grasp, None, &end);
                 let shortfall = self.collision_shortfall(
                     &PolynomialTrajectory::from_decision(l, &out),
                     SEED_SCAN_RATE_HZ,
