@@ -1,5 +1,6 @@
 //! Time-optimal pick-up-on-the-move trajectories for a mobile manipulator (paper Sec. V):
-//! a polynomial per DOF, constraint groups as objects with exact Jacobians, the five-stage
+//! a polynomial per DOF (or, beside the paper, a differentially flat B-spline base and B-spline
+//! arm: [`flat`]), constraint groups as objects with exact Jacobians, the five-stage
 //! successive refinement and its no-sequencing baseline, two NLP backends behind one trait, an
 //! independent dense check, and the sampled trajectory with the paper's metrics.
 
