@@ -525,45 +525,60 @@ mod tests {
         assert_eq!(traj.to_decision(&layout), x);
     }
 
+    /// Every partial of q and qd at `sample` against central differences, and every column
+    /// with a non-zero difference inside the structure the layout declares for the sample.
+    fn assert_sample_partials(
+        layout: &DecisionLayout,
+        x: &[f64],
+        sample: &SampleTime,
+        label: &str,
+    ) {
+        let s = SampleState::evaluate(layout, x, sample);
+        for dof in 0..DOF {
+            let cols = layout.columns(dof, sample);
+            for velocity in [false, true] {
+                let mut dr_dq = [0.0; DOF];
+                let mut dr_dqd = [0.0; DOF];
+                if velocity {
+                    dr_dqd[dof] = 1.0;
+                } else {
+                    dr_dq[dof] = 1.0;
+                }
+                let mut row = vec![0.0; layout.len()];
+                s.accumulate(layout, &dr_dq, &dr_dqd, &mut row);
+                for (col, analytic) in row.iter().enumerate() {
+                    let h = 1e-6;
+                    let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
+                    xp[col] += h;
+                    xm[col] -= h;
+                    let sp = SampleState::evaluate(layout, &xp, sample);
+                    let sm = SampleState::evaluate(layout, &xm, sample);
+                    let fd = if velocity {
+                        (sp.qd[dof] - sm.qd[dof]) / (2.0 * h)
+                    } else {
+                        (sp.q[dof] - sm.q[dof]) / (2.0 * h)
+                    };
+                    assert!(
+                        (analytic - fd).abs() < 1e-6 * (1.0 + fd.abs()),
+                        "{label} {sample:?} dof {dof} vel {velocity} col {col}: {analytic} vs {fd}"
+                    );
+                    let structural = cols.contains(&col) || layout.time_columns().contains(&col);
+                    assert!(
+                        structural || fd.abs() < 1e-9,
+                        "{label} {sample:?} dof {dof} col {col} missing from the structure"
+                    );
+                }
+            }
+        }
+    }
+
     #[test]
     fn sample_derivatives_match_finite_differences() {
         let mut rng = ChaCha8Rng::seed_from_u64(2);
         let layout = DecisionLayout::default();
         let x = random_decision(&mut rng, &layout);
         for interval in ALL_INTERVALS {
-            let sample = SampleTime::uniform(interval, 3, 7);
-            let s = SampleState::evaluate(&layout, &x, &sample);
-            for dof in 0..DOF {
-                for velocity in [false, true] {
-                    let mut dr_dq = [0.0; DOF];
-                    let mut dr_dqd = [0.0; DOF];
-                    if velocity {
-                        dr_dqd[dof] = 1.0;
-                    } else {
-                        dr_dq[dof] = 1.0;
-                    }
-                    let mut row = vec![0.0; layout.len()];
-                    s.accumulate(&layout, &dr_dq, &dr_dqd, &mut row);
-                    for (col, analytic) in row.iter().enumerate() {
-                        let h = 1e-6;
-                        let mut xp = x.clone();
-                        xp[col] += h;
-                        let mut xm = x.clone();
-                        xm[col] -= h;
-                        let sp = SampleState::evaluate(&layout, &xp, &sample);
-                        let sm = SampleState::evaluate(&layout, &xm, &sample);
-                        let fd = if velocity {
-                            (sp.qd[dof] - sm.qd[dof]) / (2.0 * h)
-                        } else {
-                            (sp.q[dof] - sm.q[dof]) / (2.0 * h)
-                        };
-                        assert!(
-                            (analytic - fd).abs() < 1e-6 * (1.0 + fd.abs()),
-                            "{interval:?} dof {dof} vel {velocity} col {col}: {analytic} vs {fd}"
-                        );
-                    }
-                }
-            }
+            assert_sample_partials(&layout, &x, &SampleTime::uniform(interval, 3, 7), "paper");
         }
     }
 
@@ -603,44 +618,7 @@ mod tests {
                 .flat_map(|&iv| [1, 4, 6].map(|j| SampleTime::uniform(iv, j, 7)))
                 .chain([SampleTime::at_t2(), SampleTime::at_end()]);
             for sample in samples {
-                let s = SampleState::evaluate(&layout, &x, &sample);
-                for dof in 0..DOF {
-                    let cols = layout.columns(dof, &sample);
-                    for velocity in [false, true] {
-                        let mut dr_dq = [0.0; DOF];
-                        let mut dr_dqd = [0.0; DOF];
-                        if velocity {
-                            dr_dqd[dof] = 1.0;
-                        } else {
-                            dr_dq[dof] = 1.0;
-                        }
-                        let mut row = vec![0.0; layout.len()];
-                        s.accumulate(&layout, &dr_dq, &dr_dqd, &mut row);
-                        for (col, analytic) in row.iter().enumerate() {
-                            let h = 1e-6;
-                            let (mut xp, mut xm) = (x.clone(), x.clone());
-                            xp[col] += h;
-                            xm[col] -= h;
-                            let sp = SampleState::evaluate(&layout, &xp, &sample);
-                            let sm = SampleState::evaluate(&layout, &xm, &sample);
-                            let fd = if velocity {
-                                (sp.qd[dof] - sm.qd[dof]) / (2.0 * h)
-                            } else {
-                                (sp.q[dof] - sm.q[dof]) / (2.0 * h)
-                            };
-                            assert!(
-                                (analytic - fd).abs() < 1e-6 * (1.0 + fd.abs()),
-                                "n {n} {sample:?} dof {dof} vel {velocity} col {col}: {analytic} vs {fd}"
-                            );
-                            let structural =
-                                cols.contains(&col) || layout.time_columns().contains(&col);
-                            assert!(
-                                structural || fd.abs() < 1e-9,
-                                "n {n} {sample:?} dof {dof} col {col} missing from the structure"
-                            );
-                        }
-                    }
-                }
+                assert_sample_partials(&layout, &x, &sample, &format!("flat n {n}"));
             }
         }
     }
