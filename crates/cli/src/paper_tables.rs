@@ -102,8 +102,9 @@ fn header(cols: &[&str]) -> Vec<String> {
     cols.iter().map(|c| c.to_string()).collect()
 }
 
-/// Tables I-III from our (sequential, no-sequencing) runs per case 1-6.
-pub fn tables_i_to_iii(ours: &[(Ours, Ours); 6]) -> [Table; 3] {
+/// Tables I-III from our (sequential, no-sequencing) runs per case 1-6, each row naming the
+/// trajectory parametrisation of our runs.
+pub fn tables_i_to_iii(ours: &[(Ours, Ours); 6], parametrisation: &str) -> [Table; 3] {
     let mut t1 = Vec::new();
     let mut t2 = Vec::new();
     let mut t3 = Vec::new();
@@ -115,7 +116,7 @@ pub fn tables_i_to_iii(ours: &[(Ours, Ours); 6]) -> [Table; 3] {
         let pair = |o: &Ours, f: fn(&PlanMetrics) -> f64, d: usize, paper: f64| {
             [o.cell(f, d), format!("{paper:.*}", d)]
         };
-        let mut row = vec![case.clone()];
+        let mut row = vec![case.clone(), parametrisation.to_string()];
         for (k, f) in [
             (|m: &PlanMetrics| m.avg_base_speed_mps) as fn(&PlanMetrics) -> f64,
             |m| m.sg_mps,
@@ -128,7 +129,7 @@ pub fn tables_i_to_iii(ours: &[(Ours, Ours); 6]) -> [Table; 3] {
             row.extend(pair(noseq, f, 2, p1[k].1));
         }
         t1.push(row);
-        let mut row = vec![case.clone()];
+        let mut row = vec![case.clone(), parametrisation.to_string()];
         for (o, (pos, ori)) in [(seq, (p2[0], p2[1])), (noseq, (p2[2], p2[3]))] {
             row.extend([o.cell_sci(|m| m.pose_error_mm), format!("{pos:.2e}")]);
             row.extend([
@@ -143,7 +144,7 @@ pub fn tables_i_to_iii(ours: &[(Ours, Ours); 6]) -> [Table; 3] {
             ]);
         }
         t2.push(row);
-        let mut row = vec![case];
+        let mut row = vec![case, parametrisation.to_string()];
         for (k, (f, d)) in [
             (
                 (|m: &PlanMetrics| m.grasp_time_s) as fn(&PlanMetrics) -> f64,
@@ -161,7 +162,7 @@ pub fn tables_i_to_iii(ours: &[(Ours, Ours); 6]) -> [Table; 3] {
         t3.push(row);
     }
     let sides = |names: &[&str]| -> Vec<String> {
-        let mut h = vec!["case".to_string()];
+        let mut h = vec!["case".to_string(), "parametrisation".to_string()];
         for n in names {
             for method in ["seq", "no-seq"] {
                 h.push(format!("{n} {method}"));
@@ -182,6 +183,7 @@ pub fn tables_i_to_iii(ours: &[(Ours, Ours); 6]) -> [Table; 3] {
             title: "Table II: grasp pose error (position mm; orientation: ours rad, paper as printed) and non-holonomic violation (m), medium sigma",
             header: header(&[
                 "case",
+                "parametrisation",
                 "position seq",
                 "position seq (paper)",
                 "orientation seq",
@@ -207,10 +209,10 @@ pub fn tables_i_to_iii(ours: &[(Ours, Ours); 6]) -> [Table; 3] {
 }
 
 /// Table IV from our (low, high) sigma sequential runs of cases 1, 4, 6.
-pub fn table_iv(ours: &[(Ours, Ours); 3]) -> Table {
+pub fn table_iv(ours: &[(Ours, Ours); 3], parametrisation: &str) -> Table {
     let mut rows = Vec::new();
     for ((case, paper), (low, high)) in PAPER_TABLE_IV.iter().zip(ours) {
-        let mut row = vec![case.to_string()];
+        let mut row = vec![case.to_string(), parametrisation.to_string()];
         for (k, (f, d)) in [
             (
                 (|m: &PlanMetrics| m.avg_base_speed_mps) as fn(&PlanMetrics) -> f64,
@@ -227,7 +229,7 @@ pub fn table_iv(ours: &[(Ours, Ours); 3]) -> Table {
         }
         rows.push(row);
     }
-    let mut h = vec!["case".to_string()];
+    let mut h = vec!["case".to_string(), "parametrisation".to_string()];
     for n in ["S_mb", "S_g", "rho"] {
         for level in ["low", "high"] {
             h.push(format!("{n} {level}"));

@@ -17,7 +17,7 @@ use anyhow::{bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use plan::output::{write_atomically, PlanSummary};
 use plan::probability::SuccessProbability;
-use plan::scenario::PartKind;
+use plan::scenario::{ParametrisationKind, PartKind};
 use plan::Scenario;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -53,6 +53,20 @@ pub struct ReproduceArgs {
     /// Verification rollouts per plan (default 1000; 200 with --quick).
     #[arg(long)]
     rollouts: Option<usize>,
+    /// Trajectory parametrisation of every run (the tables name it in a column): the paper's
+    /// polynomials or the differentially flat base with B-spline arm.
+    #[arg(long, value_parser = ["paper", "flat"], default_value = "paper")]
+    parametrisation: String,
+}
+
+impl ReproduceArgs {
+    fn parametrisation(&self) -> ParametrisationKind {
+        if self.parametrisation == "flat" {
+            ParametrisationKind::Flat
+        } else {
+            ParametrisationKind::Paper
+        }
+    }
 }
 
 /// The paper's three uncertainty levels (SPEC section 3).
@@ -91,21 +105,26 @@ pub struct RunSpec {
     /// None: sequential (successive refinement); Some(n): no sequencing with n seeds.
     pub no_sequencing_seeds: Option<usize>,
     pub joint_rate_radps: f64,
+    /// Absent in run files written before the flat parametrisation: the paper's.
+    #[serde(default)]
+    pub parametrisation: ParametrisationKind,
 }
 
 const PI: f64 = std::f64::consts::PI;
 
 impl RunSpec {
-    fn sequential(case: u8, sigma: SigmaLevel) -> Self {
+    fn sequential(case: u8, sigma: SigmaLevel, parametrisation: ParametrisationKind) -> Self {
         Self {
             case,
             sigma,
             no_sequencing_seeds: None,
             joint_rate_radps: PI,
+            parametrisation,
         }
     }
 
-    /// File stem, e.g. `case1-medium-seq`, `case1-medium-noseq`, `case1-medium-seq-rate4.71`.
+    /// File stem, e.g. `case1-medium-seq`, `case1-medium-noseq`, `case1-medium-seq-rate4.71`,
+    /// `case1-medium-seq-flat`.
     pub fn id(&self) -> String {
         let method = if self.no_sequencing_seeds.is_some() {
             "noseq"
@@ -115,6 +134,9 @@ impl RunSpec {
         let mut id = format!("case{}-{}-{method}", self.case, self.sigma.name());
         if (self.joint_rate_radps - PI).abs() > 1e-9 {
             write!(id, "-rate{:.2}", self.joint_rate_radps).expect("writing to a String");
+        }
+        if self.parametrisation == ParametrisationKind::Flat {
+            id.push_str("-flat");
         }
         id
     }
@@ -129,6 +151,7 @@ impl RunSpec {
         s.uncertainty.sigma_r_m = r;
         s.uncertainty.sigma_phi_rad = phi;
         s.limits.joint_rate_radps = self.joint_rate_radps;
+        s.parametrisation.kind = self.parametrisation;
         if let Some(max) = sg_max_mps {
             s.limits.sg_range_mps[1] = s.limits.sg_range_mps[1].min(max);
         }
@@ -179,24 +202,25 @@ fn fnv(text: &str) -> String {
 /// The runs of the paper's experiments for `cases`: Tables I-III (medium sigma, both
 /// methods), Table IV (low and high sigma, cases 1, 4, 6), Fig. 5 (case 1, joint rates 3 pi
 /// and pi/2).
-pub fn runs_for(cases: &[u8], seeds: usize) -> Vec<RunSpec> {
+pub fn runs_for(cases: &[u8], seeds: usize, parametrisation: ParametrisationKind) -> Vec<RunSpec> {
+    let seq = |c: u8, level| RunSpec::sequential(c, level, parametrisation);
     let mut runs = Vec::new();
     for &c in cases {
-        runs.push(RunSpec::sequential(c, SigmaLevel::Medium));
+        runs.push(seq(c, SigmaLevel::Medium));
         runs.push(RunSpec {
             no_sequencing_seeds: Some(seeds),
-            ..RunSpec::sequential(c, SigmaLevel::Medium)
+            ..seq(c, SigmaLevel::Medium)
         });
     }
     for &c in cases.iter().filter(|c| [1, 4, 6].contains(*c)) {
-        runs.push(RunSpec::sequential(c, SigmaLevel::Low));
-        runs.push(RunSpec::sequential(c, SigmaLevel::High));
+        runs.push(seq(c, SigmaLevel::Low));
+        runs.push(seq(c, SigmaLevel::High));
     }
     if cases.contains(&1) {
         for rate in [3.0 * PI, PI / 2.0] {
             runs.push(RunSpec {
                 joint_rate_radps: rate,
-                ..RunSpec::sequential(1, SigmaLevel::Medium)
+                ..seq(1, SigmaLevel::Medium)
             });
         }
     }
@@ -264,7 +288,7 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
     let model_of = |part: PartKind| models[&format!("{part:?}")].clone();
 
     // 2. rho_sigma surfaces for every (part, sigma) a run needs.
-    let runs = runs_for(&cases, budgets.seeds);
+    let runs = runs_for(&cases, budgets.seeds, args.parametrisation());
     let mut needed: Vec<(PartKind, SigmaLevel)> =
         runs.iter().map(|r| (part_of(r.case), r.sigma)).collect();
     needed.sort_by_key(|(p, s)| (format!("{p:?}"), *s));
@@ -320,10 +344,10 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
     };
 
     // 4. Tables.
-    let seq = |c: u8, level| RunSpec::sequential(c, level);
+    let seq = |c: u8, level| RunSpec::sequential(c, level, args.parametrisation());
     let noseq = |c: u8| RunSpec {
         no_sequencing_seeds: Some(budgets.seeds),
-        ..RunSpec::sequential(c, SigmaLevel::Medium)
+        ..seq(c, SigmaLevel::Medium)
     };
     let medium: [(Ours, Ours); 6] = std::array::from_fn(|i| {
         let c = i as u8 + 1;
@@ -336,8 +360,10 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
             ours(&seq(c, SigmaLevel::High)),
         )
     });
-    let mut tables: Vec<Table> = tables_i_to_iii(&medium).into_iter().collect();
-    tables.push(table_iv(&iv));
+    let mut tables: Vec<Table> = tables_i_to_iii(&medium, &args.parametrisation)
+        .into_iter()
+        .collect();
+    tables.push(table_iv(&iv, &args.parametrisation));
     tables.push(verification_table(&runs, &by_id));
     for t in &tables {
         t.write_csv(&out.join(format!("{}.csv", t.name)))?;
@@ -428,6 +454,7 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
     write_atomically(&out.join("report.md"), report.as_bytes())?;
     let summary = serde_json::json!({
         "quick": args.quick,
+        "parametrisation": args.parametrisation,
         "cases": cases,
         "elapsed_s": elapsed_s,
         "models": models,

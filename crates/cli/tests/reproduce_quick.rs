@@ -38,8 +38,12 @@ fn quick_reproduction_has_every_table_row_figure_and_consistent_verification() {
                 })
                 .to_string()
             );
+            assert_eq!(
+                &r[1], "paper",
+                "{table} row {i}: the parametrisation column"
+            );
             // The paper's value stands beside ours in every pair of columns.
-            for k in (2..r.len()).step_by(2) {
+            for k in (3..r.len()).step_by(2) {
                 assert!(
                     r[k].parse::<f64>().is_ok(),
                     "{table} row {i} paper column {k}"
@@ -48,11 +52,11 @@ fn quick_reproduction_has_every_table_row_figure_and_consistent_verification() {
         }
         // Case 1 ran: its cells are numbers or "failed", the other cases "not run".
         let first = &rows_read[0];
-        assert!((1..first.len())
+        assert!((2..first.len())
             .step_by(2)
             .all(|k| first[k].parse::<f64>().is_ok() || &first[k] == "failed"));
         if table != "table4" {
-            assert_eq!(&rows_read[1][1], "not run");
+            assert_eq!(&rows_read[1][2], "not run");
         }
     }
 
