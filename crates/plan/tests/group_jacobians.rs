@@ -191,18 +191,22 @@ fn kinematic_groups_match_finite_differences() {
         11,
         1e-6,
     );
-    let table = robot::BoxObstacle {
-        name: "table".into(),
-        center_m: [3.2, 4.2, 0.375],
-        yaw_rad: 0.3,
-        half_extents_m: [0.3, 0.3, 0.375],
-    };
-    let c = CollisionAvoidance::new(vec![table], 0.01, kin);
+    let c = CollisionAvoidance::new(vec![table()], 0.01, kin);
     assert_jacobian(
         &SampledGroup::new(c, &ALL_INTERVALS, 3, DecisionLayout::default()),
         12,
         1e-5,
     );
+}
+
+/// A rotated table near the paths of the random decision vectors.
+fn table() -> robot::BoxObstacle {
+    robot::BoxObstacle {
+        name: "table".into(),
+        center_m: [3.2, 4.2, 0.375],
+        yaw_rad: 0.3,
+        half_extents_m: [0.3, 0.3, 0.375],
+    }
 }
 
 fn flat_layout(n: usize) -> DecisionLayout {
@@ -330,13 +334,7 @@ fn every_group_matches_finite_differences_with_the_flat_parametrisation() {
     for (k, (group, tol)) in sampled.iter().enumerate() {
         assert_flat_jacobian(group.as_ref(), &l, 20 + k as u64, *tol);
     }
-    let table = robot::BoxObstacle {
-        name: "table".into(),
-        center_m: [3.2, 4.2, 0.375],
-        yaw_rad: 0.3,
-        half_extents_m: [0.3, 0.3, 0.375],
-    };
-    let c = CollisionAvoidance::new(vec![table], 0.01, kin);
+    let c = CollisionAvoidance::new(vec![table()], 0.01, kin);
     assert_flat_jacobian(&SampledGroup::new(c, &ALL_INTERVALS, 3, l), &l, 40, 1e-5);
     // The B-spline rows are sparse: an approach sample near the start touches none of the
     // control points of the last spans.

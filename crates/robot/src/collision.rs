@@ -443,9 +443,7 @@ impl CollisionModel {
         data: &mut KinematicsData<f64>,
         buffers: &mut DistanceBuffers,
     ) {
-        model.tcp_pose_and_jacobian(q, data);
-        self.fill_centers(data, buffers);
-        self.obstacle_values(obstacles, buffers);
+        self.obstacle_distance_values(model, q, obstacles, data, buffers);
         self.self_values(data, buffers);
     }
 

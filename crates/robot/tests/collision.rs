@@ -101,10 +101,7 @@ fn distance_gradients_match_finite_differences() {
     let mut rng = ChaCha8Rng::seed_from_u64(21);
     let h = 1e-6;
     for _ in 0..10 {
-        let q = JointVector::from_fn(|i, _| match i {
-            0 | 1 => rng.gen_range(-0.5..0.5),
-            _ => rng.gen_range(-3.0..3.0),
-        });
+        let q = random_configuration(&mut rng);
         let eval = |q: &JointVector<f64>, data: &mut robot::KinematicsData<f64>| {
             let mut out = Vec::new();
             spheres.obstacle_distances(&model, q, &obstacles, data, &mut out);
@@ -169,6 +166,14 @@ fn bad_collision_files_name_the_problem() {
     assert!(e.to_string().contains("radius_m = -1"), "{e}");
 }
 
+/// Base within 0.5 m of the origin, arm joints anywhere in +-3 rad.
+fn random_configuration(rng: &mut ChaCha8Rng) -> JointVector<f64> {
+    JointVector::from_fn(|i, _| match i {
+        0 | 1 => rng.gen_range(-0.5..0.5),
+        _ => rng.gen_range(-3.0..3.0),
+    })
+}
+
 #[test]
 fn clearance_agrees_with_the_row_functions() {
     let model = RobotModel::builtin();
@@ -178,10 +183,7 @@ fn clearance_agrees_with_the_row_functions() {
     let mut rng = ChaCha8Rng::seed_from_u64(22);
     let margin = 0.05;
     for _ in 0..200 {
-        let q = JointVector::from_fn(|i, _| match i {
-            0 | 1 => rng.gen_range(-0.5..0.5),
-            _ => rng.gen_range(-3.0..3.0),
-        });
+        let q = random_configuration(&mut rng);
         let (mut obs, mut own) = (Vec::new(), Vec::new());
         spheres.obstacle_distances(&model, &q, &obstacles, &mut data, &mut obs);
         spheres.self_distances(&model, &q, &mut data, &mut own);
@@ -254,10 +256,7 @@ fn distance_values_and_gradients_on_demand_match_the_per_pair_formula() {
     let mut buffers = robot::DistanceBuffers::default();
     let mut rng = ChaCha8Rng::seed_from_u64(5);
     for _ in 0..5 {
-        let q = JointVector::from_fn(|i, _| match i {
-            0 | 1 => rng.gen_range(-0.5..0.5),
-            _ => rng.gen_range(-3.0..3.0),
-        });
+        let q = random_configuration(&mut rng);
         let (mut obs, mut own) = (Vec::new(), Vec::new());
         spheres.obstacle_distances(&model, &q, &obstacles, &mut data, &mut obs);
         spheres.self_distances(&model, &q, &mut data, &mut own);
