@@ -14,9 +14,11 @@ use anyhow::{bail, Context, Result};
 use plan::kinematics::Kinematics;
 use plan::planner::StageRecord;
 use plan::probability::{LogisticStandIn, SuccessProbability};
-use plan::scenario::SolverBackend;
+use plan::scenario::{ArmCollisionScope, ParametrisationKind, SolverBackend};
 use plan::{PlanningProblem, Scenario};
 use serde::Serialize;
+
+use crate::bench_stomp::thread_cpu_time_s;
 
 #[derive(clap::Args)]
 pub struct PlanBenchArgs {
@@ -35,6 +37,13 @@ pub struct PlanBenchArgs {
     /// Primary backend (default: the scenario's).
     #[arg(long, value_parser = ["ipopt", "slsqp"])]
     backend: Option<String>,
+    /// Trajectory parametrisation (default: the scenario's).
+    #[arg(long, value_parser = ["paper", "flat"])]
+    parametrisation: Option<String>,
+    /// Scope of the arm's collision rows in stage 5 (default: the scenario's
+    /// refinement.stage5_arm_collisions).
+    #[arg(long, value_parser = ["all_intervals", "grasp_window"])]
+    stage5_arm_collisions: Option<String>,
 }
 
 #[derive(Serialize)]
@@ -60,6 +69,10 @@ struct CaseFigures {
     /// Median wall time of `solve_sequential` over the repetitions (seed, stages, retries, check).
     planning_time_s: f64,
     planning_time_runs_s: Vec<f64>,
+    /// Median CPU time of the planning thread over the repetitions (the figure of the one-core
+    /// target; wall time depends on the machine's load).
+    planning_cpu_s: f64,
+    planning_cpu_runs_s: Vec<f64>,
     /// Sum of the stage records' solve times (both sequences when the retry ran, and the
     /// grasp-window stage 5 that fell back).
     stages_time_s: f64,
@@ -85,6 +98,8 @@ struct PlanBenchReport {
     cases: Vec<CaseFigures>,
     /// Median over the cases of their median planning time.
     median_planning_time_s: f64,
+    /// Median over the cases of their median planning CPU time.
+    median_planning_cpu_s: f64,
 }
 
 fn median(values: &[f64]) -> f64 {
@@ -123,6 +138,20 @@ fn bench_case(args: &PlanBenchArgs, case: u32) -> Result<CaseFigures> {
             SolverBackend::Ipopt
         };
     }
+    if let Some(p) = &args.parametrisation {
+        scenario.parametrisation.kind = if p == "flat" {
+            ParametrisationKind::Flat
+        } else {
+            ParametrisationKind::Paper
+        };
+    }
+    if let Some(scope) = &args.stage5_arm_collisions {
+        scenario.refinement.stage5_arm_collisions = if scope == "grasp_window" {
+            ArmCollisionScope::GraspWindow
+        } else {
+            ArmCollisionScope::AllIntervals
+        };
+    }
     let kinematics = Kinematics::for_scenario(&scenario.robot)
         .context("loading the robot (scenario field robot)")?;
     let probability: Arc<dyn SuccessProbability> =
@@ -130,12 +159,15 @@ fn bench_case(args: &PlanBenchArgs, case: u32) -> Result<CaseFigures> {
     let problem = PlanningProblem::new(scenario, kinematics, probability)
         .with_context(|| format!("case {case}: building the planning problem"))?;
     let mut runs = Vec::new();
+    let mut cpu_runs = Vec::new();
     let mut last = None;
     for _ in 0..args.repeats {
         let t = Instant::now();
+        let cpu = thread_cpu_time_s();
         let outcome = problem
             .solve_sequential()
             .with_context(|| format!("case {case}: planning"))?;
+        cpu_runs.push(thread_cpu_time_s() - cpu);
         runs.push(t.elapsed().as_secs_f64());
         last = Some(outcome);
     }
@@ -168,6 +200,8 @@ fn bench_case(args: &PlanBenchArgs, case: u32) -> Result<CaseFigures> {
         check_passed: outcome.check.as_ref().is_some_and(|c| c.passed),
         planning_time_s,
         planning_time_runs_s: runs,
+        planning_cpu_s: median(&cpu_runs),
+        planning_cpu_runs_s: cpu_runs,
         stages_time_s,
         stomp_time_s,
         other_time_s: planning_time_s - stages_time_s - stomp_time_s,
@@ -203,6 +237,7 @@ pub fn run(args: PlanBenchArgs) -> Result<()> {
         median_planning_time_s: median(
             &cases.iter().map(|c| c.planning_time_s).collect::<Vec<_>>(),
         ),
+        median_planning_cpu_s: median(&cases.iter().map(|c| c.planning_cpu_s).collect::<Vec<_>>()),
         cases,
     };
     if args.json {
@@ -214,8 +249,17 @@ pub fn run(args: PlanBenchArgs) -> Result<()> {
         report.threads, report.repeats
     );
     println!(
-        "{:>4} {:>7} {:>9} {:>6} {:>10} {:>8} {:>8} {:>8} {:>6}  stage times (s)",
-        "case", "planned", "T (s)", "check", "time (s)", "NLP (s)", "STOMP", "other", "iters"
+        "{:>4} {:>7} {:>9} {:>6} {:>10} {:>8} {:>8} {:>8} {:>8} {:>6}  stage times (s)",
+        "case",
+        "planned",
+        "T (s)",
+        "check",
+        "time (s)",
+        "CPU (s)",
+        "NLP (s)",
+        "STOMP",
+        "other",
+        "iters"
     );
     for c in &report.cases {
         let stages: Vec<String> = c
@@ -225,12 +269,13 @@ pub fn run(args: PlanBenchArgs) -> Result<()> {
             .map(|s| format!("{:.2}", s.solve_time_s))
             .collect();
         println!(
-            "{:>4} {:>7} {:>9} {:>6} {:>10.3} {:>8.3} {:>8.3} {:>8.3} {:>6}  {}{}",
+            "{:>4} {:>7} {:>9} {:>6} {:>10.3} {:>8.3} {:>8.3} {:>8.3} {:>8.3} {:>6}  {}{}",
             c.case,
             c.planned,
             c.duration_s.map_or("-".into(), |t| format!("{t:.2}")),
             c.check_passed,
             c.planning_time_s,
+            c.planning_cpu_s,
             c.stages_time_s,
             c.stomp_time_s,
             c.other_time_s,
@@ -244,8 +289,8 @@ pub fn run(args: PlanBenchArgs) -> Result<()> {
         );
     }
     println!(
-        "median planning time over the cases: {:.3} s",
-        report.median_planning_time_s
+        "median planning time over the cases: {:.3} s wall, {:.3} s CPU",
+        report.median_planning_time_s, report.median_planning_cpu_s
     );
     Ok(())
 }

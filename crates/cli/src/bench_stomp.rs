@@ -139,7 +139,7 @@ fn file_source(path: &PathBuf) -> Result<Source> {
 }
 
 /// CPU time consumed by the calling thread (s).
-fn thread_cpu_time_s() -> f64 {
+pub(crate) fn thread_cpu_time_s() -> f64 {
     let mut t = libc::timespec {
         tv_sec: 0,
         tv_nsec: 0,
