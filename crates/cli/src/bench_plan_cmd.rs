@@ -42,7 +42,7 @@ pub struct PlanBenchArgs {
     parametrisation: Option<String>,
     /// Scope of the arm's collision rows in stage 5 (default: the scenario's
     /// refinement.stage5_arm_collisions).
-    #[arg(long, value_parser = ["all_intervals", "grasp_window"])]
+    #[arg(long, value_parser = ["all_intervals", "grasp_window", "grasp_window_fallback"])]
     stage5_arm_collisions: Option<String>,
 }
 
@@ -87,8 +87,12 @@ struct CaseFigures {
     stages: Vec<StageFigures>,
     /// Stages of the first sequence when the arm re-seeded retry ran.
     retried_stages: Vec<StageFigures>,
-    /// The grasp-window stage 5 that was tried first and did not give the plan.
+    /// The grasp-window stage 5 that was tried and did not give the plan.
     grasp_window_stage: Option<StageFigures>,
+    /// Which stage 5 gave the result (`all_intervals` or `grasp_window`).
+    stage5_arm_collisions: ArmCollisionScope,
+    /// The all-intervals stage 5 tried first when the grasp window then gave the plan.
+    all_intervals_stage: Option<StageFigures>,
 }
 
 #[derive(Serialize)]
@@ -146,10 +150,10 @@ fn bench_case(args: &PlanBenchArgs, case: u32) -> Result<CaseFigures> {
         };
     }
     if let Some(scope) = &args.stage5_arm_collisions {
-        scenario.refinement.stage5_arm_collisions = if scope == "grasp_window" {
-            ArmCollisionScope::GraspWindow
-        } else {
-            ArmCollisionScope::AllIntervals
+        scenario.refinement.stage5_arm_collisions = match scope.as_str() {
+            "grasp_window" => ArmCollisionScope::GraspWindow,
+            "grasp_window_fallback" => ArmCollisionScope::GraspWindowFallback,
+            _ => ArmCollisionScope::AllIntervals,
         };
     }
     let kinematics = Kinematics::for_scenario(&scenario.robot)
@@ -179,6 +183,7 @@ fn bench_case(args: &PlanBenchArgs, case: u32) -> Result<CaseFigures> {
             .iter()
             .chain(&outcome.retried_stages)
             .chain(window.map(|w| &w.stage))
+            .chain(&outcome.all_intervals_stage)
     };
     let stages_time_s: f64 = records().map(|s| s.solve_time_s).sum();
     let iterations = records()
@@ -210,6 +215,8 @@ fn bench_case(args: &PlanBenchArgs, case: u32) -> Result<CaseFigures> {
         retried_stages: stage_figures(&outcome.retried_stages),
         grasp_window_stage: window
             .and_then(|w| stage_figures(std::slice::from_ref(&w.stage)).pop()),
+        stage5_arm_collisions: outcome.stage5_arm_collisions,
+        all_intervals_stage: stage_figures(outcome.all_intervals_stage.as_slice()).pop(),
     })
 }
 

@@ -41,7 +41,7 @@ pub struct PlanArgs {
     no_stomp: bool,
     /// Scope of the arm's collision rows in stage 5 (overrides the scenario's
     /// refinement.stage5_arm_collisions).
-    #[arg(long, value_parser = ["all_intervals", "grasp_window"])]
+    #[arg(long, value_parser = ["all_intervals", "grasp_window", "grasp_window_fallback"])]
     stage5_arm_collisions: Option<String>,
     /// Trajectory parametrisation (overrides the scenario's parametrisation.kind): the paper's
     /// polynomials or the differentially flat base with B-spline arm.
@@ -76,10 +76,10 @@ pub fn run(args: PlanArgs) -> Result<()> {
         scenario.refinement.stomp = false;
     }
     if let Some(scope) = &args.stage5_arm_collisions {
-        scenario.refinement.stage5_arm_collisions = if scope == "grasp_window" {
-            ArmCollisionScope::GraspWindow
-        } else {
-            ArmCollisionScope::AllIntervals
+        scenario.refinement.stage5_arm_collisions = match scope.as_str() {
+            "grasp_window" => ArmCollisionScope::GraspWindow,
+            "grasp_window_fallback" => ArmCollisionScope::GraspWindowFallback,
+            _ => ArmCollisionScope::AllIntervals,
         };
     }
     if let Some(p) = &args.parametrisation {

@@ -238,6 +238,10 @@ pub struct PlanSummary {
     /// not give the plan and stage 5 ran again with every collision row.
     #[serde(default)]
     pub grasp_window: Option<crate::planner::GraspWindowAttempt>,
+    /// With `grasp_window_fallback`: the all-intervals stage 5 tried first, when it gave no
+    /// plan and the grasp window then did.
+    #[serde(default)]
+    pub all_intervals_stage: Option<crate::planner::StageRecord>,
     /// STOMP on the free segments: per segment cost, joint-space path length, peak joint rate
     /// and obstacle clearance before and after, and time; `null` with `--no-stomp`.
     #[serde(default)]
@@ -288,6 +292,7 @@ impl PlanSummary {
             probability_model: model.to_string(),
             stage5_arm_collisions: outcome.stage5_arm_collisions,
             grasp_window: outcome.grasp_window.clone(),
+            all_intervals_stage: outcome.all_intervals_stage.clone(),
             stomp: outcome.stomp.clone(),
             parametrisation: outcome
                 .trajectory

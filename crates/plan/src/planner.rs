@@ -180,6 +180,10 @@ pub struct PlanOutcome {
     /// not give the plan and stage 5 was solved again with every collision row.
     #[serde(default)]
     pub grasp_window: Option<GraspWindowAttempt>,
+    /// With `grasp_window_fallback`: the all-intervals stage 5 that was tried first and did
+    /// not give the plan, when the grasp window then did.
+    #[serde(default)]
+    pub all_intervals_stage: Option<StageRecord>,
 }
 
 /// A grasp-window stage 5 that did not give the plan: why, so the fallback is explained.
@@ -598,79 +602,50 @@ impl PlanningProblem {
             return Ok(self.finish(method, stages, &x, None, started));
         }
         let refinement = &self.scenario.refinement;
-        let mut window_attempt = None;
         // Without STOMP nothing would clear the free segments, so the window needs it.
-        if refinement.stomp && refinement.stage5_arm_collisions == ArmCollisionScope::GraspWindow {
-            let (mut record, mut x5, mut arm_extra) =
-                self.solve_collision_stage(ArmCollisionScope::GraspWindow, &x, &[], None);
-            let mut round = 0;
-            window_attempt = loop {
-                if !record.converged {
-                    break Some(GraspWindowAttempt {
-                        stage: record,
-                        duration_s: None,
-                        stomp: None,
-                        failed_groups: Vec::new(),
-                        stomp_rounds: round,
-                    });
-                }
-                let polynomial = PolynomialTrajectory::from_decision(&self.layout, &x5);
-                let (spliced, stomp) = self.refine_after_stages(&polynomial);
-                let mut with_window = stages.clone();
-                with_window.push(record.clone());
-                let mut outcome = self.finish(method, with_window, &x5, Some(spliced), started);
-                outcome.stomp = stomp;
-                outcome.stage5_arm_collisions = ArmCollisionScope::GraspWindow;
+        let window = refinement.stomp;
+        match refinement.stage5_arm_collisions {
+            ArmCollisionScope::GraspWindow if window => {
+                let attempt = match self.grasp_window_stage(method, &stages, &x, started) {
+                    Ok(planned) => return Ok(planned),
+                    Err(attempt) => attempt,
+                };
+                let mut outcome = self.all_intervals_stage(method, stages, &x, started);
+                outcome.grasp_window = Some(*attempt);
+                Ok(outcome)
+            }
+            ArmCollisionScope::GraspWindowFallback if window => {
+                let outcome = self.all_intervals_stage(method, stages.clone(), &x, started);
                 if outcome.succeeded {
                     return Ok(outcome);
                 }
-                // Where STOMP left the arm colliding on the free segments, the arm rows take
-                // over: those instants become collision samples and stage 5 is solved again
-                // from its own result (SLSQP first, as in the sample refinement).
-                let instants = self.free_segment_collision_instants(
-                    &PolynomialTrajectory::from_decision(&self.layout, &x5),
-                );
-                if round < MAX_STOMP_ROUNDS && !instants.is_empty() {
-                    round += 1;
-                    arm_extra.extend(instants);
-                    let (next_record, next_x, used) = self.solve_collision_stage(
-                        ArmCollisionScope::GraspWindow,
-                        &x5,
-                        &arm_extra,
-                        Some(SolverBackend::Slsqp),
-                    );
-                    let mut merged = next_record;
-                    let mut attempts = std::mem::take(&mut record.attempts);
-                    attempts.append(&mut merged.attempts);
-                    merged.attempts = attempts;
-                    merged.solve_time_s += record.solve_time_s;
-                    record = merged;
-                    x5 = next_x;
-                    arm_extra = used;
-                    continue;
+                match self.grasp_window_stage(method, &stages, &x, started) {
+                    Ok(mut planned) => {
+                        planned.all_intervals_stage = outcome.stages.last().cloned();
+                        Ok(planned)
+                    }
+                    Err(attempt) => {
+                        let mut outcome = outcome;
+                        outcome.grasp_window = Some(*attempt);
+                        Ok(outcome)
+                    }
                 }
-                let failed_groups = outcome
-                    .check
-                    .as_ref()
-                    .map(|c| {
-                        c.groups
-                            .iter()
-                            .filter(|g| !g.passed)
-                            .map(|g| (g.group.clone(), g.max_violation))
-                            .collect()
-                    })
-                    .unwrap_or_default();
-                break Some(GraspWindowAttempt {
-                    stage: record,
-                    duration_s: Some(polynomial.timing.duration_s),
-                    stomp: outcome.stomp.take(),
-                    failed_groups,
-                    stomp_rounds: round,
-                });
-            };
+            }
+            _ => Ok(self.all_intervals_stage(method, stages, &x, started)),
         }
+    }
+
+    /// Stage 5 with every arm collision row from stage 4's result `x4`, then STOMP on its
+    /// free segments (kept when the spliced trajectory passes the check).
+    fn all_intervals_stage(
+        &self,
+        method: &str,
+        mut stages: Vec<StageRecord>,
+        x4: &[f64],
+        started: Instant,
+    ) -> PlanOutcome {
         let (record, x5, _) =
-            self.solve_collision_stage(ArmCollisionScope::AllIntervals, &x, &[], None);
+            self.solve_collision_stage(ArmCollisionScope::AllIntervals, x4, &[], None);
         stages.push(record);
         let converged = stages.last().is_some_and(|r| r.converged);
         let mut spliced = None;
@@ -684,8 +659,85 @@ impl PlanningProblem {
         let mut outcome = self.finish(method, stages, &x5, spliced, started);
         outcome.stomp = stomp;
         outcome.stage5_arm_collisions = ArmCollisionScope::AllIntervals;
-        outcome.grasp_window = window_attempt;
-        Ok(outcome)
+        outcome
+    }
+
+    /// Stage 5 with the arm's collision rows on the grasp window from stage 4's result `x4`,
+    /// STOMP on the free segments, and up to [`MAX_STOMP_ROUNDS`] rounds that move the
+    /// instants where STOMP left the arm colliding into the arm rows. `Ok` is a plan that
+    /// passed the check; `Err` says why the window gave none.
+    fn grasp_window_stage(
+        &self,
+        method: &str,
+        stages: &[StageRecord],
+        x4: &[f64],
+        started: Instant,
+    ) -> Result<PlanOutcome, Box<GraspWindowAttempt>> {
+        let (mut record, mut x5, mut arm_extra) =
+            self.solve_collision_stage(ArmCollisionScope::GraspWindow, x4, &[], None);
+        let mut round = 0;
+        loop {
+            if !record.converged {
+                return Err(Box::new(GraspWindowAttempt {
+                    stage: record,
+                    duration_s: None,
+                    stomp: None,
+                    failed_groups: Vec::new(),
+                    stomp_rounds: round,
+                }));
+            }
+            let polynomial = PolynomialTrajectory::from_decision(&self.layout, &x5);
+            let (spliced, stomp) = self.refine_after_stages(&polynomial);
+            let mut with_window = stages.to_vec();
+            with_window.push(record.clone());
+            let mut outcome = self.finish(method, with_window, &x5, Some(spliced), started);
+            outcome.stomp = stomp;
+            outcome.stage5_arm_collisions = ArmCollisionScope::GraspWindow;
+            if outcome.succeeded {
+                return Ok(outcome);
+            }
+            // Where STOMP left the arm colliding on the free segments, the arm rows take
+            // over: those instants become collision samples and stage 5 is solved again
+            // from its own result (SLSQP first, as in the sample refinement).
+            let instants = self.free_segment_collision_instants(&polynomial);
+            if round < MAX_STOMP_ROUNDS && !instants.is_empty() {
+                round += 1;
+                arm_extra.extend(instants);
+                let (next_record, next_x, used) = self.solve_collision_stage(
+                    ArmCollisionScope::GraspWindow,
+                    &x5,
+                    &arm_extra,
+                    Some(SolverBackend::Slsqp),
+                );
+                let mut merged = next_record;
+                let mut attempts = std::mem::take(&mut record.attempts);
+                attempts.append(&mut merged.attempts);
+                merged.attempts = attempts;
+                merged.solve_time_s += record.solve_time_s;
+                record = merged;
+                x5 = next_x;
+                arm_extra = used;
+                continue;
+            }
+            let failed_groups = outcome
+                .check
+                .as_ref()
+                .map(|c| {
+                    c.groups
+                        .iter()
+                        .filter(|g| !g.passed)
+                        .map(|g| (g.group.clone(), g.max_violation))
+                        .collect()
+                })
+                .unwrap_or_default();
+            return Err(Box::new(GraspWindowAttempt {
+                stage: record,
+                duration_s: Some(polynomial.timing.duration_s),
+                stomp: outcome.stomp.take(),
+                failed_groups,
+                stomp_rounds: round,
+            }));
+        }
     }
 
     /// Stage 5 with the arm's collision rows on `scope`, with sample refinement: the clearance
@@ -708,7 +760,9 @@ impl PlanningProblem {
         let stage = Stage::Collision;
         let name = match scope {
             ArmCollisionScope::AllIntervals => "Collision".to_string(),
-            ArmCollisionScope::GraspWindow => "Collision(grasp_window)".to_string(),
+            ArmCollisionScope::GraspWindow | ArmCollisionScope::GraspWindowFallback => {
+                "Collision(grasp_window)".to_string()
+            }
         };
         let rate = self.scenario.discretisation.check_rate_hz;
         let (mut arm_extra, mut base_extra) = (arm_extra.to_vec(), Vec::new());
@@ -855,7 +909,7 @@ impl PlanningProblem {
                 )),
                 None,
             ),
-            ArmCollisionScope::GraspWindow => {
+            ArmCollisionScope::GraspWindow | ArmCollisionScope::GraspWindowFallback => {
                 // The window: the last fraction f of [0, T1] and the first f of [T2, T], at
                 // the collision rows' density.
                 let f = self.scenario.refinement.grasp_window_fraction;
@@ -1058,6 +1112,7 @@ impl PlanningProblem {
             stomp: None,
             stage5_arm_collisions: self.scenario.refinement.stage5_arm_collisions,
             grasp_window: None,
+            all_intervals_stage: None,
         }
     }
 

@@ -294,6 +294,9 @@ pub enum ArmCollisionScope {
     /// then make the free arm segments collision-free, and the independent check on the spliced
     /// trajectory decides; when it fails, stage 5 is solved again with `all_intervals`.
     GraspWindow,
+    /// The same two stage-5 attempts in the other order: `all_intervals` first, and the grasp
+    /// window only when that gives no plan (crate README, "Planning time").
+    GraspWindowFallback,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -320,7 +323,10 @@ impl Default for RefinementSpec {
     fn default() -> Self {
         Self {
             stomp: true,
-            stage5_arm_collisions: ArmCollisionScope::GraspWindow,
+            // Measured on the six cases of both parametrisations (crate README, "Planning
+            // time"): the window tried first rarely gave the plan and a failed attempt cost
+            // 10-60 CPU-s, so it runs only when all intervals give no plan.
+            stage5_arm_collisions: ArmCollisionScope::GraspWindowFallback,
             grasp_window_fraction: 0.1,
             stomp_nodes_per_s: 5.0,
             stomp_nodes_range: [12, 60],
