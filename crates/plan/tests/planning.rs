@@ -7,6 +7,7 @@ use std::sync::Arc;
 use plan::check::check_trajectory;
 use plan::kinematics::Kinematics;
 use plan::probability::LogisticStandIn;
+use plan::scenario::ArmCollisionScope;
 use plan::trajectory::JointTrajectory;
 use plan::{PlanError, PlanningProblem, Scenario, Stage};
 
@@ -175,6 +176,17 @@ fn case1_plan_passes_the_independent_check() {
         "{:?}",
         outcome.check.map(|c| c.failed_groups().join(","))
     );
+    // The default stage-5 order tries every collision row first; they plan case 1, so the
+    // grasp window never ran (with the window first it ran and fell back).
+    assert_eq!(
+        p.scenario.refinement.stage5_arm_collisions,
+        ArmCollisionScope::GraspWindowFallback
+    );
+    assert_eq!(
+        outcome.stage5_arm_collisions,
+        ArmCollisionScope::AllIntervals
+    );
+    assert!(outcome.grasp_window.is_none() && outcome.all_intervals_stage.is_none());
     // The emitted trajectory is the spliced one (STOMP on the free segments): it is what
     // passes the check, and it keeps the polynomial's states at 0, T1, T2 and T and on the
     // whole grasp segment.
