@@ -539,9 +539,12 @@ impl PlanningProblem {
     /// stage 1 (see [`PlanningProblem::solve_sequential_until_with`]); the outcome then carries
     /// the first sequence's stages in `retried_stages` and its solve time includes both.
     /// Neither variant plans every case (measured: the README).
+    ///
+    /// With `grasp_window_fallback` the grasp window runs in the retry only: in the twelve
+    /// measured runs it never rescued a first sequence (crate README, "Planning time").
     pub fn solve_sequential(&self) -> Result<PlanOutcome, PlanError> {
         let started = Instant::now();
-        let first = self.solve_sequential_until(Stage::Collision)?;
+        let first = self.sequence(Stage::Collision, false, false)?;
         if first.succeeded {
             return Ok(first);
         }
@@ -573,6 +576,17 @@ impl PlanningProblem {
         &self,
         last: Stage,
         reseed_arm: bool,
+    ) -> Result<PlanOutcome, PlanError> {
+        self.sequence(last, reseed_arm, true)
+    }
+
+    /// One sequence; `last_resort` says whether no retry follows it, which a
+    /// `grasp_window_fallback` stage 5 needs before it tries the window.
+    fn sequence(
+        &self,
+        last: Stage,
+        reseed_arm: bool,
+        last_resort: bool,
     ) -> Result<PlanOutcome, PlanError> {
         let started = Instant::now();
         let mut x = self.initial_seed()?;
@@ -614,7 +628,7 @@ impl PlanningProblem {
                 outcome.grasp_window = Some(*attempt);
                 Ok(outcome)
             }
-            ArmCollisionScope::GraspWindowFallback if window => {
+            ArmCollisionScope::GraspWindowFallback if window && last_resort => {
                 let outcome = self.all_intervals_stage(method, stages.clone(), &x, started);
                 if outcome.succeeded {
                     return Ok(outcome);
