@@ -11,6 +11,7 @@ mod model_cache;
 mod paper_tables;
 mod pipeline;
 mod plan_cmd;
+mod planner_args;
 mod probability_cmd;
 mod reproduce_cmd;
 mod robot_cmd;
@@ -18,6 +19,7 @@ mod sampling_cmd;
 mod simulate_cmd;
 mod success_model;
 mod topdown_plot;
+mod tradeoff_cmd;
 mod verify_cmd;
 
 use clap::{Parser, Subcommand};
@@ -49,6 +51,9 @@ enum Command {
     Sampling(sampling_cmd::SamplingArgs),
     /// Plan a time-optimal pick-up trajectory for a scenario (successive refinement).
     Plan(plan_cmd::PlanArgs),
+    /// Trajectory time against the required success probability gamma (one plan per gamma;
+    /// CSV, PNG and JSON; resumable).
+    Tradeoff(tradeoff_cmd::TradeoffArgs),
     /// Replay a planned trajectory in the physics simulator against part offsets drawn from its sigma.
     Verify(verify_cmd::VerifyArgs),
     /// The paper's case 1 end to end: learn (or reuse) the P1 model, plan, verify in physics,
@@ -76,6 +81,7 @@ fn main() {
         Command::Probability(args) => probability_cmd::run(args),
         Command::Sampling(args) => sampling_cmd::run(args),
         Command::Plan(args) => plan_cmd::run(args),
+        Command::Tradeoff(args) => tradeoff_cmd::run(args),
         Command::Verify(args) => verify_cmd::run(args),
         Command::Demo(args) => demo_cmd::run(args),
         Command::Reproduce(args) => reproduce_cmd::run(args),

@@ -168,3 +168,13 @@ pub fn spinner(label: &str) -> ProgressBar {
     bar.enable_steady_tick(std::time::Duration::from_millis(200));
     bar
 }
+
+/// FNV-1a hash of a run's inputs, as 16 hex digits: results are reused when it matches.
+pub fn content_hash(bytes: impl AsRef<[u8]>) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for &b in bytes.as_ref() {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    format!("{h:016x}")
+}

@@ -1,56 +1,26 @@
 //! `movegrasp plan`: time-optimal pick-up trajectory for a scenario file.
 
 use std::path::PathBuf;
-use std::sync::Arc;
 
 use anyhow::{bail, Context, Result};
 use plan::kinematics::Kinematics;
 use plan::output::{
     write_atomically, PlanSummary, SampledTrajectory, TrajectoryFile, TRAJECTORY_FILE_VERSION,
 };
-use plan::probability::{LogisticStandIn, SuccessProbability};
-use plan::scenario::{ArmCollisionScope, ParametrisationKind, SolverBackend};
-use plan::{PlanError, PlanningProblem, Scenario};
+use plan::{PlanError, PlanningProblem};
 
-use crate::success_model::LearnedSurface;
+use crate::planner_args::ScenarioArgs;
 
 #[derive(clap::Args)]
 pub struct PlanArgs {
-    /// Scenario file (TOML, see assets/scenarios/).
-    #[arg(long)]
-    scenario: PathBuf,
-    /// Learned probability model of the scenario's part (from `movegrasp learn`); without it the
-    /// planner uses an analytic stand-in for rho_sigma, named as such in every summary.
-    #[arg(long)]
-    model: Option<PathBuf>,
+    #[command(flatten)]
+    scenario: ScenarioArgs,
     /// Run the no-sequencing baseline (all constraint groups at once from random seeds).
     #[arg(long)]
     no_sequencing: bool,
     /// Random seeds for --no-sequencing.
     #[arg(long, default_value_t = 20)]
     seeds: usize,
-    /// Override the scenario's solver backend.
-    #[arg(long, value_parser = ["ipopt", "slsqp"])]
-    backend: Option<String>,
-    /// Disable the retry of a failed stage with the other backend.
-    #[arg(long)]
-    no_fallback: bool,
-    /// Skip the STOMP refinement of the arm's approach and depart motion after the five stages
-    /// (the output is then the polynomial alone).
-    #[arg(long)]
-    no_stomp: bool,
-    /// Scope of the arm's collision rows in stage 5 (overrides the scenario's
-    /// refinement.stage5_arm_collisions).
-    #[arg(long, value_parser = ["all_intervals", "grasp_window"])]
-    stage5_arm_collisions: Option<String>,
-    /// Trajectory parametrisation (overrides the scenario's parametrisation.kind): the paper's
-    /// polynomials or the differentially flat base with B-spline arm.
-    #[arg(long, value_parser = ["paper", "flat"])]
-    parametrisation: Option<String>,
-    /// B-spline control points per DOF for the flat parametrisation (overrides the scenario's
-    /// parametrisation.control_points; validated with the scenario).
-    #[arg(long)]
-    control_points: Option<usize>,
     /// Trajectory output (JSON); a CSV with the same stem is written beside it.
     #[arg(long)]
     out: Option<PathBuf>,
@@ -60,55 +30,13 @@ pub struct PlanArgs {
 }
 
 pub fn run(args: PlanArgs) -> Result<()> {
-    let mut scenario = Scenario::from_file(&args.scenario)
-        .with_context(|| format!("loading scenario {}", args.scenario.display()))?;
-    if let Some(b) = &args.backend {
-        scenario.solver.backend = if b == "slsqp" {
-            SolverBackend::Slsqp
-        } else {
-            SolverBackend::Ipopt
-        };
-    }
-    if args.no_fallback {
-        scenario.solver.fallback = false;
-    }
-    if args.no_stomp {
-        scenario.refinement.stomp = false;
-    }
-    if let Some(scope) = &args.stage5_arm_collisions {
-        scenario.refinement.stage5_arm_collisions = if scope == "grasp_window" {
-            ArmCollisionScope::GraspWindow
-        } else {
-            ArmCollisionScope::AllIntervals
-        };
-    }
-    if let Some(p) = &args.parametrisation {
-        scenario.parametrisation.kind = if p == "flat" {
-            ParametrisationKind::Flat
-        } else {
-            ParametrisationKind::Paper
-        };
-    }
-    if let Some(n) = args.control_points {
-        scenario.parametrisation.control_points = n;
-    }
-    scenario
-        .validate()
-        .context("the scenario with the command-line overrides")?;
+    let scenario = args.scenario.load()?;
     if args.no_sequencing && args.seeds == 0 {
         bail!("--seeds = 0 is out of range: allowed >= 1");
     }
     let kinematics = Kinematics::for_scenario(&scenario.robot)
         .context("loading the robot (scenario field robot)")?;
-    let probability: Arc<dyn SuccessProbability> = match &args.model {
-        Some(path) => Arc::new(LearnedSurface::load(
-            path,
-            scenario.part.kind,
-            scenario.uncertainty.sigma_r_m,
-            scenario.uncertainty.sigma_phi_rad,
-        )?),
-        None => Arc::new(LogisticStandIn::for_uncertainty(&scenario.uncertainty)),
-    };
+    let probability = args.scenario.probability(&scenario)?;
     let model_name = probability.describe();
     let name = scenario.name.clone();
     let width = scenario.part.kind.width_at_grasp_m();

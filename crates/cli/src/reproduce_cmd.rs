@@ -26,7 +26,7 @@ use verify::{VerificationReport, VerifySettings};
 use crate::figures::{draw_speed_profiles, draw_surface, SpeedProfile};
 use crate::model_cache::ModelRecipe;
 use crate::paper_tables::{table_iv, tables_i_to_iii, Ours, Table};
-use crate::pipeline::{plan_scenario, write_trajectory, Method, Planned, SeedTally};
+use crate::pipeline::{content_hash, plan_scenario, write_trajectory, Method, Planned, SeedTally};
 use crate::sampling_cmd::{sampling_report, SamplingArgs};
 use crate::success_model::LearnedSurface;
 use crate::topdown_plot::draw_topdown;
@@ -188,15 +188,6 @@ struct Budgets {
     fig3_sg: &'static str,
     fig3_sc: &'static str,
     fig3_rollouts: usize,
-}
-
-fn fnv(text: &str) -> String {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in text.bytes() {
-        h ^= u64::from(b);
-        h = h.wrapping_mul(0x0100_0000_01b3);
-    }
-    format!("{h:016x}")
 }
 
 /// The runs of the paper's experiments for `cases`: Tables I-III (medium sigma, both
@@ -497,7 +488,7 @@ fn run_one(
     let model_name = model
         .file_name()
         .map_or(String::new(), |n| n.to_string_lossy().into_owned());
-    let input_hash = fnv(&format!(
+    let input_hash = content_hash(format!(
         "{}\n{model_name}\n{:?}\n{}",
         scenario.to_toml_string(),
         spec.no_sequencing_seeds,
@@ -631,7 +622,7 @@ fn fig3(out: &Path, model: &Path, b: &Budgets) -> Result<Vec<(String, String)>> 
     for (level, (r_mm, phi_deg)) in [("low", (2.0, 5.0)), ("high", (12.0, 15.0))] {
         let png = format!("fig3_{level}.png");
         let json = out.join(format!("fig3_{level}.json"));
-        let key = fnv(&format!(
+        let key = content_hash(format!(
             "{}|{}|{}|{}",
             model.display(),
             b.fig3_sg,

@@ -1,0 +1,101 @@
+//! The command-line settings that `plan` and `tradeoff` share: the scenario file, the
+//! probability model and the planner overrides, applied and validated in one place so both
+//! commands plan a scenario the same way.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use anyhow::{Context, Result};
+use plan::probability::{LogisticStandIn, SuccessProbability};
+use plan::scenario::{ArmCollisionScope, ParametrisationKind, SolverBackend};
+use plan::Scenario;
+
+use crate::success_model::LearnedSurface;
+
+#[derive(clap::Args)]
+pub struct ScenarioArgs {
+    /// Scenario file (TOML, see assets/scenarios/).
+    #[arg(long)]
+    pub scenario: PathBuf,
+    /// Learned probability model of the scenario's part (from `movegrasp learn`); without it the
+    /// planner uses an analytic stand-in for rho_sigma, named as such in every summary.
+    #[arg(long)]
+    pub model: Option<PathBuf>,
+    /// Override the scenario's solver backend.
+    #[arg(long, value_parser = ["ipopt", "slsqp"])]
+    pub backend: Option<String>,
+    /// Disable the retry of a failed stage with the other backend.
+    #[arg(long)]
+    pub no_fallback: bool,
+    /// Skip the STOMP refinement of the arm's approach and depart motion after the five stages
+    /// (the output is then the polynomial alone).
+    #[arg(long)]
+    pub no_stomp: bool,
+    /// Scope of the arm's collision rows in stage 5 (overrides the scenario's
+    /// refinement.stage5_arm_collisions).
+    #[arg(long, value_parser = ["all_intervals", "grasp_window"])]
+    pub stage5_arm_collisions: Option<String>,
+    /// Trajectory parametrisation (overrides the scenario's parametrisation.kind): the paper's
+    /// polynomials or the differentially flat base with B-spline arm.
+    #[arg(long, value_parser = ["paper", "flat"])]
+    pub parametrisation: Option<String>,
+    /// B-spline control points per DOF for the flat parametrisation (overrides the scenario's
+    /// parametrisation.control_points; validated with the scenario).
+    #[arg(long)]
+    pub control_points: Option<usize>,
+}
+
+impl ScenarioArgs {
+    /// The scenario file with the command-line overrides applied, validated.
+    pub fn load(&self) -> Result<Scenario> {
+        let mut scenario = Scenario::from_file(&self.scenario)
+            .with_context(|| format!("loading scenario {}", self.scenario.display()))?;
+        if let Some(b) = &self.backend {
+            scenario.solver.backend = if b == "slsqp" {
+                SolverBackend::Slsqp
+            } else {
+                SolverBackend::Ipopt
+            };
+        }
+        if self.no_fallback {
+            scenario.solver.fallback = false;
+        }
+        if self.no_stomp {
+            scenario.refinement.stomp = false;
+        }
+        if let Some(scope) = &self.stage5_arm_collisions {
+            scenario.refinement.stage5_arm_collisions = if scope == "grasp_window" {
+                ArmCollisionScope::GraspWindow
+            } else {
+                ArmCollisionScope::AllIntervals
+            };
+        }
+        if let Some(p) = &self.parametrisation {
+            scenario.parametrisation.kind = if p == "flat" {
+                ParametrisationKind::Flat
+            } else {
+                ParametrisationKind::Paper
+            };
+        }
+        if let Some(n) = self.control_points {
+            scenario.parametrisation.control_points = n;
+        }
+        scenario
+            .validate()
+            .context("the scenario with the command-line overrides")?;
+        Ok(scenario)
+    }
+
+    /// rho_sigma at the scenario's sigma: the learned surface of `--model`, else the stand-in.
+    pub fn probability(&self, scenario: &Scenario) -> Result<Arc<dyn SuccessProbability>> {
+        Ok(match &self.model {
+            Some(path) => Arc::new(LearnedSurface::load(
+                path,
+                scenario.part.kind,
+                scenario.uncertainty.sigma_r_m,
+                scenario.uncertainty.sigma_phi_rad,
+            )?),
+            None => Arc::new(LogisticStandIn::for_uncertainty(&scenario.uncertainty)),
+        })
+    }
+}
