@@ -172,3 +172,100 @@ fn demo_plans_case1_and_verifies_it() {
         "{verification}"
     );
 }
+
+fn tradeoff_args<'a>(gammas: &'a str, out: &'a str) -> Vec<&'a str> {
+    vec![
+        "tradeoff",
+        "--scenario",
+        concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../assets/scenarios/case1.toml"
+        ),
+        "--gammas",
+        gammas,
+        "--out",
+        out,
+        "--json",
+    ]
+}
+
+/// Gammas above the best rho the stand-in reaches are refused before any solve; the sweep still
+/// writes its point files, CSV and PNG, exits non-zero because nothing planned, and a rerun reuses
+/// the points.
+#[test]
+fn tradeoff_refuses_unreachable_gammas_and_still_writes_its_curve() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sweep");
+    let args = tradeoff_args("0.98:0.99:0.01", out.to_str().unwrap());
+    let run = movegrasp(&args);
+    assert!(!run.status.success());
+    assert!(String::from_utf8_lossy(&run.stderr).contains("no gamma of the sweep gave a plan"));
+    let report: serde_json::Value = serde_json::from_slice(&run.stdout).expect("valid JSON");
+    let best = report["best_probability"].as_f64().unwrap();
+    assert!(best < 0.98, "stand-in best rho {best}");
+    for p in report["points"].as_array().unwrap() {
+        assert_eq!(p["status"], "infeasible", "{p}");
+        assert!(p["reason"]
+            .as_str()
+            .unwrap()
+            .contains("best success probability"));
+    }
+    assert!(report["lower_bound_s"].as_f64().unwrap() > 0.0);
+    let csv = std::fs::read_to_string(out.join("tradeoff.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 3, "{csv}");
+    let png = std::fs::read(out.join("tradeoff.png")).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    assert!(out.join("points/gamma-0.980.json").is_file());
+    let again: serde_json::Value =
+        serde_json::from_slice(&movegrasp(&args).stdout).expect("valid JSON");
+    assert_eq!(again["points"], report["points"]);
+    assert_fails_with(
+        &tradeoff_args("0.9:1.0:0.05", out.to_str().unwrap()),
+        "0 < gamma < 1",
+    );
+}
+
+/// `tradeoff` on case 1 with the stand-in rho: two gammas plan and meet their gamma, the third
+/// is refused as infeasible, and a rerun reuses every point instead of planning again. Ignored
+/// in CI (two plans, minutes): `cargo test --release -p movegrasp --test cli -- --ignored
+/// tradeoff_plans`.
+#[test]
+#[ignore = "plans case 1 twice: minutes"]
+fn tradeoff_plans_each_gamma_and_resumes() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sweep");
+    let args = tradeoff_args("0.90:0.99:0.045", out.to_str().unwrap());
+    let report = stdout_json(&movegrasp(&args));
+    let points = report["points"].as_array().unwrap();
+    assert_eq!(points.len(), 3, "{report}");
+    let best = report["best_probability"].as_f64().unwrap();
+    assert!((0.96..0.99).contains(&best), "stand-in best rho {best}");
+    for p in &points[..2] {
+        assert_eq!(p["status"], "planned", "{p}");
+        let (gamma, rho) = (p["gamma"].as_f64().unwrap(), p["rho"].as_f64().unwrap());
+        assert!(rho >= gamma - 1e-6, "rho {rho} below gamma {gamma}");
+        let t = p["duration_s"].as_f64().unwrap();
+        assert!(t >= report["lower_bound_s"].as_f64().unwrap(), "{p}");
+        assert!(out.join(p["trajectory"].as_str().unwrap()).is_file());
+    }
+    assert_eq!(points[2]["status"], "infeasible", "{}", points[2]);
+    assert!(points[2]["reason"]
+        .as_str()
+        .unwrap()
+        .contains("best success probability"));
+    let envelope: Vec<f64> = report["envelope"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["duration_s"].as_f64().unwrap())
+        .collect();
+    assert_eq!(envelope.len(), 2);
+    assert!(envelope[0] <= envelope[1]);
+    let csv = std::fs::read_to_string(out.join("tradeoff.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 4, "{csv}");
+    let png = std::fs::read(out.join("tradeoff.png")).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    // Every point is reused: its recorded wall time is the first run's.
+    let again = stdout_json(&movegrasp(&args));
+    assert_eq!(again["points"], report["points"]);
+}

@@ -270,11 +270,14 @@ impl PlanningProblem {
         scenario.validate()?;
         robot::validate_obstacles(&scenario.obstacles).map_err(PlanError::Robot)?;
         let limits = &scenario.limits;
-        let best = probability.best_probability(limits.sg_range_mps, limits.sc_range_mps);
+        // rho is imposed at S_g plus the margin of `uncertainty.rho_at`.
+        let margin = scenario.rho_speed_margin_mps();
+        let rho_speeds = limits.sg_range_mps.map(|v| v + margin);
+        let best = probability.best_probability(rho_speeds, limits.sc_range_mps);
         let gamma = scenario.uncertainty.gamma;
         if gamma > best {
             return Err(PlanError::Infeasible(format!(
-                "gamma = {gamma} is above the best success probability {best:.4} that any S_g in {:?} m/s and S_c in {:?} m/s reach ({})",
+                "gamma = {gamma} is above the best success probability {best:.4} that any S_g in {:?} m/s (rho taken at S_g + {margin:.4} m/s, uncertainty.rho_at) and S_c in {:?} m/s reach ({})",
                 limits.sg_range_mps,
                 limits.sc_range_mps,
                 probability.describe()
@@ -400,6 +403,7 @@ impl PlanningProblem {
             uncertainty: Arc::new(UncertaintyThreshold::new(
                 gamma,
                 closing,
+                scenario.rho_speed_margin_mps(),
                 probability.clone(),
                 layout,
             )),
@@ -1082,6 +1086,7 @@ impl PlanningProblem {
         let (avg, slip, mean, worst) =
             base_motion_metrics(trajectory, self.scenario.discretisation.check_rate_hz);
         let (dp, dr) = self.groups.grasp_pose.pose_error(trajectory);
+        let rho_speed = t.sg_mps + self.scenario.rho_speed_margin_mps();
         PlanMetrics {
             duration_s: t.duration_s,
             t1_s: t.t1_s,
@@ -1091,7 +1096,8 @@ impl PlanningProblem {
             avg_base_speed_mps: avg,
             sg_mps: t.sg_mps,
             sc_mps: sc,
-            rho: self.probability.evaluate(t.sg_mps, sc).0,
+            rho: self.probability.evaluate(rho_speed, sc).0,
+            rho_speed_mps: Some(rho_speed),
             pose_error_mm: dp * 1e3,
             orientation_error_rad: dr,
             nonholonomic_violation_m: slip,

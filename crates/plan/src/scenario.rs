@@ -160,6 +160,24 @@ pub struct UncertaintySpec {
     pub sigma_phi_rad: f64,
     /// Required grasp success probability.
     pub gamma: f64,
+    /// At which gripper speed rho_sigma is evaluated for the uncertainty row and the reported rho.
+    #[serde(default)]
+    pub rho_at: RhoSpeed,
+}
+
+/// The gripper speed at which the guarantee rho_sigma(S_g, S_c) >= gamma is imposed.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum RhoSpeed {
+    /// At the planned S_g, as the paper does. The grasp-velocity band lets the executed gripper
+    /// pass T2 up to sqrt(3) x `grasp_linear_band_mps` faster (measured: 0.011 m/s on case 1),
+    /// where rho is lower, so the guarantee then holds for the nominal speed only.
+    PlannedSpeed,
+    /// At the fastest gripper speed the grasp-velocity band admits, S_g + sqrt(3) x
+    /// `grasp_linear_band_mps` (the band bounds each of the three linear components): rho is
+    /// non-increasing in S_g, so the guarantee holds for every execution the band allows.
+    #[default]
+    BandEdge,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -445,6 +463,15 @@ impl Scenario {
     }
 
     /// Approach vector n_g in the world (= in B).
+    /// How much faster than S_g the gripper may pass T2 for the purpose of the guarantee: the
+    /// speed rho is evaluated at is S_g plus this (see [`RhoSpeed`]).
+    pub fn rho_speed_margin_mps(&self) -> f64 {
+        match self.uncertainty.rho_at {
+            RhoSpeed::PlannedSpeed => 0.0,
+            RhoSpeed::BandEdge => 3f64.sqrt() * self.tolerances.grasp_linear_band_mps,
+        }
+    }
+
     pub fn approach_vector(&self) -> Vector3<f64> {
         Vector3::new(self.part.yaw_rad.cos(), self.part.yaw_rad.sin(), 0.0)
     }

@@ -169,9 +169,16 @@ fn point_groups_match_finite_differences() {
         sigma_r_m: 0.007,
         sigma_phi_rad: 0.1745,
         gamma: 0.96,
+        rho_at: Default::default(),
     });
     assert_jacobian(
-        &UncertaintyThreshold::new(0.96, 0.045, Arc::new(model), DecisionLayout::default()),
+        &UncertaintyThreshold::new(
+            0.96,
+            0.045,
+            0.0173,
+            Arc::new(model),
+            DecisionLayout::default(),
+        ),
         9,
         1e-6,
     );

@@ -11,6 +11,7 @@ use plan::kinematics::Kinematics;
 use plan::nlp::NlpProblem;
 use plan::parametrisation::{DecisionLayout, PolynomialTrajectory};
 use plan::probability::LogisticStandIn;
+use plan::scenario::RhoSpeed;
 use plan::trajectory::JointTrajectory;
 use plan::{PlanningProblem, Scenario};
 
@@ -19,7 +20,9 @@ fn case(n: usize) -> PlanningProblem {
         "{}/../../assets/scenarios/case{n}.toml",
         env!("CARGO_MANIFEST_DIR")
     );
-    let s = Scenario::from_file(Path::new(&path)).expect("the shipped scenarios are valid");
+    let mut s = Scenario::from_file(Path::new(&path)).expect("the shipped scenarios are valid");
+    // The paper's uncertainty row (rho at the planned S_g), as when the reference was recorded.
+    s.uncertainty.rho_at = RhoSpeed::PlannedSpeed;
     let kinematics = Kinematics::for_scenario(&s.robot).expect("robot files load");
     let model = Arc::new(LogisticStandIn::for_uncertainty(&s.uncertainty));
     PlanningProblem::new(s, kinematics, model).expect("case builds")
