@@ -5,7 +5,6 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use plan::groups::ConstraintGroup;
 use plan::kinematics::Kinematics;
 use plan::parametrisation::DecisionLayout;
 use plan::probability::{LogisticStandIn, SuccessProbability};
