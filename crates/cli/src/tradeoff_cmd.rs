@@ -390,7 +390,8 @@ fn draw(path: &Path, report: &Report, title: &str) -> Result<()> {
             .filter_map(|p| p.duration_s)
             .chain(report.lower_bound_s)
             .fold(1.0, f64::max)
-            * 1.1;
+            // Headroom above the highest point for the legend.
+            * 1.45;
         let mut chart = ChartBuilder::on(&root)
             .caption(title, ("sans-serif", 22))
             .margin(12)
@@ -438,6 +439,12 @@ fn draw(path: &Path, report: &Report, title: &str) -> Result<()> {
             ))?
             .label("envelope: fastest plan with rho >= gamma")
             .legend(|(x, y)| PathElement::new([(x, y), (x + 15, y)], BLUE.stroke_width(2)));
+        chart.draw_series(
+            report
+                .envelope
+                .iter()
+                .map(|e| Circle::new((e.gamma, e.duration_s), 2, BLUE.filled())),
+        )?;
         chart
             .draw_series(report.points.iter().filter_map(|p| {
                 p.duration_s

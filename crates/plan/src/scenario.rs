@@ -161,7 +161,9 @@ pub struct UncertaintySpec {
     /// Required grasp success probability.
     pub gamma: f64,
     /// At which gripper speed rho_sigma is evaluated for the uncertainty row and the reported rho.
-    #[serde(default)]
+    /// Left out of written files when it is the paper's default, so that files and the content
+    /// hashes of resumable runs stay what they were before the choice existed.
+    #[serde(default, skip_serializing_if = "RhoSpeed::is_planned_speed")]
     pub rho_at: RhoSpeed,
 }
 
@@ -169,15 +171,24 @@ pub struct UncertaintySpec {
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum RhoSpeed {
-    /// At the planned S_g, as the paper does. The grasp-velocity band lets the executed gripper
-    /// pass T2 up to sqrt(3) x `grasp_linear_band_mps` faster (measured: 0.011 m/s on case 1),
-    /// where rho is lower, so the guarantee then holds for the nominal speed only.
+    /// At the planned S_g, as the paper does (the default). The grasp-velocity band lets the
+    /// executed gripper pass T2 up to sqrt(3) x `grasp_linear_band_mps` faster (measured: 0.011
+    /// m/s on case 1), where rho is lower, so the guarantee then holds for the nominal speed.
+    #[default]
     PlannedSpeed,
     /// At the fastest gripper speed the grasp-velocity band admits, S_g + sqrt(3) x
     /// `grasp_linear_band_mps` (the band bounds each of the three linear components): rho is
-    /// non-increasing in S_g, so the guarantee holds for every execution the band allows.
-    #[default]
+    /// non-increasing in S_g, so the guarantee holds for every execution the band allows. Not
+    /// the default: on case 1 with the learned P1 model the lower S_g it asks for (0.092 against
+    /// 0.111 m/s) changes stage 4's result and stage 5 then fails on a depart that folds the
+    /// arm through itself (crates/plan/README.md).
     BandEdge,
+}
+
+impl RhoSpeed {
+    fn is_planned_speed(&self) -> bool {
+        *self == RhoSpeed::PlannedSpeed
+    }
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]

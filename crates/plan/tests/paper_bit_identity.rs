@@ -20,9 +20,9 @@ fn case(n: usize) -> PlanningProblem {
         "{}/../../assets/scenarios/case{n}.toml",
         env!("CARGO_MANIFEST_DIR")
     );
-    let mut s = Scenario::from_file(Path::new(&path)).expect("the shipped scenarios are valid");
+    let s = Scenario::from_file(Path::new(&path)).expect("the shipped scenarios are valid");
     // The paper's uncertainty row (rho at the planned S_g), as when the reference was recorded.
-    s.uncertainty.rho_at = RhoSpeed::PlannedSpeed;
+    assert_eq!(s.uncertainty.rho_at, RhoSpeed::PlannedSpeed);
     let kinematics = Kinematics::for_scenario(&s.robot).expect("robot files load");
     let model = Arc::new(LogisticStandIn::for_uncertainty(&s.uncertainty));
     PlanningProblem::new(s, kinematics, model).expect("case builds")

@@ -1,6 +1,6 @@
-//! The guarantee is imposed where the executed gripper may be: with `uncertainty.rho_at =
-//! "band_edge"` (the default) rho is taken at S_g plus the largest speed excess the grasp-velocity
-//! band admits, and a gamma only the nominal speed could reach is refused before any solve.
+//! The guarantee imposed where the executed gripper may be: with `uncertainty.rho_at =
+//! "band_edge"` rho is taken at S_g plus the largest speed excess the grasp-velocity band
+//! admits, and a gamma only the nominal speed could reach is refused before any solve.
 
 use std::path::Path;
 use std::sync::Arc;
@@ -11,12 +11,20 @@ use plan::probability::{LogisticStandIn, SuccessProbability};
 use plan::scenario::{RhoSpeed, GRIPPER_FULL_OPENING_M};
 use plan::{PlanError, PlanningProblem, Scenario};
 
+/// Case 1 with rho at the band edge.
 fn case1() -> Scenario {
     let path = format!(
         "{}/../../assets/scenarios/case1.toml",
         env!("CARGO_MANIFEST_DIR")
     );
-    Scenario::from_file(Path::new(&path)).expect("the shipped scenarios are valid")
+    let mut s = Scenario::from_file(Path::new(&path)).expect("the shipped scenarios are valid");
+    assert_eq!(
+        s.uncertainty.rho_at,
+        RhoSpeed::PlannedSpeed,
+        "the paper's default"
+    );
+    s.uncertainty.rho_at = RhoSpeed::BandEdge;
+    s
 }
 
 fn problem(s: Scenario) -> Result<PlanningProblem, PlanError> {
@@ -26,9 +34,8 @@ fn problem(s: Scenario) -> Result<PlanningProblem, PlanError> {
 }
 
 #[test]
-fn the_default_takes_rho_at_the_fastest_speed_the_grasp_band_admits() {
+fn band_edge_takes_rho_at_the_fastest_speed_the_grasp_band_admits() {
     let s = case1();
-    assert_eq!(s.uncertainty.rho_at, RhoSpeed::BandEdge);
     let margin = s.rho_speed_margin_mps();
     // The band bounds each linear component of the gripper twist by grasp_linear_band_mps.
     assert!((margin - 3f64.sqrt() * s.tolerances.grasp_linear_band_mps).abs() < 1e-15);
