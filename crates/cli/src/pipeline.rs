@@ -178,3 +178,18 @@ pub fn content_hash(bytes: impl AsRef<[u8]>) -> String {
     }
     format!("{h:016x}")
 }
+
+/// Content hash of the running `movegrasp` binary, computed once. Plan results are reused only
+/// by the binary that made them: a rebuilt planner must not inherit an older planner's runs.
+pub fn binary_fingerprint() -> &'static str {
+    static FINGERPRINT: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    FINGERPRINT.get_or_init(|| {
+        std::env::current_exe()
+            .and_then(std::fs::read)
+            .map(content_hash)
+            // Unreadable (unusual): nothing is reused, as if every run were new.
+            .unwrap_or_else(|e| {
+                format!("unreadable binary: {e}, {:?}", std::time::SystemTime::now())
+            })
+    })
+}

@@ -26,7 +26,9 @@ use verify::{VerificationReport, VerifySettings};
 use crate::figures::{draw_speed_profiles, draw_surface, SpeedProfile};
 use crate::model_cache::ModelRecipe;
 use crate::paper_tables::{table_iv, tables_i_to_iii, Ours, Table};
-use crate::pipeline::{content_hash, plan_scenario, write_trajectory, Method, Planned, SeedTally};
+use crate::pipeline::{
+    binary_fingerprint, content_hash, plan_scenario, write_trajectory, Method, Planned, SeedTally,
+};
 use crate::sampling_cmd::{sampling_report, SamplingArgs};
 use crate::success_model::LearnedSurface;
 use crate::topdown_plot::draw_topdown;
@@ -164,8 +166,8 @@ impl RunSpec {
 /// What one run left in `runs/<id>.json`.
 #[derive(Debug, Serialize, Deserialize)]
 pub struct RunResult {
-    /// Hash of the scenario, model file, method and verification settings: a rerun with the
-    /// same hash reuses this result.
+    /// Hash of the scenario, model file, method, verification settings and the binary: a rerun
+    /// with the same hash reuses this result.
     pub input_hash: String,
     pub spec: RunSpec,
     pub planned: bool,
@@ -489,10 +491,11 @@ fn run_one(
         .file_name()
         .map_or(String::new(), |n| n.to_string_lossy().into_owned());
     let input_hash = content_hash(format!(
-        "{}\n{model_name}\n{:?}\n{}",
+        "{}\n{model_name}\n{:?}\n{}\n{}",
         scenario.to_toml_string(),
         spec.no_sequencing_seeds,
-        serde_json::to_string(settings)?
+        serde_json::to_string(settings)?,
+        binary_fingerprint()
     ));
     let id = spec.id();
     let result_path = out.join("runs").join(format!("{id}.json"));

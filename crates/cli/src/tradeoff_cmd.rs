@@ -21,7 +21,9 @@ use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::learn_cmd::parse_axis;
-use crate::pipeline::{content_hash, plan_scenario, write_trajectory, Method, Planned};
+use crate::pipeline::{
+    binary_fingerprint, content_hash, plan_scenario, write_trajectory, Method, Planned,
+};
 use crate::planner_args::ScenarioArgs;
 
 #[derive(clap::Args)]
@@ -55,8 +57,8 @@ pub enum PointStatus {
 /// One gamma of the sweep, as `points/gamma-<gamma>.json` holds it.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct TradeoffPoint {
-    /// Hash of the scenario at this gamma and the model file's bytes: a rerun with the same hash
-    /// reuses this point.
+    /// Hash of the scenario at this gamma, the model file's bytes and the binary: a rerun with
+    /// the same hash reuses this point.
     pub input_hash: String,
     pub gamma: f64,
     pub status: PointStatus,
@@ -230,7 +232,11 @@ fn plan_point(
 ) -> Result<TradeoffPoint> {
     let started = Instant::now();
     let gamma = scenario.uncertainty.gamma;
-    let input_hash = content_hash(format!("{}\n{model_hash}", scenario.to_toml_string()));
+    let input_hash = content_hash(format!(
+        "{}\n{model_hash}\n{}",
+        scenario.to_toml_string(),
+        binary_fingerprint()
+    ));
     let name = point_name(gamma);
     let point_path = out.join("points").join(format!("{name}.json"));
     if let Ok(text) = std::fs::read_to_string(&point_path) {
