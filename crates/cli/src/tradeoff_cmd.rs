@@ -306,6 +306,10 @@ fn plan_point(
     Ok(point)
 }
 
+/// How far below gamma a plan's rho may sit and still count as reaching it: the solvers meet the
+/// row rho >= gamma to their tolerance (measured: 0.96 - 1.0e-8), not to the last bit.
+const RHO_TOLERANCE: f64 = 1e-6;
+
 /// T*(gamma) at every swept gamma that some plan reaches.
 pub fn envelope(points: &[TradeoffPoint]) -> Vec<EnvelopePoint> {
     let planned: Vec<(f64, f64, f64)> = points
@@ -317,7 +321,7 @@ pub fn envelope(points: &[TradeoffPoint]) -> Vec<EnvelopePoint> {
         .filter_map(|p| {
             planned
                 .iter()
-                .filter(|(rho, _, _)| *rho >= p.gamma)
+                .filter(|(rho, _, _)| *rho >= p.gamma - RHO_TOLERANCE)
                 .min_by(|a, b| a.1.total_cmp(&b.1))
                 .map(|&(_, t, from)| EnvelopePoint {
                     gamma: p.gamma,
@@ -548,12 +552,13 @@ mod tests {
     #[test]
     fn the_envelope_takes_the_fastest_plan_whose_rho_reaches_each_gamma() {
         // gamma 0.90 planned slower than gamma 0.92, whose rho 0.93 also covers 0.90 and 0.92;
-        // 0.94 failed and nothing reaches it; 0.96's plan covers every gamma up to 0.97.
+        // 0.94 failed; 0.96's plan meets its row to the solver's tolerance (as measured) and
+        // covers 0.94 and 0.96.
         let points = [
             point(0.90, Some((30.0, 0.90))),
             point(0.92, Some((25.0, 0.93))),
             point(0.94, None),
-            point(0.96, Some((40.0, 0.97))),
+            point(0.96, Some((40.0, 0.96 - 1e-8))),
         ];
         let env = envelope(&points);
         let at = |g: f64| env.iter().find(|e| e.gamma == g).map(|e| e.duration_s);
