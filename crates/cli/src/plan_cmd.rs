@@ -48,14 +48,7 @@ pub fn run(args: PlanArgs) -> Result<()> {
         Err(e) => return Err(e).context("building the planning problem"),
     };
 
-    let sc = &problem.scenario;
-    let bound = plan::lower_bound::shortest_route(
-        &problem.grasp_area,
-        sc.start.base_xy_m,
-        sc.goal.base_xy_m,
-        sc.goal.position_tolerance_m,
-        sc.limits.base_speed_mps,
-    );
+    let bound = plan::lower_bound::for_problem(&problem);
     let (outcome, baseline) = if args.no_sequencing {
         let runs = problem.solve_no_sequencing(args.seeds);
         let stats = baseline_stats(&runs);

@@ -212,14 +212,7 @@ fn lower_bound(
     let Ok(problem) = PlanningProblem::new(s, kinematics, probability.clone()) else {
         return Ok(None);
     };
-    let sc = &problem.scenario;
-    let bound = plan::lower_bound::shortest_route(
-        &problem.grasp_area,
-        sc.start.base_xy_m,
-        sc.goal.base_xy_m,
-        sc.goal.position_tolerance_m,
-        sc.limits.base_speed_mps,
-    );
+    let bound = plan::lower_bound::for_problem(&problem);
     Ok(Some(bound.duration_s))
 }
 

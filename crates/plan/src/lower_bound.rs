@@ -23,6 +23,18 @@ pub struct RouteBound {
     pub via: [f64; 3],
 }
 
+/// The bound for a planning problem: its grasping area, start, goal disk and base speed limit.
+pub fn for_problem(problem: &crate::PlanningProblem) -> RouteBound {
+    let sc = &problem.scenario;
+    shortest_route(
+        &problem.grasp_area,
+        sc.start.base_xy_m,
+        sc.goal.base_xy_m,
+        sc.goal.position_tolerance_m,
+        sc.limits.base_speed_mps,
+    )
+}
+
 /// Grid search over the mount points of the A_g sector (polar grid) and the base heading; the
 /// base position is the mount point minus the rotated mount offset. The route length is
 /// 2-Lipschitz in the base position, so subtracting twice the largest distance from any
