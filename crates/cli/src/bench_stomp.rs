@@ -44,6 +44,34 @@ pub struct StompBenchArgs {
     /// stage-4 results (their embedded scenario and polynomial).
     #[arg(long, num_args = 1..)]
     plan: Vec<PathBuf>,
+    /// JSON file of the cases' stage-4 polynomials: read when it holds a case, written (with
+    /// the cases computed) when it does not, so repeated STOMP runs skip stages 1-4. The
+    /// scenario and its STOMP settings are always read from `--scenarios`; delete the file
+    /// when the scenarios or the stages change.
+    #[arg(long)]
+    stage4_cache: Option<PathBuf>,
+}
+
+/// The `--stage4-cache` file: stage-4 polynomials by case number.
+#[derive(Serialize, serde::Deserialize, Default)]
+struct Stage4Cache {
+    polynomials: std::collections::BTreeMap<u32, PolynomialTrajectory>,
+}
+
+impl Stage4Cache {
+    fn read(path: &std::path::Path) -> Result<Self> {
+        if !path.exists() {
+            return Ok(Self::default());
+        }
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("reading --stage4-cache {}", path.display()))?;
+        serde_json::from_str(&text).with_context(|| {
+            format!(
+                "--stage4-cache {} is not a stage-4 cache of bench stomp (delete it)",
+                path.display()
+            )
+        })
+    }
 }
 
 #[derive(Serialize)]
@@ -101,10 +129,18 @@ fn problem_for(scenario: Scenario) -> Result<PlanningProblem> {
 
 /// Stage 4 of the sequence (plain, then with the arm re-seeded after stage 1, as the planner's
 /// retry does).
-fn stage4_source(n: u32, dir: &std::path::Path) -> Result<Source> {
+fn stage4_source(n: u32, dir: &std::path::Path, cache: &Stage4Cache) -> Result<Source> {
     let path = dir.join(format!("case{n}.toml"));
     let scenario = Scenario::from_file(&path)
         .with_context(|| format!("loading scenario {}", path.display()))?;
+    if let Some(polynomial) = cache.polynomials.get(&n) {
+        return Ok(Source {
+            case: scenario.name.clone(),
+            source: "stage4 (cached)".into(),
+            scenario,
+            polynomial: polynomial.clone(),
+        });
+    }
     let problem = problem_for(scenario.clone())?;
     for reseed in [false, true] {
         let outcome = problem.solve_sequential_until_with(Stage::Uncertainty, reseed)?;
@@ -172,14 +208,28 @@ pub fn run(args: StompBenchArgs) -> Result<()> {
         if let Some(bad) = args.cases.iter().find(|n| !(1..=6).contains(*n)) {
             bail!("--cases: case {bad} is out of range (allowed 1 to 6)");
         }
+        let mut cache = match &args.stage4_cache {
+            Some(path) => Stage4Cache::read(path)?,
+            None => Stage4Cache::default(),
+        };
         let bar = indicatif::ProgressBar::new_spinner();
         let mut out = Vec::new();
+        let mut computed = false;
         for &n in &args.cases {
             bar.set_message(format!("stages 1-4 of case {n} (not timed)"));
             bar.enable_steady_tick(std::time::Duration::from_millis(200));
-            out.push(stage4_source(n, &args.scenarios)?);
+            let source = stage4_source(n, &args.scenarios, &cache)?;
+            if let std::collections::btree_map::Entry::Vacant(e) = cache.polynomials.entry(n) {
+                e.insert(source.polynomial.clone());
+                computed = true;
+            }
+            out.push(source);
         }
         bar.finish_and_clear();
+        if let (Some(path), true) = (&args.stage4_cache, computed) {
+            plan::output::write_atomically(path, serde_json::to_string(&cache)?.as_bytes())
+                .with_context(|| format!("writing --stage4-cache {}", path.display()))?;
+        }
         out
     } else {
         args.plan.iter().map(file_source).collect::<Result<_>>()?

@@ -20,12 +20,13 @@
 //! guarantee). The base is not changed. The returned trajectory is the lowest-cost one seen, so
 //! STOMP never makes a segment worse by its own cost.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, Vector3};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use robot::{
-    BoxObstacle, CollisionModel, JointVector, KinematicsData, RobotModel, ARM_DOF, ARM_START,
+    BoxObstacle, CollisionModel, JointVector, KinematicsData, PreparedObstacle, RobotModel,
+    ARM_DOF, ARM_START,
 };
 
 /// Weights of the per-timestep cost terms. Units make each term comparable: a 1 cm
@@ -290,7 +291,7 @@ pub fn refine(
     let n = segment.arm.len();
     check_segment(segment, problem)?;
     let free = n - 2 * FIXED;
-    let mut scratch = Scratch::new(problem);
+    let mut scratch = Scratch::new(problem, segment, settings);
     let initial_cost = scratch.total_cost(segment, &segment.arm, settings);
     let before = summarize(segment, &segment.arm, problem, &mut scratch);
     if free == 0 {
@@ -312,12 +313,17 @@ pub fn refine(
     let mut noise = vec![vec![DVector::zeros(free); ARM_DOF]; k_count];
     let mut costs = vec![vec![0.0; n]; k_count];
     let mut noisy = theta.clone();
+    let mut z = DVector::zeros(free);
+    let mut weights = vec![0.0; k_count];
+    let mut raw = vec![DVector::zeros(free); ARM_DOF];
+    let mut delta = DVector::zeros(free);
     while iterations < settings.max_iterations {
         iterations += 1;
         for k in 0..k_count {
             for j in 0..ARM_DOF {
-                let z = DVector::from_fn(free, |_, _| StandardNormal.sample(&mut rng));
-                noise[k][j] = &smoothing.noise_factor * z * stddev;
+                z.iter_mut()
+                    .for_each(|v| *v = StandardNormal.sample(&mut rng));
+                smoothing.correlate(&z, stddev, &mut noise[k][j]);
             }
             for (i, point) in noisy.iter_mut().enumerate().take(n - FIXED).skip(FIXED) {
                 for j in 0..ARM_DOF {
@@ -327,7 +333,6 @@ pub fn refine(
             scratch.timestep_costs(segment, &noisy, settings, &mut costs[k]);
         }
         // Probability weighting per timestep, then the raw update per joint.
-        let mut raw = vec![DVector::zeros(free); ARM_DOF];
         for i in 0..free {
             let t = i + FIXED;
             let (lo, hi) = costs
@@ -335,14 +340,13 @@ pub fn refine(
                 .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), c| {
                     (lo.min(c[t]), hi.max(c[t]))
                 });
-            let weights: Vec<f64> = if hi - lo > 1e-12 * hi.abs().max(1.0) {
-                costs
-                    .iter()
-                    .map(|c| (-settings.sensitivity * (c[t] - lo) / (hi - lo)).exp())
-                    .collect()
+            if hi - lo > 1e-12 * hi.abs().max(1.0) {
+                for (w, c) in weights.iter_mut().zip(&costs) {
+                    *w = (-settings.sensitivity * (c[t] - lo) / (hi - lo)).exp();
+                }
             } else {
-                vec![1.0; k_count]
-            };
+                weights.fill(1.0);
+            }
             let total: f64 = weights.iter().sum();
             for (j, raw_j) in raw.iter_mut().enumerate() {
                 raw_j[i] = (0..k_count)
@@ -351,7 +355,7 @@ pub fn refine(
             }
         }
         for (j, raw_j) in raw.iter().enumerate() {
-            let delta = &smoothing.m * raw_j;
+            delta.gemv(1.0, &smoothing.m, raw_j, 0.0);
             for i in 0..free {
                 theta[i + FIXED][j] += delta[i];
             }
@@ -367,6 +371,7 @@ pub fn refine(
         } else {
             0
         };
+        tracing::trace!(iterations, cost, best_cost, change, "STOMP iteration");
         last_cost = cost;
         stddev *= settings.noise_decay;
         if calm >= settings.patience {
@@ -471,21 +476,70 @@ impl Smoothing {
         }
         Self { noise_factor, m }
     }
+
+    /// `out = stddev * noise_factor * z`, using that the factor is lower triangular.
+    fn correlate(&self, z: &DVector<f64>, stddev: f64, out: &mut DVector<f64>) {
+        out.fill(0.0);
+        let free = z.len();
+        for (c, column) in self.noise_factor.column_iter().enumerate() {
+            let zc = z[c] * stddev;
+            for r in c..free {
+                out[r] += column[r] * zc;
+            }
+        }
+    }
 }
 
+/// The cost evaluation of one segment, with what does not change between rollouts computed
+/// once: the obstacles' headings, the obstacle shortfall of the base's spheres at each
+/// timestep (the base is fixed) and the collision cost of the fixed end timesteps.
 struct Scratch<'a> {
     problem: &'a StompProblem<'a>,
     data: KinematicsData<f64>,
     limits: [(f64, f64); ARM_DOF],
+    obstacles: Vec<PreparedObstacle>,
+    centers: Vec<Vector3<f64>>,
+    /// Weighted obstacle shortfall of the base's spheres per timestep.
+    base_collision: Vec<f64>,
+    /// Whole collision cost of the fixed timesteps (the others are NaN, never read).
+    fixed_collision: Vec<f64>,
 }
 
 impl<'a> Scratch<'a> {
-    fn new(problem: &'a StompProblem<'a>) -> Self {
-        Self {
+    fn new(problem: &'a StompProblem<'a>, segment: &ArmSegment, s: &StompSettings) -> Self {
+        let n = segment.arm.len();
+        let mut scratch = Self {
             problem,
             data: problem.model.data(),
             limits: problem.joint_limits_rad,
+            obstacles: problem
+                .obstacles
+                .iter()
+                .map(BoxObstacle::prepared)
+                .collect(),
+            centers: Vec::new(),
+            base_collision: vec![0.0; n],
+            fixed_collision: vec![f64::NAN; n],
+        };
+        for i in 0..n {
+            let q = Self::configuration(&segment.base[i], &segment.arm[i]);
+            problem.model.joint_frames(&q, &mut scratch.data);
+            problem
+                .collision
+                .sphere_centers(&scratch.data, &mut scratch.centers);
+            scratch.base_collision[i] = s.weights.obstacle
+                * problem.collision.obstacle_shortfall(
+                    &scratch.data,
+                    &scratch.centers,
+                    &scratch.obstacles,
+                    s.clearance_margin_m,
+                    0..ARM_START,
+                );
         }
+        for i in (0..FIXED.min(n)).chain(n.saturating_sub(FIXED)..n) {
+            scratch.fixed_collision[i] = scratch.collision_cost(segment, i, &segment.arm[i], s);
+        }
+        scratch
     }
 
     fn configuration(base: &[f64; 3], arm: &[f64; ARM_DOF]) -> JointVector<f64> {
@@ -493,6 +547,29 @@ impl<'a> Scratch<'a> {
         q.fixed_rows_mut::<3>(0).copy_from_slice(base);
         q.fixed_rows_mut::<ARM_DOF>(ARM_START).copy_from_slice(arm);
         q
+    }
+
+    /// Weighted obstacle and self-collision shortfall of timestep `i` with the arm at `arm`.
+    fn collision_cost(
+        &mut self,
+        segment: &ArmSegment,
+        i: usize,
+        arm: &[f64; ARM_DOF],
+        s: &StompSettings,
+    ) -> f64 {
+        let (model, collision) = (self.problem.model, self.problem.collision);
+        let q = Self::configuration(&segment.base[i], arm);
+        model.joint_frames(&q, &mut self.data);
+        collision.sphere_centers(&self.data, &mut self.centers);
+        let arm_obstacle = collision.obstacle_shortfall(
+            &self.data,
+            &self.centers,
+            &self.obstacles,
+            s.clearance_margin_m,
+            ARM_START..usize::MAX,
+        );
+        let own = collision.self_shortfall(&self.data, &self.centers, s.self_clearance_margin_m);
+        self.base_collision[i] + s.weights.obstacle * arm_obstacle + s.weights.self_collision * own
     }
 
     /// Cost of every timestep of `arm` (the fixed ends included, for the total).
@@ -507,16 +584,11 @@ impl<'a> Scratch<'a> {
         let dt = segment.dt_s;
         let w = &s.weights;
         for i in 0..n {
-            let q = Self::configuration(&segment.base[i], &arm[i]);
-            let (obstacle, own) = self.problem.collision.shortfall(
-                self.problem.model,
-                &q,
-                self.problem.obstacles,
-                s.clearance_margin_m,
-                s.self_clearance_margin_m,
-                &mut self.data,
-            );
-            let mut cost = w.obstacle * obstacle + w.self_collision * own;
+            let mut cost = if i < FIXED || i + FIXED >= n {
+                self.fixed_collision[i]
+            } else {
+                self.collision_cost(segment, i, &arm[i], s)
+            };
             for j in 0..ARM_DOF {
                 let (lo, hi) = self.limits[j];
                 let into_band = (lo + s.joint_limit_band_rad - arm[i][j])

@@ -145,6 +145,41 @@ pub struct CollisionModel {
     /// Self pairs grouped by body, for pruning: (first body, spheres of the second body).
     body_pairs: Vec<(usize, Vec<usize>)>,
     bodies: Vec<Body>,
+    /// Runs of consecutive spheres on one joint with a sphere bounding them all, so that
+    /// [`Self::obstacle_shortfall`] skips a run an obstacle cannot reach within the margin.
+    runs: Vec<SphereRun>,
+}
+
+/// Consecutive spheres `first..end` carried by one joint, bounded by one sphere (its centre in
+/// the joint frame, its radius covering every member sphere whole).
+#[derive(Clone, Debug)]
+struct SphereRun {
+    joint: usize,
+    first: usize,
+    end: usize,
+    center_in_joint_frame: Vector3<f64>,
+    radius_m: f64,
+}
+
+/// A box obstacle with its heading's sine and cosine computed once, for loops that measure
+/// many points against it ([`CollisionModel::obstacle_shortfall`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PreparedObstacle {
+    center_m: Vector3<f64>,
+    sin_yaw: f64,
+    cos_yaw: f64,
+    half_extents_m: Vector3<f64>,
+}
+
+impl PreparedObstacle {
+    /// Signed distance from a world point to the box (no gradient); the same value as
+    /// [`BoxObstacle::signed_distance`].
+    pub fn signed_distance(&self, p: &Vector3<f64>) -> f64 {
+        let (s, c) = (self.sin_yaw, self.cos_yaw);
+        let d = p - self.center_m;
+        let local = Vector3::new(c * d.x + s * d.y, -s * d.x + c * d.y, d.z);
+        box_distance_local(&local, &self.half_extents_m).0
+    }
 }
 
 /// The spheres of one link and their bounding box in the frame of the joint that carries them.
@@ -173,6 +208,17 @@ fn box_distance_local(local: &Vector3<f64>, half: &Vector3<f64>) -> (f64, Vector
 }
 
 impl BoxObstacle {
+    /// The box with its heading's sine and cosine computed once.
+    pub fn prepared(&self) -> PreparedObstacle {
+        let (sin_yaw, cos_yaw) = self.yaw_rad.sin_cos();
+        PreparedObstacle {
+            center_m: Vector3::from(self.center_m),
+            sin_yaw,
+            cos_yaw,
+            half_extents_m: Vector3::from(self.half_extents_m),
+        }
+    }
+
     /// Signed distance from a world point to the box and its unit gradient (world frame).
     pub fn signed_distance(&self, p: &Vector3<f64>) -> (f64, Vector3<f64>) {
         let (s, c) = self.yaw_rad.sin_cos();
@@ -333,6 +379,7 @@ impl CollisionModel {
                 body_pairs.push((a, others));
             }
         }
+        let runs = sphere_runs(&spheres);
         Ok(Self {
             spheres,
             boxes,
@@ -340,6 +387,7 @@ impl CollisionModel {
             box_pairs,
             body_pairs,
             bodies,
+            runs,
         })
     }
 
@@ -581,8 +629,8 @@ pub struct Clearance {
 
 impl CollisionModel {
     /// Summed shortfalls below the margins only (the cost a sampling optimiser needs), skipping
-    /// sphere pairs that a bounding box proves farther apart than the margin. Equal to the
-    /// shortfall fields of [`Self::clearance`].
+    /// sphere pairs that a bounding box (self pairs) or a bounding sphere (obstacles) proves
+    /// farther apart than the margin. Equal to the shortfall fields of [`Self::clearance`].
     pub fn shortfall(
         &self,
         model: &RobotModel,
@@ -592,17 +640,64 @@ impl CollisionModel {
         self_margin_m: f64,
         data: &mut KinematicsData<f64>,
     ) -> (f64, f64) {
-        model.forward_kinematics(q, data);
-        // Each centre once, not once per pair it is in (same values, same summation order).
-        let centers: Vec<Vector3<f64>> = (0..self.spheres.len())
-            .map(|i| self.sphere_center(data, i))
-            .collect();
-        let mut obstacle = 0.0;
-        for (s, c) in self.spheres.iter().zip(&centers) {
+        model.joint_frames(q, data);
+        let prepared: Vec<PreparedObstacle> = obstacles.iter().map(BoxObstacle::prepared).collect();
+        let mut centers = Vec::new();
+        self.sphere_centers(data, &mut centers);
+        let obstacle =
+            self.obstacle_shortfall(data, &centers, &prepared, obstacle_margin_m, 0..usize::MAX);
+        (obstacle, self.self_shortfall(data, &centers, self_margin_m))
+    }
+
+    /// Every sphere's world centre into `centers` (cleared first), from the joint frames of the
+    /// last kinematics call on `data`: the input of [`Self::obstacle_shortfall`] and
+    /// [`Self::self_shortfall`], which a loop over configurations calls with one buffer.
+    pub fn sphere_centers(&self, data: &KinematicsData<f64>, centers: &mut Vec<Vector3<f64>>) {
+        centers.clear();
+        centers.extend((0..self.spheres.len()).map(|i| self.sphere_center(data, i)));
+    }
+
+    /// Sum over the spheres carried by the movable joints in `joints` and over `obstacles` of
+    /// max(0, margin - distance) (m), at the `centers` of [`Self::sphere_centers`]. A run of
+    /// spheres whose bounding sphere is farther than the margin from an obstacle adds nothing
+    /// and is skipped (the box's signed distance changes by at most the distance moved). With
+    /// `joints` = the base joints and the base fixed, the sum is a constant a sampling optimiser
+    /// of the arm computes once.
+    pub fn obstacle_shortfall(
+        &self,
+        data: &KinematicsData<f64>,
+        centers: &[Vector3<f64>],
+        obstacles: &[PreparedObstacle],
+        margin_m: f64,
+        joints: std::ops::Range<usize>,
+    ) -> f64 {
+        let mut sum = 0.0;
+        for run in self.runs.iter().filter(|r| joints.contains(&r.joint)) {
+            let bound = data.joint_frames[run.joint].transform_point(&run.center_in_joint_frame);
             for o in obstacles {
-                obstacle += (obstacle_margin_m - (o.signed_distance(c).0 - s.radius_m)).max(0.0);
+                if o.signed_distance(&bound) - run.radius_m > margin_m {
+                    continue;
+                }
+                for (c, s) in centers[run.first..run.end]
+                    .iter()
+                    .zip(&self.spheres[run.first..run.end])
+                {
+                    sum += (margin_m - (o.signed_distance(c) - s.radius_m)).max(0.0);
+                }
             }
         }
+        sum
+    }
+
+    /// Sum over the self-collision pairs of max(0, margin - distance) (m), at the `centers` of
+    /// [`Self::sphere_centers`], skipping the spheres that a body's bounding box proves farther
+    /// than the margin from it.
+    pub fn self_shortfall(
+        &self,
+        data: &KinematicsData<f64>,
+        centers: &[Vector3<f64>],
+        margin_m: f64,
+    ) -> f64 {
         let mut own = 0.0;
         for (a, others) in &self.body_pairs {
             let body = &self.bodies[*a];
@@ -613,22 +708,21 @@ impl CollisionModel {
                 let outside = (body.box_min - local)
                     .sup(&(local - body.box_max))
                     .sup(&Vector3::zeros());
-                if outside.norm() - self.spheres[j].radius_m > self_margin_m {
+                if outside.norm() - self.spheres[j].radius_m > margin_m {
                     continue;
                 }
                 for &i in &body.spheres {
                     let d = (centers[i] - c).norm()
                         - self.spheres[i].radius_m
                         - self.spheres[j].radius_m;
-                    own += (self_margin_m - d).max(0.0);
+                    own += (margin_m - d).max(0.0);
                 }
             }
         }
-        own += self
+        own + self
             .box_pair_distances(data)
-            .map(|d| (self_margin_m - d).max(0.0))
-            .sum::<f64>();
-        (obstacle, own)
+            .map(|d| (margin_m - d).max(0.0))
+            .sum::<f64>()
     }
 
     /// Signed distance of every (box, sphere) self-collision pair, from the last kinematics call.
@@ -680,6 +774,38 @@ impl CollisionModel {
         }
         out
     }
+}
+
+/// Runs of consecutive spheres on one joint, each bounded by a sphere about the mean of its
+/// members' centres.
+fn sphere_runs(spheres: &[CollisionSphere]) -> Vec<SphereRun> {
+    let mut runs: Vec<SphereRun> = Vec::new();
+    let mut first = 0;
+    while first < spheres.len() {
+        let joint = spheres[first].joint;
+        let end = (first..spheres.len())
+            .find(|&i| spheres[i].joint != joint)
+            .unwrap_or(spheres.len());
+        let members = &spheres[first..end];
+        let center = members
+            .iter()
+            .map(|s| s.center_in_joint_frame)
+            .sum::<Vector3<f64>>()
+            / members.len() as f64;
+        let radius_m = members
+            .iter()
+            .map(|s| (s.center_in_joint_frame - center).norm() + s.radius_m)
+            .fold(0.0, f64::max);
+        runs.push(SphereRun {
+            joint,
+            first,
+            end,
+            center_in_joint_frame: center,
+            radius_m,
+        });
+        first = end;
+    }
+    runs
 }
 
 /// Groups spheres by link and bounds each group by a box in its joint frame.

@@ -84,9 +84,14 @@ fn axis_angle<T: RealField + Copy>(axis: &Vector3<T>, angle: T) -> Matrix3<T> {
 }
 
 impl RobotModel {
-    /// Joint frames and TCP pose (no Jacobian, no link frames).
+    /// Joint frames and TCP pose only (no Jacobian, no link frames): what sphere distances
+    /// need, cheaper than [`Self::forward_kinematics`].
     #[inline]
-    fn chain_frames<T: RealField + Copy>(&self, q: &JointVector<T>, data: &mut KinematicsData<T>) {
+    pub fn joint_frames<T: RealField + Copy>(
+        &self,
+        q: &JointVector<T>,
+        data: &mut KinematicsData<T>,
+    ) {
         let mut parent = Frame::<T>::identity();
         for i in 0..DOF {
             let pre = match data.origin_kinds[i] {
@@ -146,7 +151,7 @@ impl RobotModel {
         q: &JointVector<T>,
         data: &mut KinematicsData<T>,
     ) {
-        self.chain_frames(q, data);
+        self.joint_frames(q, data);
         let p = data.tcp.translation;
         for i in 0..DOF {
             let z = data.joint_axes[i];
@@ -166,7 +171,7 @@ impl RobotModel {
         q: &JointVector<T>,
         data: &mut KinematicsData<T>,
     ) {
-        self.chain_frames(q, data);
+        self.joint_frames(q, data);
         for (out, (parent, offset)) in data.link_frames.iter_mut().zip(&data.link_offsets) {
             *out = match parent {
                 Some(j) => data.joint_frames[*j].compose(offset),
@@ -199,7 +204,7 @@ impl RobotModel {
     /// TCP pose for `f64` joint values (allocates its scratch; use the data form in loops).
     pub fn tcp_pose(&self, q: &JointVector<f64>) -> Isometry3<f64> {
         let mut data = self.data::<f64>();
-        self.chain_frames(q, &mut data);
+        self.joint_frames(q, &mut data);
         data.tcp.to_isometry()
     }
 }

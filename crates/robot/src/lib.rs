@@ -16,7 +16,7 @@ mod model;
 
 pub use collision::{
     validate_obstacles, BoxObstacle, Clearance, CollisionBox, CollisionModel, CollisionSphere,
-    DistanceBuffers, DistanceValue, Partner, SignedDistance,
+    DistanceBuffers, DistanceValue, Partner, PreparedObstacle, SignedDistance,
 };
 pub use error::RobotError;
 pub use frame::Frame;

@@ -3,7 +3,9 @@
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use robot::{BoxObstacle, CollisionModel, JointVector, Partner, RobotError, RobotModel, DOF};
+use robot::{
+    BoxObstacle, CollisionModel, JointVector, Partner, RobotError, RobotModel, ARM_START, DOF,
+};
 
 fn table() -> BoxObstacle {
     BoxObstacle {
@@ -205,6 +207,19 @@ fn clearance_agrees_with_the_row_functions() {
             "{fast_self} vs {}",
             c.self_shortfall_m
         );
+        // The base's spheres and the arm's split the obstacle sum exactly in two.
+        let prepared: Vec<_> = obstacles.iter().map(BoxObstacle::prepared).collect();
+        let mut centers = Vec::new();
+        spheres.sphere_centers(&data, &mut centers);
+        let part = |joints| spheres.obstacle_shortfall(&data, &centers, &prepared, margin, joints);
+        let (base, arm) = (part(0..ARM_START), part(ARM_START..DOF));
+        assert!((base + arm - c.obstacle_shortfall_m).abs() < 1e-12);
+        for (i, s) in spheres.spheres().iter().enumerate() {
+            let d = obstacles[0].signed_distance(&centers[i]).0;
+            assert_eq!(prepared[0].signed_distance(&centers[i]), d);
+            let alone = (margin - (prepared[0].signed_distance(&centers[i]) - s.radius_m)).max(0.0);
+            assert!(alone <= part(s.joint..s.joint + 1) + 1e-15);
+        }
     }
 }
 
