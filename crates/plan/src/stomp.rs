@@ -479,12 +479,15 @@ impl Smoothing {
 
     /// `out = stddev * noise_factor * z`, using that the factor is lower triangular.
     fn correlate(&self, z: &DVector<f64>, stddev: f64, out: &mut DVector<f64>) {
-        out.fill(0.0);
         let free = z.len();
-        for (c, column) in self.noise_factor.column_iter().enumerate() {
-            let zc = z[c] * stddev;
-            for r in c..free {
-                out[r] += column[r] * zc;
+        let out = out.as_mut_slice();
+        out.fill(0.0);
+        let factor = self.noise_factor.as_slice();
+        for (c, zc) in z.iter().enumerate() {
+            let zc = zc * stddev;
+            let column = &factor[c * free + c..(c + 1) * free];
+            for (o, l) in out[c..].iter_mut().zip(column) {
+                *o += l * zc;
             }
         }
     }

@@ -178,7 +178,7 @@ impl PreparedObstacle {
         let (s, c) = (self.sin_yaw, self.cos_yaw);
         let d = p - self.center_m;
         let local = Vector3::new(c * d.x + s * d.y, -s * d.x + c * d.y, d.z);
-        box_distance_local(&local, &self.half_extents_m).0
+        box_distance_value(&local, &self.half_extents_m)
     }
 }
 
@@ -189,6 +189,18 @@ struct Body {
     spheres: Vec<usize>,
     box_min: Vector3<f64>,
     box_max: Vector3<f64>,
+}
+
+/// Signed distance from a point to an axis-aligned box centred at the origin (box frame): the
+/// value of [`box_distance_local`] without its gradient.
+fn box_distance_value(local: &Vector3<f64>, half: &Vector3<f64>) -> f64 {
+    let q = local.abs() - half;
+    let outside = q.map(|v| v.max(0.0)).norm();
+    if outside > 0.0 {
+        outside
+    } else {
+        q.max()
+    }
 }
 
 /// Signed distance from a point to an axis-aligned box centred at the origin, and its unit
@@ -719,10 +731,23 @@ impl CollisionModel {
                 }
             }
         }
-        own + self
-            .box_pair_distances(data)
-            .map(|d| (margin_m - d).max(0.0))
-            .sum::<f64>()
+        // The (box, sphere) pairs come box by box: each box's world frame once.
+        let mut boxes_sum = 0.0;
+        let mut current = None;
+        let (mut to_local, mut center) = (Matrix3::identity(), Vector3::zeros());
+        for &(b, i) in &self.box_pairs {
+            let bx = &self.boxes[b];
+            if current != Some(b) {
+                let frame = &data.joint_frames[bx.joint];
+                to_local = (frame.rotation * bx.rotation_in_joint_frame).transpose();
+                center = frame.transform_point(&bx.center_in_joint_frame);
+                current = Some(b);
+            }
+            let local = to_local * (centers[i] - center);
+            let d = box_distance_value(&local, &bx.half_extents_m) - self.spheres[i].radius_m;
+            boxes_sum += (margin_m - d).max(0.0);
+        }
+        own + boxes_sum
     }
 
     /// Signed distance of every (box, sphere) self-collision pair, from the last kinematics call.
