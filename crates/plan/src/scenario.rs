@@ -325,11 +325,12 @@ impl Default for RefinementSpec {
             stomp_nodes_per_s: 5.0,
             stomp_nodes_range: [12, 60],
             // The independent check holds self-collision pairs to the collision margin
-            // (0.01 m by default), so STOMP penalises them from 0.02 m; pairs the check leaves
+            // (0.01 m by default), so STOMP penalises them from 0.015 m; pairs the check leaves
             // out (constant distance) cost the same in every rollout, which the probability
-            // weighting cancels.
+            // weighting cancels. From 0.02 m, pairs that sit at 1-2 cm in ordinary poses made
+            // STOMP detour the arm (crate README, "STOMP on the approach and depart segments").
             stomp_settings: crate::stomp::StompSettings {
-                self_clearance_margin_m: 0.02,
+                self_clearance_margin_m: 0.015,
                 ..crate::stomp::StompSettings::default()
             },
             stage5_feasibility: false,

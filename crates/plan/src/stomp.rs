@@ -47,7 +47,9 @@ pub struct StompWeights {
     /// control cost theta^T R theta spread over timesteps). Default 1e-3.
     pub smoothness: f64,
     /// Per (rad/s)^2 of squared joint rate: with fixed ends its minimum is the straight,
-    /// constant-speed joint path, so it is what shortens needless swings. Default 0.1.
+    /// constant-speed joint path, so it is what shortens needless swings. Default 10: at 0.1
+    /// the collision terms outweighed it 100 to 1 and STOMP lengthened the joint path by 12%
+    /// on the six cases (measured with `bench stomp`, crate README).
     pub velocity: f64,
 }
 
@@ -59,7 +61,7 @@ impl Default for StompWeights {
             joint_limit: 100.0,
             rate_excess: 100.0,
             smoothness: 1e-3,
-            velocity: 0.1,
+            velocity: 10.0,
         }
     }
 }
@@ -89,6 +91,10 @@ pub struct StompSettings {
     pub self_clearance_margin_m: f64,
     /// Width of the band before each joint limit that is penalised (rad). Default 0.2.
     pub joint_limit_band_rad: f64,
+    /// Also start from the straight joint path between the fixed ends (blended into the end
+    /// rates) and keep whichever start costs less. Default true: the polynomial may swing the
+    /// arm needlessly, and sampling alone seldom straightens a long swing.
+    pub straight_start: bool,
     pub weights: StompWeights,
     pub seed: u64,
 }
@@ -106,6 +112,7 @@ impl Default for StompSettings {
             clearance_margin_m: 0.05,
             self_clearance_margin_m: 0.0,
             joint_limit_band_rad: 0.2,
+            straight_start: true,
             weights: StompWeights::default(),
             seed: 0,
         }
@@ -274,8 +281,19 @@ pub struct SegmentReport {
     /// Smallest self-collision distance over the segment's timesteps (m).
     pub self_clearance_before_m: f64,
     pub self_clearance_after_m: f64,
+    /// Where the iterations started: `polynomial` (the input) or `straight` (the straight
+    /// joint path, when it cost less).
+    pub start: StompStart,
     pub iterations: usize,
     pub converged: bool,
+}
+
+/// The start of STOMP's iterations.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StompStart {
+    Polynomial,
+    Straight,
 }
 
 /// Timesteps held fixed at each end (positions and end velocities).
@@ -295,15 +313,33 @@ pub fn refine(
     let initial_cost = scratch.total_cost(segment, &segment.arm, settings);
     let before = summarize(segment, &segment.arm, problem, &mut scratch);
     if free == 0 {
-        let report = report(before, before, initial_cost, initial_cost, 0, true);
+        let report = report(
+            before,
+            before,
+            initial_cost,
+            initial_cost,
+            StompStart::Polynomial,
+            0,
+            true,
+        );
         return Ok((segment.clone(), report));
     }
 
     let smoothing = Smoothing::new(free);
     let mut rng = ChaCha8Rng::seed_from_u64(settings.seed);
-    let mut theta = segment.arm.clone();
-    let (mut best, mut best_cost) = (theta.clone(), initial_cost);
-    let mut last_cost = initial_cost;
+    let (mut theta, mut start_cost, mut start) =
+        (segment.arm.clone(), initial_cost, StompStart::Polynomial);
+    if settings.straight_start {
+        for fraction in STRAIGHT_BLEND_FRACTIONS {
+            let straight = straight_path(&segment.arm, fraction);
+            let cost = scratch.total_cost(segment, &straight, settings);
+            if cost < start_cost {
+                (theta, start_cost, start) = (straight, cost, StompStart::Straight);
+            }
+        }
+    }
+    let (mut best, mut best_cost) = (theta.clone(), start_cost);
+    let mut last_cost = start_cost;
     let mut calm = 0;
     let mut iterations = 0;
     let mut converged = false;
@@ -390,6 +426,7 @@ pub fn refine(
         after,
         initial_cost,
         best_cost,
+        start,
         iterations,
         converged,
     );
@@ -623,6 +660,63 @@ impl<'a> Scratch<'a> {
     }
 }
 
+/// Blend lengths of the straight start, as fractions of the free span: each is tried and the
+/// cheapest kept (a short blend keeps the path straight, a long one the accelerations low).
+const STRAIGHT_BLEND_FRACTIONS: [f64; 3] = [0.1, 0.25, 0.5];
+
+/// The straight joint path between the innermost fixed timesteps, joined at each end to the
+/// fixed timesteps' rate by a cubic Hermite blend over `blend_fraction` of the span: the
+/// shortest joint path that keeps the boundary states (the fixed timesteps are copied bit
+/// for bit).
+fn straight_path(arm: &[[f64; ARM_DOF]], blend_fraction: f64) -> Vec<[f64; ARM_DOF]> {
+    let n = arm.len();
+    let (a, b) = (FIXED - 1, n - FIXED);
+    let span = (b - a) as f64;
+    let w = (blend_fraction * span).round().clamp(1.0, span / 2.0);
+    let mut out = arm.to_vec();
+    for (i, point) in out.iter_mut().enumerate().take(b).skip(a + 1) {
+        let u = (i - a) as f64;
+        for j in 0..ARM_DOF {
+            // Per-timestep slopes: the line's, and the fixed ends' one-sided differences.
+            let line_slope = (arm[b][j] - arm[a][j]) / span;
+            let line = |u: f64| arm[a][j] + line_slope * u;
+            point[j] = if u < w {
+                hermite(
+                    arm[a][j],
+                    arm[a][j] - arm[a - 1][j],
+                    line(w),
+                    line_slope,
+                    w,
+                    u,
+                )
+            } else if u > span - w {
+                let end_slope = arm[b + 1][j] - arm[b][j];
+                hermite(
+                    line(span - w),
+                    line_slope,
+                    arm[b][j],
+                    end_slope,
+                    w,
+                    u - (span - w),
+                )
+            } else {
+                line(u)
+            };
+        }
+    }
+    out
+}
+
+/// Cubic Hermite from (p0, slope m0) to (p1, slope m1) over `w` steps, at step `u`.
+fn hermite(p0: f64, m0: f64, p1: f64, m1: f64, w: f64, u: f64) -> f64 {
+    let s = u / w;
+    let (s2, s3) = (s * s, s * s * s);
+    (2.0 * s3 - 3.0 * s2 + 1.0) * p0
+        + (s3 - 2.0 * s2 + s) * w * m0
+        + (-2.0 * s3 + 3.0 * s2) * p1
+        + (s3 - s2) * w * m1
+}
+
 /// Finite-difference rate of joint `j` at timestep `i`: central inside, one-sided at the ends.
 fn joint_rate(arm: &[[f64; ARM_DOF]], i: usize, j: usize, dt: f64) -> f64 {
     let n = arm.len();
@@ -693,6 +787,7 @@ fn report(
     after: Summary,
     cost_before: f64,
     cost_after: f64,
+    start: StompStart,
     iterations: usize,
     converged: bool,
 ) -> SegmentReport {
@@ -707,6 +802,7 @@ fn report(
         clearance_after_m: after.clearance_m,
         self_clearance_before_m: before.self_clearance_m,
         self_clearance_after_m: after.self_clearance_m,
+        start,
         iterations,
         converged,
     }

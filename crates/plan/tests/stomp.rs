@@ -1,7 +1,7 @@
 //! STOMP on free segments: it lowers cost and path length, keeps the boundary states bit for bit,
 //! routes around obstacles, and is deterministic.
 
-use plan::stomp::{refine, ArmSegment, StompError, StompProblem, StompSettings};
+use plan::stomp::{refine, ArmSegment, StompError, StompProblem, StompSettings, StompStart};
 use robot::{BoxObstacle, CollisionModel, JointVector, RobotModel, ARM_DOF};
 
 const START: [f64; ARM_DOF] = [0.0, -1.57, 1.57, -1.57, -1.57, 0.0];
@@ -66,14 +66,27 @@ fn assert_ends_identical(before: &ArmSegment, after: &ArmSegment) {
 fn oscillating_motion_gets_cheaper_and_shorter_with_identical_ends() {
     let f = fixture();
     let bad = segment(START, END, 60, 0.05, 0.4);
-    let (good, report) = refine(&bad, &problem(&f, &[]), &StompSettings::default()).unwrap();
-    // Measured: cost 0.82 -> 0.44, path 4.19 -> 3.09 rad.
-    assert!(report.cost_after < 0.6 * report.cost_before, "{report:?}");
-    assert!(
-        report.path_length_after_rad < 0.9 * report.path_length_before_rad,
-        "{report:?}"
-    );
-    assert_ends_identical(&bad, &good);
+    // The sampling alone, from the oscillating input, and with the straight start. Measured:
+    // cost 71.1 -> 38.4 and 5.3, path 4.19 -> 3.19 and 1.24 rad.
+    for straight_start in [false, true] {
+        let settings = StompSettings {
+            straight_start,
+            ..Default::default()
+        };
+        let (good, report) = refine(&bad, &problem(&f, &[]), &settings).unwrap();
+        assert!(report.cost_after < 0.6 * report.cost_before, "{report:?}");
+        assert!(
+            report.path_length_after_rad < 0.9 * report.path_length_before_rad,
+            "{report:?}"
+        );
+        let expected = if straight_start {
+            StompStart::Straight
+        } else {
+            StompStart::Polynomial
+        };
+        assert_eq!(report.start, expected);
+        assert_ends_identical(&bad, &good);
+    }
 }
 
 #[test]
@@ -112,8 +125,10 @@ fn a_segment_through_an_obstacle_comes_out_collision_free() {
 fn the_same_seed_gives_the_same_result() {
     let f = fixture();
     let bad = segment(START, END, 30, 0.1, 0.3);
+    // From the input itself: the straight start alone would not depend on the seed.
     let settings = StompSettings {
         max_iterations: 20,
+        straight_start: false,
         ..Default::default()
     };
     let a = refine(&bad, &problem(&f, &[]), &settings).unwrap();
