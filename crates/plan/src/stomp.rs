@@ -14,6 +14,10 @@
 //! - it stops when the total cost Q(theta) stops changing (relative change below a tolerance for
 //!   `patience` iterations in a row) or at the iteration limit.
 //!
+//! Joint limits are kept as STOMP implementations do: every rollout and every update is
+//! clamped to `joint_limits_rad` (the band before the limits is still penalised), since the
+//! soft band alone let collision terms push the arm past a limit.
+//!
 //! Boundary states are kept exactly: the first two and the last two timesteps never move, so
 //! positions and finite-difference velocities at both ends are bit for bit those of the input
 //! (the grasp segment [T1, T2] that they join is untouched, and with it the probability
@@ -331,7 +335,12 @@ pub fn refine(
         (segment.arm.clone(), initial_cost, StompStart::Polynomial);
     if settings.straight_start {
         for fraction in STRAIGHT_BLEND_FRACTIONS {
-            let straight = straight_path(&segment.arm, fraction);
+            let mut straight = straight_path(&segment.arm, fraction);
+            for point in &mut straight[FIXED..n - FIXED] {
+                for (v, (lo, hi)) in point.iter_mut().zip(problem.joint_limits_rad) {
+                    *v = v.clamp(lo, hi);
+                }
+            }
             let cost = scratch.total_cost(segment, &straight, settings);
             if cost < start_cost {
                 (theta, start_cost, start) = (straight, cost, StompStart::Straight);
@@ -363,7 +372,8 @@ pub fn refine(
             }
             for (i, point) in noisy.iter_mut().enumerate().take(n - FIXED).skip(FIXED) {
                 for j in 0..ARM_DOF {
-                    point[j] = theta[i][j] + noise[k][j][i - FIXED];
+                    let (lo, hi) = problem.joint_limits_rad[j];
+                    point[j] = (theta[i][j] + noise[k][j][i - FIXED]).clamp(lo, hi);
                 }
             }
             scratch.timestep_costs(segment, &noisy, settings, &mut costs[k]);
@@ -392,8 +402,9 @@ pub fn refine(
         }
         for (j, raw_j) in raw.iter().enumerate() {
             delta.gemv(1.0, &smoothing.m, raw_j, 0.0);
+            let (lo, hi) = problem.joint_limits_rad[j];
             for i in 0..free {
-                theta[i + FIXED][j] += delta[i];
+                theta[i + FIXED][j] = (theta[i + FIXED][j] + delta[i]).clamp(lo, hi);
             }
         }
         let cost = scratch.total_cost(segment, &theta, settings);
@@ -461,6 +472,16 @@ fn check_segment(segment: &ArmSegment, problem: &StompProblem) -> Result<(), Sto
         .all(|v| v.is_finite());
     if !finite {
         return Err(StompError::BadSegment("a joint value is not finite".into()));
+    }
+    if let Some((j, (lo, hi))) = problem
+        .joint_limits_rad
+        .iter()
+        .enumerate()
+        .find(|(_, (lo, hi))| !(lo.is_finite() && hi.is_finite() && lo <= hi))
+    {
+        return Err(StompError::BadSegment(format!(
+            "joint limits of arm joint {j}: [{lo}, {hi}] is not a finite range"
+        )));
     }
     if problem
         .rate_limits

@@ -169,3 +169,26 @@ fn bad_settings_and_segments_are_named() {
     let e = refine(&short, &problem(&f, &[]), &StompSettings::default()).unwrap_err();
     assert!(e.to_string().contains("4 timesteps"), "{e}");
 }
+
+#[test]
+fn refined_joints_stay_inside_their_limits() {
+    let f = fixture();
+    // Joint 1 swings past 1.05 rad in the input; the refined segment keeps to the range.
+    let bad = segment(START, END, 40, 0.1, 1.0);
+    let mut problem = problem(&f, &[]);
+    problem.joint_limits_rad[0] = (-0.1, 1.05);
+    assert!(bad.arm.iter().any(|p| p[0] > 1.05));
+    for straight_start in [false, true] {
+        let settings = StompSettings {
+            straight_start,
+            ..Default::default()
+        };
+        let (refined, _) = refine(&bad, &problem, &settings).unwrap();
+        for p in &refined.arm {
+            for (v, (lo, hi)) in p.iter().zip(problem.joint_limits_rad) {
+                assert!((lo..=hi).contains(v), "{v} outside [{lo}, {hi}]");
+            }
+        }
+        assert_ends_identical(&bad, &refined);
+    }
+}
