@@ -14,18 +14,23 @@
 //! - it stops when the total cost Q(theta) stops changing (relative change below a tolerance for
 //!   `patience` iterations in a row) or at the iteration limit.
 //!
+//! Joint limits are kept as STOMP implementations do: every rollout and every update is
+//! clamped to `joint_limits_rad` (the band before the limits is still penalised), since the
+//! soft band alone let collision terms push the arm past a limit.
+//!
 //! Boundary states are kept exactly: the first two and the last two timesteps never move, so
 //! positions and finite-difference velocities at both ends are bit for bit those of the input
 //! (the grasp segment [T1, T2] that they join is untouched, and with it the probability
 //! guarantee). The base is not changed. The returned trajectory is the lowest-cost one seen, so
 //! STOMP never makes a segment worse by its own cost.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, Vector3};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use robot::{
-    BoxObstacle, CollisionModel, JointVector, KinematicsData, RobotModel, ARM_DOF, ARM_START,
+    BoxObstacle, CollisionModel, JointVector, KinematicsData, PreparedObstacle, RobotModel,
+    ARM_DOF, ARM_START,
 };
 
 /// Weights of the per-timestep cost terms. Units make each term comparable: a 1 cm
@@ -46,7 +51,9 @@ pub struct StompWeights {
     /// control cost theta^T R theta spread over timesteps). Default 1e-3.
     pub smoothness: f64,
     /// Per (rad/s)^2 of squared joint rate: with fixed ends its minimum is the straight,
-    /// constant-speed joint path, so it is what shortens needless swings. Default 0.1.
+    /// constant-speed joint path, so it is what shortens needless swings. Default 10: at 0.1
+    /// the collision terms outweighed it 100 to 1 and STOMP lengthened the joint path by 12%
+    /// on the six cases (measured with `bench stomp`, crate README).
     pub velocity: f64,
 }
 
@@ -58,7 +65,7 @@ impl Default for StompWeights {
             joint_limit: 100.0,
             rate_excess: 100.0,
             smoothness: 1e-3,
-            velocity: 0.1,
+            velocity: 10.0,
         }
     }
 }
@@ -88,6 +95,10 @@ pub struct StompSettings {
     pub self_clearance_margin_m: f64,
     /// Width of the band before each joint limit that is penalised (rad). Default 0.2.
     pub joint_limit_band_rad: f64,
+    /// Also start from the straight joint path between the fixed ends (blended into the end
+    /// rates) and keep whichever start costs less. Default true: the polynomial may swing the
+    /// arm needlessly, and sampling alone seldom straightens a long swing.
+    pub straight_start: bool,
     pub weights: StompWeights,
     pub seed: u64,
 }
@@ -105,6 +116,7 @@ impl Default for StompSettings {
             clearance_margin_m: 0.05,
             self_clearance_margin_m: 0.0,
             joint_limit_band_rad: 0.2,
+            straight_start: true,
             weights: StompWeights::default(),
             seed: 0,
         }
@@ -273,8 +285,19 @@ pub struct SegmentReport {
     /// Smallest self-collision distance over the segment's timesteps (m).
     pub self_clearance_before_m: f64,
     pub self_clearance_after_m: f64,
+    /// Where the iterations started: `polynomial` (the input) or `straight` (the straight
+    /// joint path, when it cost less).
+    pub start: StompStart,
     pub iterations: usize,
     pub converged: bool,
+}
+
+/// The start of STOMP's iterations.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StompStart {
+    Polynomial,
+    Straight,
 }
 
 /// Timesteps held fixed at each end (positions and end velocities).
@@ -290,19 +313,42 @@ pub fn refine(
     let n = segment.arm.len();
     check_segment(segment, problem)?;
     let free = n - 2 * FIXED;
-    let mut scratch = Scratch::new(problem);
+    let mut scratch = Scratch::new(problem, segment, settings);
     let initial_cost = scratch.total_cost(segment, &segment.arm, settings);
     let before = summarize(segment, &segment.arm, problem, &mut scratch);
     if free == 0 {
-        let report = report(before, before, initial_cost, initial_cost, 0, true);
+        let report = report(
+            before,
+            before,
+            initial_cost,
+            initial_cost,
+            StompStart::Polynomial,
+            0,
+            true,
+        );
         return Ok((segment.clone(), report));
     }
 
     let smoothing = Smoothing::new(free);
     let mut rng = ChaCha8Rng::seed_from_u64(settings.seed);
-    let mut theta = segment.arm.clone();
-    let (mut best, mut best_cost) = (theta.clone(), initial_cost);
-    let mut last_cost = initial_cost;
+    let (mut theta, mut start_cost, mut start) =
+        (segment.arm.clone(), initial_cost, StompStart::Polynomial);
+    if settings.straight_start {
+        for fraction in STRAIGHT_BLEND_FRACTIONS {
+            let mut straight = straight_path(&segment.arm, fraction);
+            for point in &mut straight[FIXED..n - FIXED] {
+                for (v, (lo, hi)) in point.iter_mut().zip(problem.joint_limits_rad) {
+                    *v = v.clamp(lo, hi);
+                }
+            }
+            let cost = scratch.total_cost(segment, &straight, settings);
+            if cost < start_cost {
+                (theta, start_cost, start) = (straight, cost, StompStart::Straight);
+            }
+        }
+    }
+    let (mut best, mut best_cost) = (theta.clone(), start_cost);
+    let mut last_cost = start_cost;
     let mut calm = 0;
     let mut iterations = 0;
     let mut converged = false;
@@ -312,22 +358,27 @@ pub fn refine(
     let mut noise = vec![vec![DVector::zeros(free); ARM_DOF]; k_count];
     let mut costs = vec![vec![0.0; n]; k_count];
     let mut noisy = theta.clone();
+    let mut z = DVector::zeros(free);
+    let mut weights = vec![0.0; k_count];
+    let mut raw = vec![DVector::zeros(free); ARM_DOF];
+    let mut delta = DVector::zeros(free);
     while iterations < settings.max_iterations {
         iterations += 1;
         for k in 0..k_count {
             for j in 0..ARM_DOF {
-                let z = DVector::from_fn(free, |_, _| StandardNormal.sample(&mut rng));
-                noise[k][j] = &smoothing.noise_factor * z * stddev;
+                z.iter_mut()
+                    .for_each(|v| *v = StandardNormal.sample(&mut rng));
+                smoothing.correlate(&z, stddev, &mut noise[k][j]);
             }
             for (i, point) in noisy.iter_mut().enumerate().take(n - FIXED).skip(FIXED) {
                 for j in 0..ARM_DOF {
-                    point[j] = theta[i][j] + noise[k][j][i - FIXED];
+                    let (lo, hi) = problem.joint_limits_rad[j];
+                    point[j] = (theta[i][j] + noise[k][j][i - FIXED]).clamp(lo, hi);
                 }
             }
             scratch.timestep_costs(segment, &noisy, settings, &mut costs[k]);
         }
         // Probability weighting per timestep, then the raw update per joint.
-        let mut raw = vec![DVector::zeros(free); ARM_DOF];
         for i in 0..free {
             let t = i + FIXED;
             let (lo, hi) = costs
@@ -335,14 +386,13 @@ pub fn refine(
                 .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), c| {
                     (lo.min(c[t]), hi.max(c[t]))
                 });
-            let weights: Vec<f64> = if hi - lo > 1e-12 * hi.abs().max(1.0) {
-                costs
-                    .iter()
-                    .map(|c| (-settings.sensitivity * (c[t] - lo) / (hi - lo)).exp())
-                    .collect()
+            if hi - lo > 1e-12 * hi.abs().max(1.0) {
+                for (w, c) in weights.iter_mut().zip(&costs) {
+                    *w = (-settings.sensitivity * (c[t] - lo) / (hi - lo)).exp();
+                }
             } else {
-                vec![1.0; k_count]
-            };
+                weights.fill(1.0);
+            }
             let total: f64 = weights.iter().sum();
             for (j, raw_j) in raw.iter_mut().enumerate() {
                 raw_j[i] = (0..k_count)
@@ -351,9 +401,10 @@ pub fn refine(
             }
         }
         for (j, raw_j) in raw.iter().enumerate() {
-            let delta = &smoothing.m * raw_j;
+            delta.gemv(1.0, &smoothing.m, raw_j, 0.0);
+            let (lo, hi) = problem.joint_limits_rad[j];
             for i in 0..free {
-                theta[i + FIXED][j] += delta[i];
+                theta[i + FIXED][j] = (theta[i + FIXED][j] + delta[i]).clamp(lo, hi);
             }
         }
         let cost = scratch.total_cost(segment, &theta, settings);
@@ -367,6 +418,7 @@ pub fn refine(
         } else {
             0
         };
+        tracing::trace!(iterations, cost, best_cost, change, "STOMP iteration");
         last_cost = cost;
         stddev *= settings.noise_decay;
         if calm >= settings.patience {
@@ -385,6 +437,7 @@ pub fn refine(
         after,
         initial_cost,
         best_cost,
+        start,
         iterations,
         converged,
     );
@@ -419,6 +472,16 @@ fn check_segment(segment: &ArmSegment, problem: &StompProblem) -> Result<(), Sto
         .all(|v| v.is_finite());
     if !finite {
         return Err(StompError::BadSegment("a joint value is not finite".into()));
+    }
+    if let Some((j, (lo, hi))) = problem
+        .joint_limits_rad
+        .iter()
+        .enumerate()
+        .find(|(_, (lo, hi))| !(lo.is_finite() && hi.is_finite() && lo <= hi))
+    {
+        return Err(StompError::BadSegment(format!(
+            "joint limits of arm joint {j}: [{lo}, {hi}] is not a finite range"
+        )));
     }
     if problem
         .rate_limits
@@ -471,21 +534,73 @@ impl Smoothing {
         }
         Self { noise_factor, m }
     }
+
+    /// `out = stddev * noise_factor * z`, using that the factor is lower triangular.
+    fn correlate(&self, z: &DVector<f64>, stddev: f64, out: &mut DVector<f64>) {
+        let free = z.len();
+        let out = out.as_mut_slice();
+        out.fill(0.0);
+        let factor = self.noise_factor.as_slice();
+        for (c, zc) in z.iter().enumerate() {
+            let zc = zc * stddev;
+            let column = &factor[c * free + c..(c + 1) * free];
+            for (o, l) in out[c..].iter_mut().zip(column) {
+                *o += l * zc;
+            }
+        }
+    }
 }
 
+/// The cost evaluation of one segment, with what does not change between rollouts computed
+/// once: the obstacles' headings, the obstacle shortfall of the base's spheres at each
+/// timestep (the base is fixed) and the collision cost of the fixed end timesteps.
 struct Scratch<'a> {
     problem: &'a StompProblem<'a>,
     data: KinematicsData<f64>,
     limits: [(f64, f64); ARM_DOF],
+    obstacles: Vec<PreparedObstacle>,
+    centers: Vec<Vector3<f64>>,
+    /// Weighted obstacle shortfall of the base's spheres per timestep.
+    base_collision: Vec<f64>,
+    /// Whole collision cost of the fixed timesteps (the others are NaN, never read).
+    fixed_collision: Vec<f64>,
 }
 
 impl<'a> Scratch<'a> {
-    fn new(problem: &'a StompProblem<'a>) -> Self {
-        Self {
+    fn new(problem: &'a StompProblem<'a>, segment: &ArmSegment, s: &StompSettings) -> Self {
+        let n = segment.arm.len();
+        let mut scratch = Self {
             problem,
             data: problem.model.data(),
             limits: problem.joint_limits_rad,
+            obstacles: problem
+                .obstacles
+                .iter()
+                .map(BoxObstacle::prepared)
+                .collect(),
+            centers: Vec::new(),
+            base_collision: vec![0.0; n],
+            fixed_collision: vec![f64::NAN; n],
+        };
+        for i in 0..n {
+            let q = Self::configuration(&segment.base[i], &segment.arm[i]);
+            problem.model.joint_frames(&q, &mut scratch.data);
+            problem
+                .collision
+                .sphere_centers(&scratch.data, &mut scratch.centers);
+            scratch.base_collision[i] = s.weights.obstacle
+                * problem.collision.obstacle_shortfall(
+                    &scratch.data,
+                    &scratch.centers,
+                    &scratch.obstacles,
+                    s.clearance_margin_m,
+                    0..ARM_START,
+                );
         }
+        for i in (0..FIXED.min(n)).chain(n.saturating_sub(FIXED)..n) {
+            scratch.fixed_collision[i] = scratch.collision_cost(segment, i, &segment.arm[i], s);
+        }
+        scratch
     }
 
     fn configuration(base: &[f64; 3], arm: &[f64; ARM_DOF]) -> JointVector<f64> {
@@ -493,6 +608,29 @@ impl<'a> Scratch<'a> {
         q.fixed_rows_mut::<3>(0).copy_from_slice(base);
         q.fixed_rows_mut::<ARM_DOF>(ARM_START).copy_from_slice(arm);
         q
+    }
+
+    /// Weighted obstacle and self-collision shortfall of timestep `i` with the arm at `arm`.
+    fn collision_cost(
+        &mut self,
+        segment: &ArmSegment,
+        i: usize,
+        arm: &[f64; ARM_DOF],
+        s: &StompSettings,
+    ) -> f64 {
+        let (model, collision) = (self.problem.model, self.problem.collision);
+        let q = Self::configuration(&segment.base[i], arm);
+        model.joint_frames(&q, &mut self.data);
+        collision.sphere_centers(&self.data, &mut self.centers);
+        let arm_obstacle = collision.obstacle_shortfall(
+            &self.data,
+            &self.centers,
+            &self.obstacles,
+            s.clearance_margin_m,
+            ARM_START..usize::MAX,
+        );
+        let own = collision.self_shortfall(&self.data, &self.centers, s.self_clearance_margin_m);
+        self.base_collision[i] + s.weights.obstacle * arm_obstacle + s.weights.self_collision * own
     }
 
     /// Cost of every timestep of `arm` (the fixed ends included, for the total).
@@ -507,16 +645,11 @@ impl<'a> Scratch<'a> {
         let dt = segment.dt_s;
         let w = &s.weights;
         for i in 0..n {
-            let q = Self::configuration(&segment.base[i], &arm[i]);
-            let (obstacle, own) = self.problem.collision.shortfall(
-                self.problem.model,
-                &q,
-                self.problem.obstacles,
-                s.clearance_margin_m,
-                s.self_clearance_margin_m,
-                &mut self.data,
-            );
-            let mut cost = w.obstacle * obstacle + w.self_collision * own;
+            let mut cost = if i < FIXED || i + FIXED >= n {
+                self.fixed_collision[i]
+            } else {
+                self.collision_cost(segment, i, &arm[i], s)
+            };
             for j in 0..ARM_DOF {
                 let (lo, hi) = self.limits[j];
                 let into_band = (lo + s.joint_limit_band_rad - arm[i][j])
@@ -546,6 +679,63 @@ impl<'a> Scratch<'a> {
         self.timestep_costs(segment, arm, s, &mut costs);
         costs.iter().sum::<f64>() * segment.dt_s
     }
+}
+
+/// Blend lengths of the straight start, as fractions of the free span: each is tried and the
+/// cheapest kept (a short blend keeps the path straight, a long one the accelerations low).
+const STRAIGHT_BLEND_FRACTIONS: [f64; 3] = [0.1, 0.25, 0.5];
+
+/// The straight joint path between the innermost fixed timesteps, joined at each end to the
+/// fixed timesteps' rate by a cubic Hermite blend over `blend_fraction` of the span: the
+/// shortest joint path that keeps the boundary states (the fixed timesteps are copied bit
+/// for bit).
+fn straight_path(arm: &[[f64; ARM_DOF]], blend_fraction: f64) -> Vec<[f64; ARM_DOF]> {
+    let n = arm.len();
+    let (a, b) = (FIXED - 1, n - FIXED);
+    let span = (b - a) as f64;
+    let w = (blend_fraction * span).round().clamp(1.0, span / 2.0);
+    let mut out = arm.to_vec();
+    for (i, point) in out.iter_mut().enumerate().take(b).skip(a + 1) {
+        let u = (i - a) as f64;
+        for j in 0..ARM_DOF {
+            // Per-timestep slopes: the line's, and the fixed ends' one-sided differences.
+            let line_slope = (arm[b][j] - arm[a][j]) / span;
+            let line = |u: f64| arm[a][j] + line_slope * u;
+            point[j] = if u < w {
+                hermite(
+                    arm[a][j],
+                    arm[a][j] - arm[a - 1][j],
+                    line(w),
+                    line_slope,
+                    w,
+                    u,
+                )
+            } else if u > span - w {
+                let end_slope = arm[b + 1][j] - arm[b][j];
+                hermite(
+                    line(span - w),
+                    line_slope,
+                    arm[b][j],
+                    end_slope,
+                    w,
+                    u - (span - w),
+                )
+            } else {
+                line(u)
+            };
+        }
+    }
+    out
+}
+
+/// Cubic Hermite from (p0, slope m0) to (p1, slope m1) over `w` steps, at step `u`.
+fn hermite(p0: f64, m0: f64, p1: f64, m1: f64, w: f64, u: f64) -> f64 {
+    let s = u / w;
+    let (s2, s3) = (s * s, s * s * s);
+    (2.0 * s3 - 3.0 * s2 + 1.0) * p0
+        + (s3 - 2.0 * s2 + s) * w * m0
+        + (-2.0 * s3 + 3.0 * s2) * p1
+        + (s3 - s2) * w * m1
 }
 
 /// Finite-difference rate of joint `j` at timestep `i`: central inside, one-sided at the ends.
@@ -618,6 +808,7 @@ fn report(
     after: Summary,
     cost_before: f64,
     cost_after: f64,
+    start: StompStart,
     iterations: usize,
     converged: bool,
 ) -> SegmentReport {
@@ -632,6 +823,7 @@ fn report(
         clearance_after_m: after.clearance_m,
         self_clearance_before_m: before.self_clearance_m,
         self_clearance_after_m: after.self_clearance_m,
+        start,
         iterations,
         converged,
     }
