@@ -75,9 +75,13 @@ fn find_span(n: usize, tau: f64) -> usize {
     (DEGREE + k).min(n - 1)
 }
 
-/// ders[k][j]: the k-th derivative in tau (k = 0..=3) of N_{span - DEGREE + j} at tau
+/// Derivative orders [`basis_derivatives`] returns: 0..=4 (the fourth, piecewise constant, is
+/// needed only by the heading acceleration's partials with respect to T, T1 and T2).
+const ORDERS: usize = 5;
+
+/// ders[k][j]: the k-th derivative in tau (k = 0..=4) of N_{span - DEGREE + j} at tau
 /// (The NURBS Book, algorithm A2.3).
-fn basis_derivatives(n: usize, span: usize, tau: f64) -> [[f64; DEGREE + 1]; 4] {
+fn basis_derivatives(n: usize, span: usize, tau: f64) -> [[f64; DEGREE + 1]; ORDERS] {
     const P: usize = DEGREE;
     let mut ndu = [[0.0; P + 1]; P + 1];
     let mut left = [0.0; P + 1];
@@ -95,7 +99,7 @@ fn basis_derivatives(n: usize, span: usize, tau: f64) -> [[f64; DEGREE + 1]; 4] 
         }
         ndu[j][j] = saved;
     }
-    let mut ders = [[0.0; P + 1]; 4];
+    let mut ders = [[0.0; P + 1]; ORDERS];
     for j in 0..=P {
         ders[0][j] = ndu[j][P];
     }
@@ -103,7 +107,7 @@ fn basis_derivatives(n: usize, span: usize, tau: f64) -> [[f64; DEGREE + 1]; 4] 
         let mut a = [[0.0; P + 1]; 2];
         let (mut s1, mut s2) = (0usize, 1usize);
         a[0][0] = 1.0;
-        for k in 1..=3isize {
+        for k in 1..ORDERS as isize {
             let mut d = 0.0;
             let rk = r - k;
             let pk = P as isize - k;
@@ -134,11 +138,11 @@ fn basis_derivatives(n: usize, span: usize, tau: f64) -> [[f64; DEGREE + 1]; 4] 
     ders
 }
 
-/// One DOF's value and derivatives in tau (orders 0..=3) with the decision columns they depend
+/// One DOF's value and derivatives in tau (orders 0..=4) with the decision columns they depend
 /// on: `terms` lists (column, multiplier, local basis index j) so that d s^(k) / d column =
 /// multiplier * ders[k][j].
 struct Curve {
-    s: [f64; 4],
+    s: [f64; ORDERS],
     terms: Vec<(usize, f64, usize)>,
 }
 
@@ -187,21 +191,21 @@ impl FlatSpline {
         }
     }
 
-    /// Base coordinate c at tau (orders 0..=3) with its terms.
+    /// Base coordinate c at tau (orders 0..=4) with its terms.
     fn base_curve(
         &self,
         x: &[f64],
         offsets: [usize; 2],
         c: usize,
         span: usize,
-        ders: &[[f64; DEGREE + 1]; 4],
+        ders: &[[f64; DEGREE + 1]; ORDERS],
     ) -> Curve {
-        let mut s = [0.0; 4];
+        let mut s = [0.0; ORDERS];
         let mut terms = Vec::with_capacity(DEGREE + 1);
         for j in 0..=DEGREE {
             let i = span - DEGREE + j;
             let (value, term) = self.base_point(x, offsets, c, i);
-            for k in 0..4 {
+            for k in 0..ORDERS {
                 s[k] += ders[k][j] * value;
             }
             if let Some((col, m)) = term {
@@ -212,12 +216,17 @@ impl FlatSpline {
     }
 
     /// Arm joint whose n control points start at column `offset`.
-    fn joint_curve(x: &[f64], offset: usize, span: usize, ders: &[[f64; DEGREE + 1]; 4]) -> Curve {
-        let mut s = [0.0; 4];
+    fn joint_curve(
+        x: &[f64],
+        offset: usize,
+        span: usize,
+        ders: &[[f64; DEGREE + 1]; ORDERS],
+    ) -> Curve {
+        let mut s = [0.0; ORDERS];
         let mut terms = Vec::with_capacity(DEGREE + 1);
         for j in 0..=DEGREE {
             let col = offset + span - DEGREE + j;
-            for k in 0..4 {
+            for k in 0..ORDERS {
                 s[k] += ders[k][j] * x[col];
             }
             terms.push((col, 1.0, j));
@@ -308,6 +317,95 @@ impl FlatSpline {
             out.dqd_dtime[2][k] = dw_dtau * dtau[k] / big_t;
         }
         out.dqd_dtime[2][2] -= w / (big_t * big_t);
+        out
+    }
+
+    /// Second time derivatives of the nine DOF at tau with their exact partials (the
+    /// acceleration-limit rows): qdd = s''(tau) / T^2 for x, y and the arm; for the heading
+    /// phidd = w'(tau) / T^2 with w = (v x a) / |v|^2 the heading rate in tau and
+    /// w' = ((v x j) - 2 w (v . a)) / |v|^2 (v, a, j the first three tau-derivatives of the base
+    /// path). At tau = 0 the heading's acceleration is a limit of that expression (|v| = 0) and
+    /// is not evaluated: `qdd[2]` is NaN there, and the acceleration group samples the start a
+    /// quarter step in.
+    pub(crate) fn evaluate_acceleration(
+        &self,
+        x: &[f64],
+        offsets: &[usize],
+        tau: f64,
+        big_t: f64,
+        dtau: [f64; 3],
+    ) -> FlatAcceleration {
+        let n = self.control_points;
+        let span = find_span(n, tau);
+        let ders = basis_derivatives(n, span, tau);
+        let base_offsets = [offsets[0], offsets[1]];
+        let t2 = big_t * big_t;
+        let t3 = t2 * big_t;
+        let mut out = FlatAcceleration::default();
+        let set_linear = |dof: usize, curve: &Curve, out: &mut FlatAcceleration| {
+            out.qdd[dof] = curve.s[2] / t2;
+            out.terms[dof] = curve
+                .terms
+                .iter()
+                .map(|&(col, m, j)| (col, m * ders[2][j] / t2))
+                .collect();
+            for k in 0..3 {
+                out.dqdd_dtime[dof][k] = curve.s[3] * dtau[k] / t2;
+            }
+            out.dqdd_dtime[dof][2] -= 2.0 * curve.s[2] / t3;
+        };
+        let bx = self.base_curve(x, base_offsets, 0, span, &ders);
+        let by = self.base_curve(x, base_offsets, 1, span, &ders);
+        set_linear(0, &bx, &mut out);
+        set_linear(1, &by, &mut out);
+        for joint in 0..6 {
+            let c = Self::joint_curve(x, offsets[3 + joint], span, &ders);
+            set_linear(3 + joint, &c, &mut out);
+        }
+        if tau <= 0.0 {
+            out.qdd[2] = f64::NAN;
+            return out;
+        }
+        let v = [bx.s[1], by.s[1]];
+        let a = [bx.s[2], by.s[2]];
+        let j = [bx.s[3], by.s[3]];
+        let snap = [bx.s[4], by.s[4]];
+        let r2 = (v[0] * v[0] + v[1] * v[1]).max(1e-300);
+        let w = (v[0] * a[1] - v[1] * a[0]) / r2;
+        let d = v[0] * a[0] + v[1] * a[1];
+        let cj = v[0] * j[1] - v[1] * j[0];
+        let wp = (cj - 2.0 * w * d) / r2;
+        out.qdd[2] = wp / t2;
+        let dw_dv = [
+            a[1] / r2 - 2.0 * v[0] * w / r2,
+            -a[0] / r2 - 2.0 * v[1] * w / r2,
+        ];
+        let dw_da = [-v[1] / r2, v[0] / r2];
+        // d w' / d(v, a, j), per base coordinate.
+        let dwp_dv = [
+            (j[1] - 2.0 * d * dw_dv[0] - 2.0 * w * a[0]) / r2 - 2.0 * wp * v[0] / r2,
+            (-j[0] - 2.0 * d * dw_dv[1] - 2.0 * w * a[1]) / r2 - 2.0 * wp * v[1] / r2,
+        ];
+        let dwp_da = [
+            (-2.0 * d * dw_da[0] - 2.0 * w * v[0]) / r2,
+            (-2.0 * d * dw_da[1] - 2.0 * w * v[1]) / r2,
+        ];
+        let dwp_dj = [-v[1] / r2, v[0] / r2];
+        let mut terms = Vec::with_capacity(2 * (DEGREE + 1));
+        for (c, curve) in [(0usize, &bx), (1, &by)] {
+            for &(col, m, jj) in &curve.terms {
+                let (dv, da, dj) = (m * ders[1][jj], m * ders[2][jj], m * ders[3][jj]);
+                terms.push((col, (dwp_dv[c] * dv + dwp_da[c] * da + dwp_dj[c] * dj) / t2));
+            }
+        }
+        out.terms[2] = terms;
+        let dwp_dtau: f64 = (0..2)
+            .map(|c| dwp_dv[c] * a[c] + dwp_da[c] * j[c] + dwp_dj[c] * snap[c])
+            .sum();
+        for k in 0..3 {
+            out.dqdd_dtime[2][k] = dwp_dtau * dtau[k] / t2;
+        }
+        out.dqdd_dtime[2][2] -= 2.0 * wp / t3;
         out
     }
 
@@ -482,6 +580,15 @@ pub(crate) struct FlatState {
     pub dqd_dtime: [[f64; 3]; 9],
 }
 
+/// The flat parametrisation's second time derivatives at one instant: per DOF the
+/// (column, dqdd/dcolumn) terms and the partials with respect to (T1, T2, T).
+#[derive(Debug, Clone, Default)]
+pub(crate) struct FlatAcceleration {
+    pub qdd: [f64; 9],
+    pub terms: [Vec<(usize, f64)>; 9],
+    pub dqdd_dtime: [[f64; 3]; 9],
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -495,7 +602,7 @@ mod tests {
                 let d = basis_derivatives(n, span, tau);
                 let sum: f64 = d[0].iter().sum();
                 assert!((sum - 1.0).abs() < 1e-13, "n {n} tau {tau}: sum {sum}");
-                for order in 1..4 {
+                for order in 1..ORDERS {
                     let s: f64 = d[order].iter().sum();
                     assert!(s.abs() < 1e-9 * (1.0 + d[order].iter().map(|v| v.abs()).sum::<f64>()));
                 }
@@ -514,7 +621,7 @@ mod tests {
                 let h = 1e-6;
                 let tau = tau + 0.0037;
                 if tau < 1.0 - 2.0 * h {
-                    for order in 0..3 {
+                    for order in 0..ORDERS - 1 {
                         let (p, m, c) = (
                             full(tau + h, order),
                             full(tau - h, order),

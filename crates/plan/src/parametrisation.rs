@@ -96,7 +96,11 @@ impl DecisionLayout {
                 let [w1, w2, w3] = sample.weights;
                 let vertices = [w3, w2 + w3, w1 + w2 + w3];
                 let lo = vertices.iter().copied().fold(f64::INFINITY, f64::min);
-                let hi = vertices.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                let mut hi = vertices.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                // A positive offset moves tau up by offset / T, by how much depends on T.
+                if sample.offset_s > 0.0 {
+                    hi = 1.0;
+                }
                 f.columns(&self.offsets, dof, lo.clamp(0.0, 1.0), hi.clamp(0.0, 1.0))
             }
         }
@@ -216,10 +220,13 @@ pub enum Interval {
 
 pub const ALL_INTERVALS: [Interval; 3] = [Interval::Approach, Interval::Grasp, Interval::Depart];
 
-/// A sample time as a fixed linear combination t = w1 T1 + w2 T2 + w3 T of the time variables.
+/// A sample time as a fixed linear combination t = w1 T1 + w2 T2 + w3 T + offset of the time
+/// variables (the offset places the hold samples a fixed time after T2).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SampleTime {
     pub weights: [f64; 3],
+    /// Seconds added to the combination: 0 for the samples of the three intervals.
+    pub offset_s: f64,
 }
 
 impl SampleTime {
@@ -240,18 +247,28 @@ impl SampleTime {
             Interval::Grasp => [1.0 - s, s, 0.0],
             Interval::Depart => [0.0, 1.0 - s, s],
         };
-        Self { weights }
+        Self {
+            weights,
+            offset_s: 0.0,
+        }
     }
 
     pub fn at_t2() -> Self {
+        Self::after_t2(0.0)
+    }
+
+    /// The instant `offset_s` seconds after T2 (the hold period's samples).
+    pub fn after_t2(offset_s: f64) -> Self {
         Self {
             weights: [0.0, 1.0, 0.0],
+            offset_s,
         }
     }
 
     pub fn at_end() -> Self {
         Self {
             weights: [0.0, 0.0, 1.0],
+            offset_s: 0.0,
         }
     }
 
@@ -259,6 +276,7 @@ impl SampleTime {
         self.weights[0] * timing.t1_s
             + self.weights[1] * timing.t2_s
             + self.weights[2] * timing.duration_s
+            + self.offset_s
     }
 }
 
@@ -390,7 +408,7 @@ impl SampleState {
     pub fn evaluate(layout: &DecisionLayout, x: &[f64], sample: &SampleTime) -> Self {
         let big_t = x[layout.duration()];
         let times = [x[layout.t1()], x[layout.t2()], big_t];
-        let t: f64 = (0..3).map(|k| sample.weights[k] * times[k]).sum();
+        let t: f64 = (0..3).map(|k| sample.weights[k] * times[k]).sum::<f64>() + sample.offset_s;
         let tau = t / big_t;
         // d tau / d(T1, T2, T)
         let dtau = [
@@ -475,6 +493,99 @@ impl SampleState {
             }
             for k in 0..3 {
                 row[time_cols[k]] += a * self.dq_dtime[i][k] + b * self.dqd_dtime[i][k];
+            }
+        }
+    }
+}
+
+/// The second and third derivatives in tau of the polynomial with coefficients c.
+fn second_and_third_derivative(c: &[f64], tau: f64) -> (f64, f64) {
+    let (mut second, mut third) = (0.0, 0.0);
+    for (k, ck) in c.iter().enumerate().skip(2) {
+        let kf = k as f64;
+        second += kf * (kf - 1.0) * ck * tau.powi(k as i32 - 2);
+        if k >= 3 {
+            third += kf * (kf - 1.0) * (kf - 2.0) * ck * tau.powi(k as i32 - 3);
+        }
+    }
+    (second, third)
+}
+
+/// Second time derivatives of the nine DOF at one sample with their exact partials, for the
+/// acceleration-limit rows. Separate from [`SampleState`] so that no other row pays for it
+/// (and the paper's rows stay literally the code they were).
+#[derive(Debug, Clone)]
+pub struct SampleAcceleration {
+    pub qdd: [f64; DOF],
+    /// dqdd_i / d(T1, T2, T)
+    pub dqdd_dtime: [[f64; 3]; DOF],
+    /// Per DOF the (column, dqdd/dcolumn) terms.
+    terms: [Vec<(usize, f64)>; DOF],
+}
+
+impl SampleAcceleration {
+    /// For the paper qdd_i = (second tau-derivative of p_i) / T^2, whose partial in c_ik is
+    /// k (k-1) tau^(k-2) / T^2; for the flat parametrisation [`FlatSpline`]'s second
+    /// derivatives (the heading's is NaN at tau = 0, where it is only a limit).
+    pub fn evaluate(layout: &DecisionLayout, x: &[f64], sample: &SampleTime) -> Self {
+        let big_t = x[layout.duration()];
+        let times = [x[layout.t1()], x[layout.t2()], big_t];
+        let t: f64 = (0..3).map(|k| sample.weights[k] * times[k]).sum::<f64>() + sample.offset_s;
+        let tau = t / big_t;
+        let dtau = [
+            sample.weights[0] / big_t,
+            sample.weights[1] / big_t,
+            sample.weights[2] / big_t - t / (big_t * big_t),
+        ];
+        if let Parametrisation::Flat(f) = &layout.parametrisation {
+            let a = f.evaluate_acceleration(x, &layout.offsets, tau, big_t, dtau);
+            return Self {
+                qdd: a.qdd,
+                dqdd_dtime: a.dqdd_dtime,
+                terms: a.terms,
+            };
+        }
+        let (t2, t3) = (big_t * big_t, big_t * big_t * big_t);
+        let mut qdd = [0.0; DOF];
+        let mut dqdd_dtime = [[0.0; 3]; DOF];
+        let mut terms: [Vec<(usize, f64)>; DOF] = Default::default();
+        for i in 0..DOF {
+            let range = layout.coefficients(i);
+            let (second, third) = second_and_third_derivative(&x[range.clone()], tau);
+            qdd[i] = second / t2;
+            for k in 0..3 {
+                dqdd_dtime[i][k] = third * dtau[k] / t2;
+            }
+            dqdd_dtime[i][2] -= 2.0 * second / t3;
+            terms[i] = range
+                .enumerate()
+                .skip(2)
+                .map(|(k, col)| {
+                    let kf = k as f64;
+                    (col, kf * (kf - 1.0) * tau.powi(k as i32 - 2) / t2)
+                })
+                .collect();
+        }
+        Self {
+            qdd,
+            dqdd_dtime,
+            terms,
+        }
+    }
+
+    /// Add d r / d x to `row` for a row r with partials dr/dqdd at this sample.
+    pub fn accumulate(&self, layout: &DecisionLayout, dr_dqdd: &[f64; DOF], row: &mut [f64]) {
+        let time_cols = layout.time_columns();
+        for i in 0..DOF {
+            let a = dr_dqdd[i];
+            if a == 0.0 {
+                continue;
+            }
+            for &(col, d) in &self.terms[i] {
+                row[col] += a * d;
+            }
+            for k in 0..3 {
+                row[time_cols[k]] += a * self.dqdd_dtime[i][k];
             }
         }
     }
@@ -703,5 +814,87 @@ mod tests {
         for dof in 3..DOF {
             assert_eq!(q0[dof], xp[paper.coefficients(dof).start]);
         }
+    }
+
+    /// Every partial of qdd at `sample` against central differences, the structure declared
+    /// for the sample covering it, and qdd itself against a central difference in time of qd.
+    fn assert_acceleration_partials(
+        layout: &DecisionLayout,
+        x: &[f64],
+        sample: &SampleTime,
+        label: &str,
+    ) {
+        let a = SampleAcceleration::evaluate(layout, x, sample);
+        let traj = PolynomialTrajectory::from_decision(layout, x);
+        let t = sample.time(&traj.timing);
+        let h_t = 1e-5;
+        let (_, qd_p) = traj.state(t + h_t);
+        let (_, qd_m) = traj.state(t - h_t);
+        for dof in 0..DOF {
+            let in_time = (qd_p[dof] - qd_m[dof]) / (2.0 * h_t);
+            assert!(
+                (a.qdd[dof] - in_time).abs() < 1e-5 * (1.0 + in_time.abs()),
+                "{label} {sample:?} dof {dof}: qdd {} vs d qd/dt {in_time}",
+                a.qdd[dof]
+            );
+            let cols = layout.columns(dof, sample);
+            let mut dr = [0.0; DOF];
+            dr[dof] = 1.0;
+            let mut row = vec![0.0; layout.len()];
+            a.accumulate(layout, &dr, &mut row);
+            for (col, analytic) in row.iter().enumerate() {
+                let h = 1e-6;
+                let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
+                xp[col] += h;
+                xm[col] -= h;
+                let fd = (SampleAcceleration::evaluate(layout, &xp, sample).qdd[dof]
+                    - SampleAcceleration::evaluate(layout, &xm, sample).qdd[dof])
+                    / (2.0 * h);
+                assert!(
+                    (analytic - fd).abs() < 1e-6 * (1.0 + fd.abs()),
+                    "{label} {sample:?} dof {dof} col {col}: {analytic} vs {fd}"
+                );
+                let structural = cols.contains(&col) || layout.time_columns().contains(&col);
+                assert!(
+                    structural || fd.abs() < 1e-9,
+                    "{label} {sample:?} dof {dof} col {col} missing from the structure"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn acceleration_derivatives_match_finite_differences() {
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        let paper = DecisionLayout::default();
+        let x = random_decision(&mut rng, &paper);
+        let samples: Vec<SampleTime> = ALL_INTERVALS
+            .iter()
+            .flat_map(|&iv| [1, 4, 6].map(|j| SampleTime::uniform(iv, j, 7)))
+            .chain([SampleTime::after_t2(0.07), SampleTime::at_end()])
+            .collect();
+        for sample in &samples {
+            assert_acceleration_partials(&paper, &x, sample, "paper");
+        }
+        for n in [8, 15] {
+            let layout = flat_layout(n);
+            let x = random_flat_decision(&mut rng, &layout);
+            for sample in &samples {
+                assert_acceleration_partials(&layout, &x, sample, &format!("flat n {n}"));
+            }
+        }
+    }
+
+    #[test]
+    fn hold_samples_sit_a_fixed_time_after_t2() {
+        let mut rng = ChaCha8Rng::seed_from_u64(8);
+        let layout = flat_layout(10);
+        let x = random_flat_decision(&mut rng, &layout);
+        let traj = PolynomialTrajectory::from_decision(&layout, &x);
+        let sample = SampleTime::after_t2(0.15);
+        assert_eq!(sample.time(&traj.timing), traj.timing.t2_s + 0.15);
+        let s = SampleState::evaluate(&layout, &x, &sample);
+        assert_eq!(s.q, traj.state(traj.timing.t2_s + 0.15).0);
+        assert_sample_partials(&layout, &x, &sample, "hold");
     }
 }

@@ -79,6 +79,10 @@ pub struct GroupCatalogue {
     pub grasp_velocity: Arc<dyn ConstraintGroup>,
     pub uncertainty: Arc<dyn ConstraintGroup>,
     pub collision: Arc<SampledGroup<CollisionAvoidance>>,
+    /// The optional acceleration limits (stage 1 on, beside the rates).
+    pub acceleration: Option<Arc<dyn ConstraintGroup>>,
+    /// The hold after T2 (stage 3 on, beside the grasp twist it extends).
+    pub hold: Option<Arc<dyn ConstraintGroup>>,
 }
 
 impl GroupCatalogue {
@@ -94,12 +98,14 @@ impl GroupCatalogue {
             self.joint_limits.clone(),
             self.joint_rates.clone(),
         ];
+        g.extend(self.acceleration.clone());
         let n = stage.number();
         if n >= 2 {
             g.push(self.grasp_pose.clone());
         }
         if n >= 3 {
             g.push(self.grasp_velocity.clone());
+            g.extend(self.hold.clone());
         }
         if n >= 4 {
             g.push(self.uncertainty.clone());
@@ -413,6 +419,28 @@ impl PlanningProblem {
                 scenario.discretisation.collision_samples_per_interval,
                 layout,
             )),
+            acceleration: scenario.acceleration_bounds().any().then(|| {
+                Arc::new(AccelerationLimits::new(
+                    scenario.acceleration_bounds(),
+                    m,
+                    layout.rate_sampling_margin_radps(1.0),
+                    layout,
+                )) as Arc<dyn ConstraintGroup>
+            }),
+            hold: (scenario.hold_s() > 0.0).then(|| {
+                Arc::new(GraspHold::new(
+                    GraspVelocity::new(
+                        scenario.approach_vector(),
+                        tol.grasp_linear_band_mps,
+                        tol.grasp_angular_band_radps,
+                        tol.check_slack,
+                        kinematics.clone(),
+                    ),
+                    scenario.hold_s(),
+                    m,
+                    layout,
+                )) as Arc<dyn ConstraintGroup>
+            }),
         };
         let bounds = VariableBounds {
             coefficient_abs: 200.0,

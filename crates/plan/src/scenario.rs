@@ -176,7 +176,28 @@ pub struct Limits {
     pub collision_margin_m: f64,
     /// Upper bound on the trajectory time T (keeps the NLP bounded).
     pub max_duration_s: f64,
+    /// Optional acceleration limits (absent: off, as in the paper; every shipped case file).
+    /// The base's linear acceleration |(xddot, yddot)|: forward and centripetal together.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub base_acceleration_mps2: Option<f64>,
+    /// |phiddot| of the base heading.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub yaw_acceleration_radps2: Option<f64>,
+    /// |thetaddot| of each arm joint.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub joint_acceleration_radps2: Option<f64>,
+    /// t_hold: how long after T2 the gripper keeps the grasp twist (S_g n_g, 0) within the
+    /// grasp-velocity bands, the simulator's hold period (`lift_duration_s`) that the learned
+    /// success model assumes. 0 turns the hold rows off. Absent: [`DEFAULT_HOLD_S`] with the
+    /// flat parametrisation, off with the paper's (which has no such rows, and whose results
+    /// stay those of the paper's formulation).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub hold_s: Option<f64>,
 }
+
+/// The simulator's default hold period after T2 (`sim::SimParams::lift_duration_s`), the
+/// default t_hold of flat plans (`plan` does not depend on `sim`, so the value is repeated).
+pub const DEFAULT_HOLD_S: f64 = 0.15;
 
 impl Default for Limits {
     fn default() -> Self {
@@ -187,6 +208,10 @@ impl Default for Limits {
             sc_range_mps: [0.02, 0.15],
             collision_margin_m: 0.01,
             max_duration_s: 120.0,
+            base_acceleration_mps2: None,
+            yaw_acceleration_radps2: None,
+            joint_acceleration_radps2: None,
+            hold_s: None,
         }
     }
 }
@@ -458,6 +483,24 @@ impl Scenario {
         ]
     }
 
+    /// t_hold in seconds (0: no hold rows); see [`Limits::hold_s`].
+    pub fn hold_s(&self) -> f64 {
+        match (self.limits.hold_s, self.parametrisation.kind) {
+            (Some(h), _) => h,
+            (None, ParametrisationKind::Flat) => DEFAULT_HOLD_S,
+            (None, ParametrisationKind::Paper) => 0.0,
+        }
+    }
+
+    /// The acceleration limits the scenario asks for.
+    pub fn acceleration_bounds(&self) -> crate::groups::AccelerationBounds {
+        crate::groups::AccelerationBounds {
+            base_linear_mps2: self.limits.base_acceleration_mps2,
+            heading_radps2: self.limits.yaw_acceleration_radps2,
+            joint_radps2: self.limits.joint_acceleration_radps2,
+        }
+    }
+
     /// Every field checked; the first problem found is reported with its name, value and range.
     /// The parametrisation the planner uses, with the start pose the flat base is built on.
     pub fn parametrisation(&self) -> crate::parametrisation::Parametrisation {
@@ -526,6 +569,32 @@ impl Scenario {
         ordered_range("limits.sc_range_mps", l.sc_range_mps, 1e-4, 1.0)?;
         in_range("limits.collision_margin_m", l.collision_margin_m, 0.0, 0.5)?;
         in_range("limits.max_duration_s", l.max_duration_s, 0.1, 3600.0)?;
+        let optional = [
+            (
+                "limits.base_acceleration_mps2",
+                l.base_acceleration_mps2,
+                0.01,
+                50.0,
+            ),
+            (
+                "limits.yaw_acceleration_radps2",
+                l.yaw_acceleration_radps2,
+                0.01,
+                100.0,
+            ),
+            (
+                "limits.joint_acceleration_radps2",
+                l.joint_acceleration_radps2,
+                0.01,
+                100.0,
+            ),
+            ("limits.hold_s", l.hold_s, 0.0, 5.0),
+        ];
+        for (field, value, lo, hi) in optional {
+            if let Some(v) = value {
+                in_range(field, v, lo, hi)?;
+            }
+        }
         for (i, o) in self.obstacles.iter().enumerate() {
             finite_all(&format!("obstacles[{i}].center_m"), &o.center_m)?;
             finite(&format!("obstacles[{i}].yaw_rad"), o.yaw_rad)?;

@@ -350,3 +350,156 @@ fn every_group_matches_finite_differences_with_the_flat_parametrisation() {
     let first = &g.sparsity()[6]; // sample 1 (fraction 0.25), joint 1
     assert!(first.len() < l.coefficients(3).len(), "{first:?}");
 }
+
+/// The acceleration limits and the hold after T2 with both parametrisations: exact Jacobians
+/// (second derivatives of q through the coefficients and T, T1, T2; the flat heading's through
+/// the base control points) and structural columns that cover the non-zeros.
+#[test]
+fn acceleration_and_hold_groups_match_finite_differences() {
+    let bounds = AccelerationBounds {
+        base_linear_mps2: Some(1.0),
+        heading_radps2: Some(2.0),
+        joint_radps2: Some(3.0),
+    };
+    let kin = Kinematics::builtin();
+    let twist = || GraspVelocity::new(Vector3::new(0.6, 0.8, 0.0), 0.01, 0.02, 1.5, kin.clone());
+    let paper = DecisionLayout::default();
+    assert_jacobian(&AccelerationLimits::new(bounds, 5, 0.0, paper), 50, 1e-6);
+    assert_jacobian(&GraspHold::new(twist(), 0.15, 4, paper), 51, 1e-6);
+    let l = flat_layout(12);
+    assert_flat_jacobian(&AccelerationLimits::new(bounds, 5, 0.08, l), &l, 52, 1e-6);
+    assert_flat_jacobian(&GraspHold::new(twist(), 0.15, 4, l), &l, 53, 1e-6);
+    // One limit alone gives its rows only: 6 joint rows at 3 x 5 samples.
+    let joints = AccelerationBounds {
+        joint_radps2: Some(3.0),
+        ..Default::default()
+    };
+    assert_eq!(
+        AccelerationLimits::new(joints, 5, 0.0, paper).num_rows(),
+        90
+    );
+}
+
+/// The independent check of the acceleration rows on a known motion: the paper's polynomials
+/// with x(t) = a t^2 / 2 (a = 0.8 m/s^2), y = 0, the heading turning at a constant 0.3 rad/s^2
+/// and joint 1 at 1.5 rad/s^2. Limits above every acceleration pass; each limit below its
+/// quantity fails by exactly the ratio minus one.
+#[test]
+fn acceleration_check_measures_known_accelerations() {
+    use plan::parametrisation::{PolynomialTrajectory, Timing};
+    let big_t = 10.0;
+    let mut coefficients: Vec<Vec<f64>> = plan::parametrisation::DEGREES
+        .iter()
+        .map(|d| vec![0.0; d + 1])
+        .collect();
+    // q(t) = c2 (t/T)^2 has acceleration 2 c2 / T^2.
+    coefficients[0][2] = 0.8 * big_t * big_t / 2.0;
+    coefficients[2][2] = 0.3 * big_t * big_t / 2.0;
+    coefficients[3][2] = 1.5 * big_t * big_t / 2.0;
+    let trajectory = PolynomialTrajectory {
+        coefficients,
+        timing: Timing {
+            duration_s: big_t,
+            t1_s: 4.0,
+            t2_s: 5.0,
+            sg_mps: 0.3,
+        },
+        parametrisation: Parametrisation::Paper,
+    };
+    let layout = DecisionLayout::default();
+    let check = |bounds: AccelerationBounds| {
+        AccelerationLimits::new(bounds, 10, 0.0, layout).dense_violation(&trajectory, 1000.0)
+    };
+    let loose = AccelerationBounds {
+        base_linear_mps2: Some(0.81),
+        heading_radps2: Some(0.31),
+        joint_radps2: Some(1.51),
+    };
+    assert_eq!(check(loose), 0.0);
+    for (bounds, expected) in [
+        (
+            AccelerationBounds {
+                base_linear_mps2: Some(0.4),
+                ..loose
+            },
+            1.0,
+        ),
+        (
+            AccelerationBounds {
+                heading_radps2: Some(0.2),
+                ..loose
+            },
+            0.5,
+        ),
+        (
+            AccelerationBounds {
+                joint_radps2: Some(1.0),
+                ..loose
+            },
+            0.5,
+        ),
+    ] {
+        let v = check(bounds);
+        assert!((v - expected).abs() < 1e-6, "{bounds:?}: {v} vs {expected}");
+    }
+}
+
+/// The hold rows see the gripper after T2: a trajectory whose arm is still at T2 but swings
+/// right after it passes the grasp-interval rows and fails the hold's dense check, and one that
+/// ends before the hold is over fails it outright.
+#[test]
+fn hold_check_sees_the_motion_after_t2() {
+    use plan::parametrisation::{PolynomialTrajectory, Timing};
+    let kin = Kinematics::builtin();
+    let hold = GraspHold::new(
+        GraspVelocity::new(Vector3::new(1.0, 0.0, 0.0), 0.01, 0.02, 1.5, kin),
+        0.15,
+        5,
+        DecisionLayout::default(),
+    );
+    let big_t = 10.0;
+    let mut coefficients: Vec<Vec<f64>> = plan::parametrisation::DEGREES
+        .iter()
+        .map(|d| vec![0.0; d + 1])
+        .collect();
+    let home = [0.0, -1.2, 1.6, -0.4, 1.57, 0.0];
+    for (j, h) in home.iter().enumerate() {
+        coefficients[3 + j][0] = *h;
+    }
+    let timing = |t2_s: f64| Timing {
+        duration_s: big_t,
+        t1_s: t2_s - 1.0,
+        t2_s,
+        sg_mps: 0.0,
+    };
+    // At rest with S_g = 0: the twist is held exactly.
+    let still = PolynomialTrajectory {
+        coefficients: coefficients.clone(),
+        timing: timing(5.0),
+        parametrisation: Parametrisation::Paper,
+    };
+    assert_eq!(hold.dense_violation(&still, 1000.0), 0.0);
+    // The shoulder pan accelerating from rest at T1 = T2 = 0 (its rate grows as 2 c2 t / T^2:
+    // 0.3 rad/s after 0.15 s): at rest through the grasp interval, moving in the hold.
+    let mut swinging = still.clone();
+    swinging.coefficients[3][2] = 100.0;
+    swinging.timing = timing(0.0);
+    swinging.timing.t1_s = 0.0;
+    let grasp = SampledGroup::new(
+        GraspVelocity::new(
+            Vector3::new(1.0, 0.0, 0.0),
+            0.01,
+            0.02,
+            1.5,
+            Kinematics::builtin(),
+        ),
+        &[Interval::Grasp],
+        5,
+        DecisionLayout::default(),
+    );
+    assert_eq!(grasp.dense_violation(&swinging, 1000.0), 0.0);
+    assert!(hold.dense_violation(&swinging, 1000.0) > hold.check_tolerance());
+    let mut short = still.clone();
+    short.timing = timing(big_t - 0.1);
+    assert_eq!(hold.dense_violation(&short, 1000.0), f64::INFINITY);
+}

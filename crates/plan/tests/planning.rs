@@ -51,6 +51,53 @@ fn every_case_file_parses_and_bad_fields_are_named() {
     assert!(
         matches!(Scenario::from_toml_str(&bad), Err(PlanError::InvalidField { field, value, .. }) if field == "discretisation.collision_samples_per_interval" && value == "1")
     );
+    for (line, field, value) in [
+        (
+            "base_acceleration_mps2 = -1.0",
+            "limits.base_acceleration_mps2",
+            "-1",
+        ),
+        (
+            "yaw_acceleration_radps2 = 0.0",
+            "limits.yaw_acceleration_radps2",
+            "0",
+        ),
+        (
+            "joint_acceleration_radps2 = 1000.0",
+            "limits.joint_acceleration_radps2",
+            "1000",
+        ),
+        ("hold_s = 6.0", "limits.hold_s", "6"),
+    ] {
+        let bad = text.replace("[limits]", &format!("[limits]\n{line}"));
+        match Scenario::from_toml_str(&bad) {
+            Err(PlanError::InvalidField {
+                field: f,
+                value: v,
+                allowed,
+            }) => {
+                assert_eq!((f.as_str(), v.as_str()), (field, value));
+                assert!(allowed.starts_with('['), "{allowed}");
+            }
+            other => panic!("{line}: expected an invalid-field error, got {other:?}"),
+        }
+    }
+    // Absent: no acceleration rows; the hold on for flat plans only (t_hold 0.15 s).
+    let s = case(1);
+    assert!(!s.acceleration_bounds().any());
+    assert_eq!(s.hold_s(), 0.0);
+    let mut flat = s.clone();
+    flat.parametrisation.kind = plan::scenario::ParametrisationKind::Flat;
+    assert_eq!(flat.hold_s(), plan::scenario::DEFAULT_HOLD_S);
+    flat.limits.hold_s = Some(0.0);
+    assert_eq!(flat.hold_s(), 0.0);
+    let with = text.replace(
+        "[limits]",
+        "[limits]\njoint_acceleration_radps2 = 4.0\nhold_s = 0.2",
+    );
+    let s = Scenario::from_toml_str(&with).expect("valid limits");
+    assert_eq!(s.limits.joint_acceleration_radps2, Some(4.0));
+    assert_eq!(s.hold_s(), 0.2);
     let bad = text.replace("[part]", "[part]\ncolour = \"red\"");
     assert!(
         matches!(Scenario::from_toml_str(&bad), Err(PlanError::Parse { message }) if message.contains("colour"))

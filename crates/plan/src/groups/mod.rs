@@ -7,10 +7,14 @@
 //! chains its partials through the polynomial parametrisation, and the independent check
 //! evaluates the same definition on a dense grid of the plain trajectory.
 
+mod acceleration;
+mod hold;
 mod kinematic;
 mod path;
 mod point;
 
+pub use acceleration::{AccelerationBounds, AccelerationLimits};
+pub use hold::GraspHold;
 pub(crate) use kinematic::soft_min;
 pub use kinematic::{
     twist_partials, BaseRegion, CollisionAvoidance, GraspAreaMembership, GraspPose, GraspVelocity,
@@ -181,11 +185,16 @@ impl<C: PointConstraint> SampledGroup<C> {
     }
 
     fn interval_span(&self, interval: Interval, t: &Timing) -> (f64, f64) {
-        match interval {
-            Interval::Approach => (0.0, t.t1_s),
-            Interval::Grasp => (t.t1_s, t.t2_s),
-            Interval::Depart => (t.t2_s, t.duration_s),
-        }
+        interval_span(interval, t)
+    }
+}
+
+/// [start, end] of an interval in seconds.
+pub(crate) fn interval_span(interval: Interval, t: &Timing) -> (f64, f64) {
+    match interval {
+        Interval::Approach => (0.0, t.t1_s),
+        Interval::Grasp => (t.t1_s, t.t2_s),
+        Interval::Depart => (t.t2_s, t.duration_s),
     }
 }
 
