@@ -442,10 +442,23 @@ impl PlanningProblem {
                 )) as Arc<dyn ConstraintGroup>
             }),
         };
+        let sg_mps = if scenario.hold_s() > 0.0 {
+            [
+                limits.sg_range_mps[0],
+                attainable_sg_max(
+                    &*probability,
+                    limits.sg_range_mps,
+                    limits.sc_range_mps,
+                    gamma,
+                ),
+            ]
+        } else {
+            limits.sg_range_mps
+        };
         let bounds = VariableBounds {
             coefficient_abs: 200.0,
             duration_s: [0.5, limits.max_duration_s],
-            sg_mps: limits.sg_range_mps,
+            sg_mps,
         };
         Ok(Self {
             scenario,
@@ -1577,6 +1590,34 @@ impl PlanningProblem {
     }
 }
 
+/// The largest S_g (on a 201-point grid of its range, rounded up to the next grid point) at
+/// which some S_c in its range reaches rho >= gamma: an S_g above it can never meet stage 4's
+/// threshold row, so bounding S_g by it from stage 1 on excludes nothing feasible. Used when
+/// the hold rows are on: they tie S_g to the depart motion, and stage 3 (no rho yet) then
+/// drives S_g to where the base motion wants it (measured on flat case 2 with the stand-in:
+/// S_g 1.5 m/s, the top of its range, after stage 3, and stage 4 could not bring rho from 3e-7
+/// up to 0.96).
+fn attainable_sg_max(
+    probability: &dyn SuccessProbability,
+    sg_range_mps: [f64; 2],
+    sc_range_mps: [f64; 2],
+    gamma: f64,
+) -> f64 {
+    let n = 200;
+    let grid = |r: [f64; 2], i: usize| r[0] + (r[1] - r[0]) * i as f64 / n as f64;
+    (0..=n)
+        .rev()
+        .find(|&i| {
+            (0..=n).any(|j| {
+                probability
+                    .evaluate(grid(sg_range_mps, i), grid(sc_range_mps, j))
+                    .0
+                    >= gamma
+            })
+        })
+        .map_or(sg_range_mps[1], |i| grid(sg_range_mps, (i + 1).min(n)))
+}
+
 fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     (a[0] - b[0]).hypot(a[1] - b[1])
 }
@@ -1636,4 +1677,31 @@ fn fit_polynomial(
         c[u + 2] = sol[u];
     }
     c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::probability::LogisticStandIn;
+    use crate::scenario::UncertaintySpec;
+
+    /// The S_g bound excludes only speeds where no S_c reaches gamma, and keeps the best one
+    /// that does (the stand-in falls monotonically with S_g).
+    #[test]
+    fn attainable_sg_max_bounds_the_speeds_that_can_meet_gamma() {
+        let model = LogisticStandIn::for_uncertainty(&UncertaintySpec {
+            sigma_r_m: 0.007,
+            sigma_phi_rad: 0.1745,
+            gamma: 0.96,
+        });
+        let (sg, sc) = ([0.02, 1.5], [0.02, 0.15]);
+        let bound = attainable_sg_max(&model, sg, sc, 0.96);
+        let best_at = |s: f64| model.best_probability([s, s], sc);
+        let step = (sg[1] - sg[0]) / 200.0;
+        assert!(bound > sg[0] && bound < sg[1], "{bound}");
+        assert!(best_at(bound - step) >= 0.96);
+        assert!(best_at(bound + 1e-9) < 0.96);
+        // Unreachable gamma: nothing excluded (the planner refuses such a scenario earlier).
+        assert_eq!(attainable_sg_max(&model, sg, sc, 1.1), sg[1]);
+    }
 }
