@@ -32,7 +32,8 @@ use crate::kinematics::Kinematics;
 use crate::nlp::{IpoptSolver, NlpSolver, SlsqpSolver, SolveStatus, SolverSettings};
 use crate::output::{base_motion_metrics, PlanMetrics};
 use crate::parametrisation::{
-    DecisionLayout, Interval, PolynomialTrajectory, SampleTime, ALL_INTERVALS, DEGREES, DOF,
+    DecisionLayout, Interval, Parametrisation, PolynomialTrajectory, SampleTime, ALL_INTERVALS,
+    DEGREES, DOF,
 };
 use crate::probability::SuccessProbability;
 use crate::program::{Objective, TrajectoryProgram, VariableBounds};
@@ -371,15 +372,20 @@ impl PlanningProblem {
                 m,
                 layout,
             )),
-            joint_limits: Arc::new(SampledGroup::new(
-                JointLimits {
-                    limits_rad,
-                    sampling_margin_rad: 0.02,
-                },
-                &ALL_INTERVALS,
-                m,
-                layout,
-            )),
+            // The flat arm's limits on its control points (convex hull: every instant); the
+            // paper's at the samples, 0.02 rad inside.
+            joint_limits: match layout.parametrisation() {
+                Parametrisation::Flat(_) => Arc::new(ControlPointLimits::new(limits_rad, layout)),
+                Parametrisation::Paper => Arc::new(SampledGroup::new(
+                    JointLimits {
+                        limits_rad,
+                        sampling_margin_rad: 0.02,
+                    },
+                    &ALL_INTERVALS,
+                    m,
+                    layout,
+                )),
+            },
             joint_rates: Arc::new(SampledGroup::new(
                 JointRates {
                     limit_radps: limits.joint_rate_radps,

@@ -503,3 +503,31 @@ fn hold_check_sees_the_motion_after_t2() {
     short.timing = timing(big_t - 0.1);
     assert_eq!(hold.dense_violation(&short, 1000.0), f64::INFINITY);
 }
+
+/// The flat arm's joint limits on its control points: limits set to the control points' own
+/// extremes (the tightest the rows allow) and the 1 kHz check finds every joint within them at
+/// every instant (the convex hull property), while limits 0.01 rad inside them fail.
+#[test]
+fn control_point_limits_hold_the_whole_flat_arm() {
+    use plan::parametrisation::PolynomialTrajectory;
+    let l = flat_layout(10);
+    let mut rng = ChaCha8Rng::seed_from_u64(60);
+    let x = random_flat_decision(&mut rng, &l);
+    let hull: [(f64, f64); 6] = std::array::from_fn(|k| {
+        l.coefficients(3 + k)
+            .map(|c| x[c])
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)))
+    });
+    let group = ControlPointLimits::new(hull, l);
+    assert_flat_jacobian(&group, &l, 61, 1e-9);
+    let m = group.num_rows();
+    let (mut lo, mut hi, mut v) = (vec![0.0; m], vec![0.0; m], vec![0.0; m]);
+    group.bounds(&mut lo, &mut hi);
+    group.evaluate(&x, &mut v, None);
+    assert_eq!(bound_violation(&v, &lo, &hi), 0.0);
+    let trajectory = PolynomialTrajectory::from_decision(&l, &x);
+    assert_eq!(group.dense_violation(&trajectory, 1000.0), 0.0);
+    let inside = hull.map(|(a, b)| (a + 0.01, b - 0.01));
+    let tight = ControlPointLimits::new(inside, l);
+    assert!(tight.dense_violation(&trajectory, 1000.0) > tight.check_tolerance());
+}

@@ -8,12 +8,14 @@
 //! evaluates the same definition on a dense grid of the plain trajectory.
 
 mod acceleration;
+mod control_points;
 mod hold;
 mod kinematic;
 mod path;
 mod point;
 
 pub use acceleration::{AccelerationBounds, AccelerationLimits};
+pub use control_points::ControlPointLimits;
 pub use hold::GraspHold;
 pub(crate) use kinematic::soft_min;
 pub use kinematic::{
