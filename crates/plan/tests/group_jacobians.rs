@@ -516,7 +516,9 @@ fn control_point_limits_hold_the_whole_flat_arm() {
     let hull: [(f64, f64); 6] = std::array::from_fn(|k| {
         l.coefficients(3 + k)
             .map(|c| x[c])
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(v), b.max(v))
+            })
     });
     let group = ControlPointLimits::new(hull, l);
     assert_flat_jacobian(&group, &l, 61, 1e-9);
