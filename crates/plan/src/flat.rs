@@ -324,9 +324,8 @@ impl FlatSpline {
     /// acceleration-limit rows): qdd = s''(tau) / T^2 for x, y and the arm; for the heading
     /// phidd = w'(tau) / T^2 with w = (v x a) / |v|^2 the heading rate in tau and
     /// w' = ((v x j) - 2 w (v . a)) / |v|^2 (v, a, j the first three tau-derivatives of the base
-    /// path). At tau = 0 the heading's acceleration is a limit of that expression (|v| = 0) and
-    /// is not evaluated: `qdd[2]` is NaN there, and the acceleration group samples the start a
-    /// quarter step in.
+    /// path). At tau = 0 the heading's acceleration is the limit of that expression (|v| = 0),
+    /// see `start_heading_acceleration`.
     pub(crate) fn evaluate_acceleration(
         &self,
         x: &[f64],
@@ -363,7 +362,7 @@ impl FlatSpline {
             set_linear(3 + joint, &c, &mut out);
         }
         if tau <= 0.0 {
-            out.qdd[2] = f64::NAN;
+            self.start_heading_acceleration(&bx, &by, &ders, t2, t3, &mut out);
             return out;
         }
         let v = [bx.s[1], by.s[1]];
@@ -407,6 +406,42 @@ impl FlatSpline {
         }
         out.dqdd_dtime[2][2] -= 2.0 * wp / t3;
         out
+    }
+
+    /// The heading acceleration at tau = 0, where the base is at rest and w' is a limit: with
+    /// v = a0 tau + j0 tau^2/2 + s0 tau^3/6 (a0 and j0 along the start heading by the start
+    /// ray), v x v' = (a0 x s0) tau^3 / 3 + O(tau^4) and |v|^2 = |a0|^2 tau^2 + O(tau^3), so
+    /// w = (a0 x s0) tau / (3 |a0|^2) + O(tau^2) and w'(0) = (a0 x s0) / (3 |a0|^2)
+    /// (|a0| > 0: d2 >= [`MIN_RAY_M`]). Its partials in (T1, T2) are left at 0: the start
+    /// sample's tau does not depend on them unless T1 = 0.
+    fn start_heading_acceleration(
+        &self,
+        bx: &Curve,
+        by: &Curve,
+        ders: &[[f64; DEGREE + 1]; ORDERS],
+        t2: f64,
+        t3: f64,
+        out: &mut FlatAcceleration,
+    ) {
+        let a = [bx.s[2], by.s[2]];
+        let snap = [bx.s[4], by.s[4]];
+        let a2 = (a[0] * a[0] + a[1] * a[1]).max(1e-300);
+        let w0 = (a[0] * snap[1] - a[1] * snap[0]) / (3.0 * a2);
+        out.qdd[2] = w0 / t2;
+        let dw_da = [
+            snap[1] / (3.0 * a2) - 2.0 * w0 * a[0] / a2,
+            -snap[0] / (3.0 * a2) - 2.0 * w0 * a[1] / a2,
+        ];
+        let dw_ds = [-a[1] / (3.0 * a2), a[0] / (3.0 * a2)];
+        let mut terms = Vec::with_capacity(2 * (DEGREE + 1));
+        for (c, curve) in [(0usize, bx), (1, by)] {
+            for &(col, m, jj) in &curve.terms {
+                let (da, ds) = (m * ders[2][jj], m * ders[4][jj]);
+                terms.push((col, (dw_da[c] * da + dw_ds[c] * ds) / t2));
+            }
+        }
+        out.terms[2] = terms;
+        out.dqdd_dtime[2] = [0.0, 0.0, -2.0 * w0 / t3];
     }
 
     /// Control-point indices whose basis functions are non-zero somewhere on [lo, hi].

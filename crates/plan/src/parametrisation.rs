@@ -526,7 +526,7 @@ pub struct SampleAcceleration {
 impl SampleAcceleration {
     /// For the paper qdd_i = (second tau-derivative of p_i) / T^2, whose partial in c_ik is
     /// k (k-1) tau^(k-2) / T^2; for the flat parametrisation [`FlatSpline`]'s second
-    /// derivatives (the heading's is NaN at tau = 0, where it is only a limit).
+    /// derivatives (the heading's at tau = 0 is its limit there, the base being at rest).
     pub fn evaluate(layout: &DecisionLayout, x: &[f64], sample: &SampleTime) -> Self {
         let big_t = x[layout.duration()];
         let times = [x[layout.t1()], x[layout.t2()], big_t];
@@ -828,10 +828,15 @@ mod tests {
         let traj = PolynomialTrajectory::from_decision(layout, x);
         let t = sample.time(&traj.timing);
         let h_t = 1e-5;
-        let (_, qd_p) = traj.state(t + h_t);
-        let (_, qd_m) = traj.state(t - h_t);
+        // Second-order one-sided at t = 0 (nothing before the start), central elsewhere.
+        let rate = |t: f64| traj.state(t).1;
+        let (qd_0, qd_1, qd_2, qd_m) = (rate(t), rate(t + h_t), rate(t + 2.0 * h_t), rate(t - h_t));
         for dof in 0..DOF {
-            let in_time = (qd_p[dof] - qd_m[dof]) / (2.0 * h_t);
+            let in_time = if t <= 0.0 {
+                (-3.0 * qd_0[dof] + 4.0 * qd_1[dof] - qd_2[dof]) / (2.0 * h_t)
+            } else {
+                (qd_1[dof] - qd_m[dof]) / (2.0 * h_t)
+            };
             assert!(
                 (a.qdd[dof] - in_time).abs() < 1e-5 * (1.0 + in_time.abs()),
                 "{label} {sample:?} dof {dof}: qdd {} vs d qd/dt {in_time}",
@@ -872,6 +877,7 @@ mod tests {
             .iter()
             .flat_map(|&iv| [1, 4, 6].map(|j| SampleTime::uniform(iv, j, 7)))
             .chain([SampleTime::after_t2(0.07), SampleTime::at_end()])
+            .chain([SampleTime::fraction(Interval::Approach, 0.0)])
             .collect();
         for sample in &samples {
             assert_acceleration_partials(&paper, &x, sample, "paper");

@@ -426,10 +426,20 @@ impl PlanningProblem {
                 layout,
             )),
             acceleration: scenario.acceleration_bounds().any().then(|| {
+                // B-splines: 20% inside the limits at the samples. Measured on flat case 1's
+                // stage 1 (m = 20, limits 0.5 m/s^2, 1 rad/s^2, 2 rad/s^2): with the rates' 8%
+                // the heading acceleration, which turns with the path's curvature, reached
+                // 1.08 x its limit between samples (17% above the sampled bound); twice the
+                // samples instead let the solver pass a near-stop between them (heading
+                // acceleration 4e4 x the limit there).
+                let margin = match layout.parametrisation() {
+                    Parametrisation::Flat(_) => 0.2,
+                    Parametrisation::Paper => 0.0,
+                };
                 Arc::new(AccelerationLimits::new(
                     scenario.acceleration_bounds(),
                     m,
-                    layout.rate_sampling_margin_radps(1.0),
+                    margin,
                     layout,
                 )) as Arc<dyn ConstraintGroup>
             }),

@@ -3,9 +3,7 @@
 //! samples of all three intervals.
 
 use super::{interval_span, ConstraintGroup};
-use crate::parametrisation::{
-    DecisionLayout, Interval, SampleAcceleration, SampleTime, ALL_INTERVALS, DOF,
-};
+use crate::parametrisation::{DecisionLayout, SampleAcceleration, SampleTime, ALL_INTERVALS, DOF};
 use crate::trajectory::JointTrajectory;
 
 /// Which accelerations are bounded, and by how much (`None`: that limit is off).
@@ -43,11 +41,6 @@ enum Row {
 /// The acceleration rows at m samples of each interval, every row normalised by its limit. At
 /// the samples the bound sits `sampling_margin` (a fraction of the limit) inside, as the rate
 /// rows do for B-splines; the dense check compares with the limits themselves.
-///
-/// The approach interval's first sample sits a quarter step after t = 0: there the flat
-/// heading's acceleration is only a limit (the base is at rest, phi = atan2 of a zero
-/// velocity), which the dense check reaches through its differences. Should that sample still
-/// meet tau = 0 (T1 = 0), its heading row is void (value 0, no partials).
 pub struct AccelerationLimits {
     rows: Vec<Row>,
     samples: Vec<SampleTime>,
@@ -72,19 +65,9 @@ impl AccelerationLimits {
         if let Some(a) = bounds.joint_radps2 {
             rows.extend((0..6).map(|k| Row::Joint(k, a)));
         }
-        let step = 1.0 / (m.max(2) - 1) as f64;
         let samples = ALL_INTERVALS
             .into_iter()
-            .flat_map(|iv| {
-                (0..m).map(move |j| {
-                    let s = if iv == Interval::Approach && j == 0 {
-                        0.25 * step
-                    } else {
-                        j as f64 * step
-                    };
-                    SampleTime::fraction(iv, s)
-                })
-            })
+            .flat_map(|iv| (0..m).map(move |j| SampleTime::uniform(iv, j, m)))
             .collect();
         Self {
             rows,
@@ -113,9 +96,6 @@ impl AccelerationLimits {
                 ((qdd[0] * qdd[0] + qdd[1] * qdd[1]) / a2, d)
             }
             Row::Heading(a) => {
-                if qdd[2].is_nan() {
-                    return (0.0, d);
-                }
                 d[2] = 1.0 / a;
                 (qdd[2] / a, d)
             }
