@@ -168,3 +168,28 @@ pub fn spinner(label: &str) -> ProgressBar {
     bar.enable_steady_tick(std::time::Duration::from_millis(200));
     bar
 }
+
+/// FNV-1a hash of a run's inputs, as 16 hex digits: results are reused when it matches.
+pub fn content_hash(bytes: impl AsRef<[u8]>) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for &b in bytes.as_ref() {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    format!("{h:016x}")
+}
+
+/// Content hash of the running `movegrasp` binary, computed once. Plan results are reused only
+/// by the binary that made them: a rebuilt planner must not inherit an older planner's runs.
+pub fn binary_fingerprint() -> &'static str {
+    static FINGERPRINT: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    FINGERPRINT.get_or_init(|| {
+        std::env::current_exe()
+            .and_then(std::fs::read)
+            .map(content_hash)
+            // Unreadable (unusual): nothing is reused, as if every run were new.
+            .unwrap_or_else(|e| {
+                format!("unreadable binary: {e}, {:?}", std::time::SystemTime::now())
+            })
+    })
+}
