@@ -375,11 +375,14 @@ impl PlanningProblem {
                 m,
                 layout,
             )),
-            // The flat arm's limits on its control points (convex hull: every instant); the
-            // paper's at the samples, 0.02 rad inside.
+            // With the hold on, the flat arm's limits on its control points (convex hull:
+            // every instant); otherwise at the samples, 0.02 rad inside (what planned flat
+            // cases 1, 2, 5, 6 without the hold; the control points are not measured there).
             joint_limits: match layout.parametrisation() {
-                Parametrisation::Flat(_) => Arc::new(ControlPointLimits::new(limits_rad, layout)),
-                Parametrisation::Paper => Arc::new(SampledGroup::new(
+                Parametrisation::Flat(_) if scenario.hold_s() > 0.0 => {
+                    Arc::new(ControlPointLimits::new(limits_rad, layout))
+                }
+                _ => Arc::new(SampledGroup::new(
                     JointLimits {
                         limits_rad,
                         sampling_margin_rad: 0.02,

@@ -217,15 +217,15 @@ pub struct Limits {
     pub joint_acceleration_radps2: Option<f64>,
     /// t_hold: how long after T2 the gripper keeps the grasp twist (S_g n_g, 0) within the
     /// grasp-velocity bands, the simulator's hold period (`lift_duration_s`) that the learned
-    /// success model assumes. 0 turns the hold rows off. Absent: [`DEFAULT_HOLD_S`] with the
-    /// flat parametrisation, off with the paper's (which has no such rows, and whose results
-    /// stay those of the paper's formulation).
+    /// success model assumes ([`DEFAULT_HOLD_S`]). Absent or 0: off. With it on, the planner
+    /// also bounds S_g by gamma from stage 1 and, for the flat parametrisation, puts the joint
+    /// limits on the arm's control points (the formulation measured together; crate README).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub hold_s: Option<f64>,
 }
 
-/// The simulator's default hold period after T2 (`sim::SimParams::lift_duration_s`), the
-/// default t_hold of flat plans (`plan` does not depend on `sim`, so the value is repeated).
+/// The simulator's default hold period after T2 (`sim::SimParams::lift_duration_s`), the t_hold
+/// to set for plans verified with it (`plan` does not depend on `sim`, so the value is repeated).
 pub const DEFAULT_HOLD_S: f64 = 0.15;
 
 impl Default for Limits {
@@ -523,11 +523,7 @@ impl Scenario {
 
     /// t_hold in seconds (0: no hold rows); see [`Limits::hold_s`].
     pub fn hold_s(&self) -> f64 {
-        match (self.limits.hold_s, self.parametrisation.kind) {
-            (Some(h), _) => h,
-            (None, ParametrisationKind::Flat) => DEFAULT_HOLD_S,
-            (None, ParametrisationKind::Paper) => 0.0,
-        }
+        self.limits.hold_s.unwrap_or(0.0)
     }
 
     /// The acceleration limits the scenario asks for.
