@@ -32,7 +32,8 @@ use crate::kinematics::Kinematics;
 use crate::nlp::{IpoptSolver, NlpSolver, SlsqpSolver, SolveStatus, SolverSettings};
 use crate::output::{base_motion_metrics, PlanMetrics};
 use crate::parametrisation::{
-    DecisionLayout, Interval, PolynomialTrajectory, SampleTime, ALL_INTERVALS, DEGREES, DOF,
+    DecisionLayout, Interval, Parametrisation, PolynomialTrajectory, SampleTime, ALL_INTERVALS,
+    DEGREES, DOF,
 };
 use crate::probability::SuccessProbability;
 use crate::program::{Objective, TrajectoryProgram, VariableBounds};
@@ -79,6 +80,10 @@ pub struct GroupCatalogue {
     pub grasp_velocity: Arc<dyn ConstraintGroup>,
     pub uncertainty: Arc<dyn ConstraintGroup>,
     pub collision: Arc<SampledGroup<CollisionAvoidance>>,
+    /// The optional acceleration limits (stage 1 on, beside the rates).
+    pub acceleration: Option<Arc<dyn ConstraintGroup>>,
+    /// The hold after T2 (stage 3 on, beside the grasp twist it extends).
+    pub hold: Option<Arc<dyn ConstraintGroup>>,
 }
 
 impl GroupCatalogue {
@@ -94,12 +99,14 @@ impl GroupCatalogue {
             self.joint_limits.clone(),
             self.joint_rates.clone(),
         ];
+        g.extend(self.acceleration.clone());
         let n = stage.number();
         if n >= 2 {
             g.push(self.grasp_pose.clone());
         }
         if n >= 3 {
             g.push(self.grasp_velocity.clone());
+            g.extend(self.hold.clone());
         }
         if n >= 4 {
             g.push(self.uncertainty.clone());
@@ -372,15 +379,23 @@ impl PlanningProblem {
                 m,
                 layout,
             )),
-            joint_limits: Arc::new(SampledGroup::new(
-                JointLimits {
-                    limits_rad,
-                    sampling_margin_rad: 0.02,
-                },
-                &ALL_INTERVALS,
-                m,
-                layout,
-            )),
+            // With the hold on, the flat arm's limits on its control points (convex hull:
+            // every instant); otherwise at the samples, 0.02 rad inside (what planned flat
+            // cases 1, 2, 5, 6 without the hold; the control points are not measured there).
+            joint_limits: match layout.parametrisation() {
+                Parametrisation::Flat(_) if scenario.hold_s() > 0.0 => {
+                    Arc::new(ControlPointLimits::new(limits_rad, layout))
+                }
+                _ => Arc::new(SampledGroup::new(
+                    JointLimits {
+                        limits_rad,
+                        sampling_margin_rad: 0.02,
+                    },
+                    &ALL_INTERVALS,
+                    m,
+                    layout,
+                )),
+            },
             joint_rates: Arc::new(SampledGroup::new(
                 JointRates {
                     limit_radps: limits.joint_rate_radps,
@@ -421,11 +436,56 @@ impl PlanningProblem {
                 scenario.discretisation.collision_samples_per_interval,
                 layout,
             )),
+            acceleration: scenario.acceleration_bounds().any().then(|| {
+                // B-splines: 20% inside the limits at the samples. Measured on flat case 1's
+                // stage 1 (m = 20, limits 0.5 m/s^2, 1 rad/s^2, 2 rad/s^2): with the rates' 8%
+                // the heading acceleration, which turns with the path's curvature, reached
+                // 1.08 x its limit between samples (17% above the sampled bound); twice the
+                // samples instead let the solver pass a near-stop between them (heading
+                // acceleration 4e4 x the limit there).
+                let margin = match layout.parametrisation() {
+                    Parametrisation::Flat(_) => 0.2,
+                    Parametrisation::Paper => 0.0,
+                };
+                Arc::new(AccelerationLimits::new(
+                    scenario.acceleration_bounds(),
+                    m,
+                    margin,
+                    layout,
+                )) as Arc<dyn ConstraintGroup>
+            }),
+            hold: (scenario.hold_s() > 0.0).then(|| {
+                Arc::new(GraspHold::new(
+                    GraspVelocity::new(
+                        scenario.approach_vector(),
+                        tol.grasp_linear_band_mps,
+                        tol.grasp_angular_band_radps,
+                        tol.check_slack,
+                        kinematics.clone(),
+                    ),
+                    scenario.hold_s(),
+                    m,
+                    layout,
+                )) as Arc<dyn ConstraintGroup>
+            }),
+        };
+        let sg_mps = if scenario.hold_s() > 0.0 {
+            [
+                limits.sg_range_mps[0],
+                attainable_sg_max(
+                    &*probability,
+                    limits.sg_range_mps,
+                    limits.sc_range_mps,
+                    gamma,
+                ),
+            ]
+        } else {
+            limits.sg_range_mps
         };
         let bounds = VariableBounds {
             coefficient_abs: 200.0,
             duration_s: [0.5, limits.max_duration_s],
-            sg_mps: limits.sg_range_mps,
+            sg_mps,
         };
         Ok(Self {
             scenario,
@@ -1624,6 +1684,34 @@ impl PlanningProblem {
     }
 }
 
+/// The largest S_g (on a 201-point grid of its range, rounded up to the next grid point) at
+/// which some S_c in its range reaches rho >= gamma: an S_g above it can never meet stage 4's
+/// threshold row, so bounding S_g by it from stage 1 on excludes nothing feasible. Used when
+/// the hold rows are on: they tie S_g to the depart motion, and stage 3 (no rho yet) then
+/// drives S_g to where the base motion wants it (measured on flat case 2 with the stand-in:
+/// S_g 1.5 m/s, the top of its range, after stage 3, and stage 4 could not bring rho from 3e-7
+/// up to 0.96).
+fn attainable_sg_max(
+    probability: &dyn SuccessProbability,
+    sg_range_mps: [f64; 2],
+    sc_range_mps: [f64; 2],
+    gamma: f64,
+) -> f64 {
+    let n = 200;
+    let grid = |r: [f64; 2], i: usize| r[0] + (r[1] - r[0]) * i as f64 / n as f64;
+    (0..=n)
+        .rev()
+        .find(|&i| {
+            (0..=n).any(|j| {
+                probability
+                    .evaluate(grid(sg_range_mps, i), grid(sc_range_mps, j))
+                    .0
+                    >= gamma
+            })
+        })
+        .map_or(sg_range_mps[1], |i| grid(sg_range_mps, (i + 1).min(n)))
+}
+
 fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     (a[0] - b[0]).hypot(a[1] - b[1])
 }
@@ -1683,4 +1771,32 @@ fn fit_polynomial(
         c[u + 2] = sol[u];
     }
     c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::probability::LogisticStandIn;
+    use crate::scenario::UncertaintySpec;
+
+    /// The S_g bound excludes only speeds where no S_c reaches gamma, and keeps the best one
+    /// that does (the stand-in falls monotonically with S_g).
+    #[test]
+    fn attainable_sg_max_bounds_the_speeds_that_can_meet_gamma() {
+        let model = LogisticStandIn::for_uncertainty(&UncertaintySpec {
+            sigma_r_m: 0.007,
+            sigma_phi_rad: 0.1745,
+            gamma: 0.96,
+            rho_at: Default::default(),
+        });
+        let (sg, sc) = ([0.02, 1.5], [0.02, 0.15]);
+        let bound = attainable_sg_max(&model, sg, sc, 0.96);
+        let best_at = |s: f64| model.best_probability([s, s], sc);
+        let step = (sg[1] - sg[0]) / 200.0;
+        assert!(bound > sg[0] && bound < sg[1], "{bound}");
+        assert!(best_at(bound - step) >= 0.96);
+        assert!(best_at(bound + 1e-9) < 0.96);
+        // Unreachable gamma: nothing excluded (the planner refuses such a scenario earlier).
+        assert_eq!(attainable_sg_max(&model, sg, sc, 1.1), sg[1]);
+    }
 }

@@ -52,6 +52,53 @@ fn every_case_file_parses_and_bad_fields_are_named() {
     assert!(
         matches!(Scenario::from_toml_str(&bad), Err(PlanError::InvalidField { field, value, .. }) if field == "discretisation.collision_samples_per_interval" && value == "1")
     );
+    for (line, field, value) in [
+        (
+            "base_acceleration_mps2 = -1.0",
+            "limits.base_acceleration_mps2",
+            "-1",
+        ),
+        (
+            "yaw_acceleration_radps2 = 0.0",
+            "limits.yaw_acceleration_radps2",
+            "0",
+        ),
+        (
+            "joint_acceleration_radps2 = 1000.0",
+            "limits.joint_acceleration_radps2",
+            "1000",
+        ),
+        ("hold_s = 6.0", "limits.hold_s", "6"),
+    ] {
+        let bad = text.replace("[limits]", &format!("[limits]\n{line}"));
+        match Scenario::from_toml_str(&bad) {
+            Err(PlanError::InvalidField {
+                field: f,
+                value: v,
+                allowed,
+            }) => {
+                assert_eq!((f.as_str(), v.as_str()), (field, value));
+                assert!(allowed.starts_with('['), "{allowed}");
+            }
+            other => panic!("{line}: expected an invalid-field error, got {other:?}"),
+        }
+    }
+    // Absent: no acceleration rows and no hold, with either parametrisation.
+    let s = case(1);
+    assert!(!s.acceleration_bounds().any());
+    assert_eq!(s.hold_s(), 0.0);
+    let mut flat = s.clone();
+    flat.parametrisation.kind = plan::scenario::ParametrisationKind::Flat;
+    assert_eq!(flat.hold_s(), 0.0);
+    flat.limits.hold_s = Some(plan::scenario::DEFAULT_HOLD_S);
+    assert_eq!(flat.hold_s(), 0.15);
+    let with = text.replace(
+        "[limits]",
+        "[limits]\njoint_acceleration_radps2 = 4.0\nhold_s = 0.2",
+    );
+    let s = Scenario::from_toml_str(&with).expect("valid limits");
+    assert_eq!(s.limits.joint_acceleration_radps2, Some(4.0));
+    assert_eq!(s.hold_s(), 0.2);
     let bad = text.replace("[part]", "[part]\ncolour = \"red\"");
     assert!(
         matches!(Scenario::from_toml_str(&bad), Err(PlanError::Parse { message }) if message.contains("colour"))
@@ -322,6 +369,40 @@ fn flat_stages_keep_the_base_non_holonomic_on_a_dense_grid() {
             "{report:?}"
         );
     }
+}
+
+/// Stage 1 of flat case 1 with acceleration limits: it converges, the 1 kHz check (which
+/// differentiates the trajectory's velocities itself) finds the accelerations within their
+/// limits, and the limits cost time: T is longer than stage 1's without them.
+#[test]
+fn flat_stage_one_meets_acceleration_limits() {
+    let mut s = case(1);
+    s.parametrisation.kind = plan::scenario::ParametrisationKind::Flat;
+    let free = problem(s.clone()).unwrap();
+    s.limits.base_acceleration_mps2 = Some(0.5);
+    s.limits.yaw_acceleration_radps2 = Some(1.0);
+    s.limits.joint_acceleration_radps2 = Some(2.0);
+    let limited = problem(s).unwrap();
+    let duration = |p: &PlanningProblem| {
+        let outcome = p.solve_sequential_until(Stage::BasePath).unwrap();
+        let record = &outcome.stages[0];
+        assert!(record.converged, "{:?}", record.attempts);
+        let trajectory = record.trajectory.clone().unwrap();
+        let report = check_trajectory(&p.groups.stage(Stage::BasePath), &trajectory, 1000.0);
+        (trajectory.duration_s(), report)
+    };
+    let (t_free, _) = duration(&free);
+    let (t_limited, report) = duration(&limited);
+    let acc = report
+        .groups
+        .iter()
+        .find(|g| g.group == "acceleration_limits")
+        .expect("the limits are a stage-1 group");
+    assert!(acc.passed, "{report:?}");
+    assert!(
+        t_limited > t_free,
+        "T {t_limited} with the limits, {t_free} without"
+    );
 }
 
 /// The collision runs stage 5 records at its seed: a base driven straight through the table
