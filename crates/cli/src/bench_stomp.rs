@@ -243,8 +243,13 @@ pub fn run(args: StompBenchArgs) -> Result<()> {
         let mut records = Vec::new();
         for _ in 0..args.repeats {
             let (started, cpu_started) = (Instant::now(), thread_cpu_time_s());
-            let (_, r) = refine_free_segments(&src.polynomial, &stomp, &src.scenario.refinement)
-                .with_context(|| format!("STOMP on {}", src.case))?;
+            let (_, r) = refine_free_segments(
+                &src.polynomial,
+                &stomp,
+                &src.scenario.refinement,
+                src.scenario.hold_s(),
+            )
+            .with_context(|| format!("STOMP on {}", src.case))?;
             times.push(started.elapsed().as_secs_f64());
             cpu_times.push(thread_cpu_time_s() - cpu_started);
             records = r;

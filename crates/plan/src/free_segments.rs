@@ -1,8 +1,8 @@
 //! STOMP on the plan's free segments (paper Sec. V-B, last paragraph): the arm's motion over
-//! [0, T1] (approach) and [T2, T] (depart) is sampled from the polynomial, refined by
+//! [0, T1] (approach) and [T2 + t_hold, T] (depart) is sampled from the polynomial, refined by
 //! [`crate::stomp::refine`] with the base held on its polynomial path, and spliced back as
-//! [`ArmNodes`]. The grasp interval, the base and the states at 0, T1, T2 and T are the
-//! polynomial's.
+//! [`ArmNodes`]. The grasp interval, the hold after it, the base and the states at 0, T1, T2 and
+//! T are the polynomial's.
 
 use std::time::Instant;
 
@@ -19,7 +19,7 @@ use crate::trajectory::SplicedTrajectory;
 pub enum FreeSegment {
     /// [0, T1]
     Approach,
-    /// [T2, T]
+    /// [T2 + t_hold, T] (t_hold = 0 without hold rows)
     Depart,
 }
 
@@ -41,18 +41,26 @@ pub struct SegmentRecord {
 const MIN_SEGMENT_S: f64 = 0.05;
 
 /// STOMP on both free segments of `polynomial`; the spliced trajectory and the per-segment
-/// records. Deterministic: the approach uses `settings.seed`, the depart `settings.seed + 1`.
+/// records. The depart starts `hold_s` after T2: the hold rows fix the gripper's twist there
+/// (0 without them). Deterministic: the approach uses `settings.seed`, the depart
+/// `settings.seed + 1`.
 pub fn refine_free_segments(
     polynomial: &PolynomialTrajectory,
     problem: &StompProblem,
     spec: &RefinementSpec,
+    hold_s: f64,
 ) -> Result<(SplicedTrajectory, Vec<SegmentRecord>), StompError> {
     let timing = polynomial.timing;
     let mut spliced = SplicedTrajectory::plain(polynomial.clone());
     let mut records = Vec::new();
     for (segment, a, b, seed_offset) in [
         (FreeSegment::Approach, 0.0, timing.t1_s, 0),
-        (FreeSegment::Depart, timing.t2_s, timing.duration_s, 1),
+        (
+            FreeSegment::Depart,
+            timing.t2_s + hold_s,
+            timing.duration_s,
+            1,
+        ),
     ] {
         if b - a < MIN_SEGMENT_S {
             continue;

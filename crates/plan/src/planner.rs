@@ -1052,7 +1052,7 @@ impl PlanningProblem {
                 spec.stomp_nodes_range = spec.stomp_nodes_range.map(|n| 2 * n);
                 spec.stomp_settings.max_iterations *= 3;
             }
-            match refine_free_segments(polynomial, &problem, &spec) {
+            match refine_free_segments(polynomial, &problem, &spec, self.scenario.hold_s()) {
                 Ok((spliced, segments)) => {
                     let check = self.check(&spliced);
                     if check.passed {

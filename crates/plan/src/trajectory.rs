@@ -171,9 +171,10 @@ impl ArmNodes {
 }
 
 /// The plan after STOMP: the polynomial everywhere except the arm on the free segments
-/// [0, T1] (approach) and [T2, T] (depart), where refined nodes replace it. The base, the whole
-/// grasp interval [T1, T2] and the states at 0, T1, T2 and T are the polynomial's, so the
-/// grasp, the probability guarantee, the start and the goal are untouched.
+/// [0, T1] (approach) and [T2 + t_hold, T] (depart; t_hold = 0 without hold rows), where refined
+/// nodes replace it. The base, the whole grasp interval [T1, T2], the hold and the states at 0,
+/// T1, T2 and T are the polynomial's, so the grasp, the probability guarantee, the start and the
+/// goal are untouched.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SplicedTrajectory {
     pub polynomial: PolynomialTrajectory,
@@ -258,12 +259,11 @@ impl JointTrajectory for SplicedTrajectory {
     fn state(&self, t_s: f64) -> ([f64; DOF], [f64; DOF]) {
         let timing = &self.polynomial.timing;
         let (mut q, mut qd) = self.polynomial.state(t_s);
+        // The depart nodes start at T2, or at the end of the hold period when the plan has one.
         let segment = if t_s < timing.t1_s {
             self.approach.as_ref()
-        } else if t_s > timing.t2_s {
-            self.depart.as_ref()
         } else {
-            None
+            self.depart.as_ref().filter(|nodes| t_s > nodes.start_s)
         };
         if let Some(nodes) = segment {
             let (a, ad) = nodes.state(t_s);
@@ -341,6 +341,32 @@ mod tests {
         let (qp, _) = p.state(2.3);
         assert_eq!(q[..3], qp[..3]);
         assert!((3..DOF).any(|i| (q[i] - qp[i]).abs() > 1e-3));
+    }
+
+    #[test]
+    fn a_depart_after_the_hold_leaves_the_hold_period_to_the_polynomial() {
+        let p = polynomial();
+        let t = p.timing;
+        let hold_end = t.t2_s + 0.15;
+        let s = SplicedTrajectory {
+            approach: None,
+            depart: Some(perturbed_nodes(&p, hold_end, t.duration_s, 12)),
+            polynomial: p.clone(),
+        };
+        for k in 0..=30 {
+            let time = t.t2_s + (hold_end - t.t2_s) * k as f64 / 30.0;
+            assert_eq!(
+                JointTrajectory::state(&s, time),
+                p.state(time),
+                "at {time} s"
+            );
+        }
+        let (q, _) = JointTrajectory::state(&s, 0.5 * (hold_end + t.duration_s));
+        let (qp, _) = p.state(0.5 * (hold_end + t.duration_s));
+        assert!(
+            (3..DOF).any(|i| (q[i] - qp[i]).abs() > 1e-3),
+            "refined after the hold"
+        );
     }
 
     #[test]
