@@ -8,17 +8,18 @@
 //! case 1: the base 1.12 -> 1.99 m/s and arm rates to 2.94 rad/s within the hold, 55 of 1000
 //! physics rollouts dropped the part).
 
-use super::{bound_violation, ConstraintGroup, GraspVelocity, PointConstraint, PointRows};
-use crate::parametrisation::{DecisionLayout, SampleState, SampleTime};
+use super::{
+    bound_violation, ConstraintGroup, GraspVelocity, PointConstraint, PointRows, SampledGroup,
+};
+use crate::parametrisation::{DecisionLayout, SampleTime};
 use crate::trajectory::JointTrajectory;
 
 /// The grasp twist rows at `m` instants T2 + k t_hold / m (k = 1..=m; T2 itself is a sample of
 /// the grasp interval's rows) and one row T - T2 >= t_hold (the trajectory lasts through the
 /// hold).
 pub struct GraspHold {
-    twist: GraspVelocity,
+    twist: SampledGroup<GraspVelocity>,
     hold_s: f64,
-    samples: Vec<SampleTime>,
     layout: DecisionLayout,
 }
 
@@ -29,19 +30,14 @@ impl GraspHold {
             .map(|k| SampleTime::after_t2(hold_s * k as f64 / m as f64))
             .collect();
         Self {
-            twist,
+            twist: SampledGroup::at_samples(twist, samples, layout),
             hold_s,
-            samples,
             layout,
         }
     }
 
     pub fn hold_s(&self) -> f64 {
         self.hold_s
-    }
-
-    fn twist_rows(&self) -> usize {
-        self.twist.rows() * self.samples.len()
     }
 }
 
@@ -50,76 +46,35 @@ impl ConstraintGroup for GraspHold {
         "grasp_hold"
     }
     fn num_rows(&self) -> usize {
-        self.twist_rows() + 1
+        self.twist.num_rows() + 1
     }
     fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
-        let r = self.twist.rows();
-        for s in 0..self.samples.len() {
-            self.twist.bounds(
-                &mut lower[s * r..(s + 1) * r],
-                &mut upper[s * r..(s + 1) * r],
-            );
-        }
-        let last = self.twist_rows();
+        let last = self.twist.num_rows();
+        self.twist.bounds(&mut lower[..last], &mut upper[..last]);
         lower[last] = self.hold_s;
         upper[last] = f64::INFINITY;
     }
     fn sparsity(&self) -> Vec<Vec<usize>> {
-        let mut out: Vec<Vec<usize>> = self
-            .samples
-            .iter()
-            .flat_map(|sample| {
-                (0..self.twist.rows()).map(move |k| {
-                    let mut cols: Vec<usize> = self
-                        .twist
-                        .row_dofs(k)
-                        .into_iter()
-                        .flat_map(|d| self.layout.columns(d, sample))
-                        .chain(self.layout.time_columns())
-                        .chain([self.layout.sg()])
-                        .collect();
-                    cols.sort_unstable();
-                    cols.dedup();
-                    cols
-                })
-            })
-            .collect();
+        let mut out = self.twist.sparsity();
         let mut last = vec![self.layout.t2(), self.layout.duration()];
         last.sort_unstable();
         out.push(last);
         out
     }
-    fn evaluate(&self, x: &[f64], values: &mut [f64], mut jacobian: Option<&mut [f64]>) {
-        let r = self.twist.rows();
+    fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>) {
+        let last = self.twist.num_rows();
         let n = self.layout.len();
-        let sg = x[self.layout.sg()];
-        let mut rows = PointRows::new(r);
-        if let Some(j) = jacobian.as_deref_mut() {
-            j.fill(0.0);
-        }
-        for (s, sample) in self.samples.iter().enumerate() {
-            let state = SampleState::evaluate(&self.layout, x, sample);
-            rows.clear();
-            if jacobian.is_some() {
-                self.twist.evaluate(&state.q, &state.qd, sg, &mut rows);
-            } else {
-                self.twist
-                    .evaluate_values(&state.q, &state.qd, sg, &mut rows);
-            }
-            values[s * r..(s + 1) * r].copy_from_slice(&rows.values);
-            if let Some(j) = jacobian.as_deref_mut() {
-                for k in 0..r {
-                    let row = &mut j[(s * r + k) * n..(s * r + k + 1) * n];
-                    state.accumulate(&self.layout, &rows.d_q[k], &rows.d_qd[k], row);
-                    row[self.layout.sg()] += rows.d_sg[k];
-                }
-            }
-        }
-        let last = self.twist_rows();
         values[last] = x[self.layout.duration()] - x[self.layout.t2()];
-        if let Some(j) = jacobian {
-            j[last * n + self.layout.duration()] = 1.0;
-            j[last * n + self.layout.t2()] = -1.0;
+        match jacobian {
+            Some(j) => {
+                let (twist_rows, duration_row) = j.split_at_mut(last * n);
+                self.twist
+                    .evaluate(x, &mut values[..last], Some(twist_rows));
+                duration_row.fill(0.0);
+                duration_row[self.layout.duration()] = 1.0;
+                duration_row[self.layout.t2()] = -1.0;
+            }
+            None => self.twist.evaluate(x, &mut values[..last], None),
         }
     }
     /// The twist rows on the dense grid over [T2, T2 + t_hold]; a trajectory that ends before
@@ -129,9 +84,10 @@ impl ConstraintGroup for GraspHold {
         if timing.duration_s - timing.t2_s < self.hold_s - 1e-6 {
             return f64::INFINITY;
         }
-        let r = self.twist.rows();
+        let twist = &self.twist.constraint;
+        let r = twist.rows();
         let (mut lo, mut hi) = (vec![0.0; r], vec![0.0; r]);
-        self.twist.bounds(&mut lo, &mut hi);
+        twist.bounds(&mut lo, &mut hi);
         let mut rows = PointRows::new(r);
         let end = (timing.t2_s + self.hold_s).min(timing.duration_s);
         let steps = (((end - timing.t2_s) * rate_hz).ceil() as usize).max(1);
@@ -139,13 +95,12 @@ impl ConstraintGroup for GraspHold {
         for k in 0..=steps {
             let t = timing.t2_s + (end - timing.t2_s) * k as f64 / steps as f64;
             let (q, qd) = trajectory.state(t);
-            self.twist
-                .evaluate_values(&q, &qd, timing.sg_mps, &mut rows);
+            twist.evaluate_values(&q, &qd, timing.sg_mps, &mut rows);
             worst = worst.max(bound_violation(&rows.values, &lo, &hi));
         }
         worst
     }
     fn check_tolerance(&self) -> f64 {
-        self.twist.check_tolerance()
+        self.twist.constraint.check_tolerance()
     }
 }

@@ -119,6 +119,17 @@ pub struct SampledGroup<C: PointConstraint> {
 }
 
 impl<C: PointConstraint> SampledGroup<C> {
+    /// The constraint at the given instants only, belonging to no interval: for a group that
+    /// owns those instants and checks them densely itself (the hold after T2).
+    pub fn at_samples(constraint: C, samples: Vec<SampleTime>, layout: DecisionLayout) -> Self {
+        Self {
+            constraint,
+            intervals: Vec::new(),
+            samples,
+            layout,
+        }
+    }
+
     pub fn new(constraint: C, intervals: &[Interval], m: usize, layout: DecisionLayout) -> Self {
         let samples = intervals
             .iter()
