@@ -215,6 +215,22 @@ impl FlatSpline {
         Curve { s, terms }
     }
 
+    /// The curves of the eight DOF that are splines themselves: base x, base y, then the six
+    /// joints (the heading is derived from the base's).
+    fn linear_curves(
+        &self,
+        x: &[f64],
+        offsets: &[usize],
+        span: usize,
+        ders: &[[f64; DEGREE + 1]; ORDERS],
+    ) -> [Curve; 8] {
+        let base_offsets = [offsets[0], offsets[1]];
+        std::array::from_fn(|k| match k {
+            0 | 1 => self.base_curve(x, base_offsets, k, span, ders),
+            _ => Self::joint_curve(x, offsets[1 + k], span, ders),
+        })
+    }
+
     /// Arm joint whose n control points start at column `offset`.
     fn joint_curve(
         x: &[f64],
@@ -249,7 +265,6 @@ impl FlatSpline {
         let n = self.control_points;
         let span = find_span(n, tau);
         let ders = basis_derivatives(n, span, tau);
-        let base_offsets = [offsets[0], offsets[1]];
         let mut out = FlatState::default();
         let set_linear = |dof: usize, curve: &Curve, out: &mut FlatState| {
             out.q[dof] = curve.s[0];
@@ -268,13 +283,11 @@ impl FlatSpline {
             }
             out.dqd_dtime[dof][2] -= curve.s[1] / (big_t * big_t);
         };
-        let bx = self.base_curve(x, base_offsets, 0, span, &ders);
-        let by = self.base_curve(x, base_offsets, 1, span, &ders);
+        let [bx, by, joints @ ..] = self.linear_curves(x, offsets, span, &ders);
         set_linear(0, &bx, &mut out);
         set_linear(1, &by, &mut out);
-        for joint in 0..6 {
-            let c = Self::joint_curve(x, offsets[3 + joint], span, &ders);
-            set_linear(3 + joint, &c, &mut out);
+        for (joint, c) in joints.iter().enumerate() {
+            set_linear(3 + joint, c, &mut out);
         }
         // Heading from the velocity (see the module documentation for tau = 0).
         if tau <= 0.0 {
@@ -337,7 +350,6 @@ impl FlatSpline {
         let n = self.control_points;
         let span = find_span(n, tau);
         let ders = basis_derivatives(n, span, tau);
-        let base_offsets = [offsets[0], offsets[1]];
         let t2 = big_t * big_t;
         let t3 = t2 * big_t;
         let mut out = FlatAcceleration::default();
@@ -353,13 +365,11 @@ impl FlatSpline {
             }
             out.dqdd_dtime[dof][2] -= 2.0 * curve.s[2] / t3;
         };
-        let bx = self.base_curve(x, base_offsets, 0, span, &ders);
-        let by = self.base_curve(x, base_offsets, 1, span, &ders);
+        let [bx, by, joints @ ..] = self.linear_curves(x, offsets, span, &ders);
         set_linear(0, &bx, &mut out);
         set_linear(1, &by, &mut out);
-        for joint in 0..6 {
-            let c = Self::joint_curve(x, offsets[3 + joint], span, &ders);
-            set_linear(3 + joint, &c, &mut out);
+        for (joint, c) in joints.iter().enumerate() {
+            set_linear(3 + joint, c, &mut out);
         }
         if tau <= 0.0 {
             self.start_heading_acceleration(&bx, &by, &ders, t2, t3, &mut out);

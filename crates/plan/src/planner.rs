@@ -343,6 +343,14 @@ impl PlanningProblem {
         };
         let closing = GRIPPER_FULL_OPENING_M - scenario.part.kind.width_at_grasp_m();
         let g = &scenario.goal;
+        // The grasp twist rows of [T1, T2]; the hold after T2 imposes the same rows.
+        let grasp_twist = GraspVelocity::new(
+            scenario.approach_vector(),
+            tol.grasp_linear_band_mps,
+            tol.grasp_angular_band_radps,
+            tol.check_slack,
+            kinematics.clone(),
+        );
         let groups = GroupCatalogue {
             timing: Arc::new(TimingOrder::new(scenario.grasp_duration_range_s(), layout)),
             start: Arc::new(StartState::new(start, layout)),
@@ -408,13 +416,7 @@ impl PlanningProblem {
             )),
             grasp_pose: Arc::new(GraspPose::new(grasp_pose_world, kinematics.clone(), layout)),
             grasp_velocity: Arc::new(SampledGroup::new(
-                GraspVelocity::new(
-                    scenario.approach_vector(),
-                    tol.grasp_linear_band_mps,
-                    tol.grasp_angular_band_radps,
-                    tol.check_slack,
-                    kinematics.clone(),
-                ),
+                grasp_twist.clone(),
                 &[Interval::Grasp],
                 m,
                 layout,
@@ -456,13 +458,7 @@ impl PlanningProblem {
             }),
             hold: (scenario.hold_s() > 0.0).then(|| {
                 Arc::new(GraspHold::new(
-                    GraspVelocity::new(
-                        scenario.approach_vector(),
-                        tol.grasp_linear_band_mps,
-                        tol.grasp_angular_band_radps,
-                        tol.check_slack,
-                        kinematics.clone(),
-                    ),
+                    grasp_twist.clone(),
                     scenario.hold_s(),
                     m,
                     layout,

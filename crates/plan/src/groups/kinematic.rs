@@ -157,6 +157,7 @@ pub fn twist_partials(
 /// J(Theta) Thetadot = (S_g n_g, 0) on [T1, T2], as bands: |linear - S_g n_g| <= band_v and
 /// |angular| <= band_w per axis. A band because the polynomials cannot hold a constant TCP
 /// twist exactly over an interval while the base moves; the violation is reported.
+#[derive(Clone)]
 pub struct GraspVelocity {
     pub approach: Vector3<f64>,
     pub linear_band_mps: f64,
