@@ -646,7 +646,6 @@ mod tests {
     ) {
         let s = SampleState::evaluate(layout, x, sample);
         for dof in 0..DOF {
-            let cols = layout.columns(dof, sample);
             for velocity in [false, true] {
                 let mut dr_dq = [0.0; DOF];
                 let mut dr_dqd = [0.0; DOF];
@@ -657,29 +656,48 @@ mod tests {
                 }
                 let mut row = vec![0.0; layout.len()];
                 s.accumulate(layout, &dr_dq, &dr_dqd, &mut row);
-                for (col, analytic) in row.iter().enumerate() {
-                    let h = 1e-6;
-                    let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
-                    xp[col] += h;
-                    xm[col] -= h;
-                    let sp = SampleState::evaluate(layout, &xp, sample);
-                    let sm = SampleState::evaluate(layout, &xm, sample);
-                    let fd = if velocity {
-                        (sp.qd[dof] - sm.qd[dof]) / (2.0 * h)
+                let of = |x: &[f64]| {
+                    let state = SampleState::evaluate(layout, x, sample);
+                    if velocity {
+                        state.qd[dof]
                     } else {
-                        (sp.q[dof] - sm.q[dof]) / (2.0 * h)
-                    };
-                    assert!(
-                        (analytic - fd).abs() < 1e-6 * (1.0 + fd.abs()),
-                        "{label} {sample:?} dof {dof} vel {velocity} col {col}: {analytic} vs {fd}"
-                    );
-                    let structural = cols.contains(&col) || layout.time_columns().contains(&col);
-                    assert!(
-                        structural || fd.abs() < 1e-9,
-                        "{label} {sample:?} dof {dof} col {col} missing from the structure"
-                    );
-                }
+                        state.q[dof]
+                    }
+                };
+                let what = format!("{label} {sample:?} dof {dof} vel {velocity}");
+                assert_row_matches_differences(layout, x, sample, dof, &row, of, &what);
             }
+        }
+    }
+
+    /// `row` (the partials of `of` w.r.t. x) against central differences of `of`, and every
+    /// column with a non-zero difference inside the structure the layout declares for DOF `dof`
+    /// at `sample` (its columns or the time columns).
+    fn assert_row_matches_differences(
+        layout: &DecisionLayout,
+        x: &[f64],
+        sample: &SampleTime,
+        dof: usize,
+        row: &[f64],
+        of: impl Fn(&[f64]) -> f64,
+        what: &str,
+    ) {
+        let cols = layout.columns(dof, sample);
+        for (col, analytic) in row.iter().enumerate() {
+            let h = 1e-6;
+            let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
+            xp[col] += h;
+            xm[col] -= h;
+            let fd = (of(&xp) - of(&xm)) / (2.0 * h);
+            assert!(
+                (analytic - fd).abs() < 1e-6 * (1.0 + fd.abs()),
+                "{what} col {col}: {analytic} vs {fd}"
+            );
+            let structural = cols.contains(&col) || layout.time_columns().contains(&col);
+            assert!(
+                structural || fd.abs() < 1e-9,
+                "{what} col {col} missing from the structure"
+            );
         }
     }
 
@@ -842,29 +860,13 @@ mod tests {
                 "{label} {sample:?} dof {dof}: qdd {} vs d qd/dt {in_time}",
                 a.qdd[dof]
             );
-            let cols = layout.columns(dof, sample);
             let mut dr = [0.0; DOF];
             dr[dof] = 1.0;
             let mut row = vec![0.0; layout.len()];
             a.accumulate(layout, &dr, &mut row);
-            for (col, analytic) in row.iter().enumerate() {
-                let h = 1e-6;
-                let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
-                xp[col] += h;
-                xm[col] -= h;
-                let fd = (SampleAcceleration::evaluate(layout, &xp, sample).qdd[dof]
-                    - SampleAcceleration::evaluate(layout, &xm, sample).qdd[dof])
-                    / (2.0 * h);
-                assert!(
-                    (analytic - fd).abs() < 1e-6 * (1.0 + fd.abs()),
-                    "{label} {sample:?} dof {dof} col {col}: {analytic} vs {fd}"
-                );
-                let structural = cols.contains(&col) || layout.time_columns().contains(&col);
-                assert!(
-                    structural || fd.abs() < 1e-9,
-                    "{label} {sample:?} dof {dof} col {col} missing from the structure"
-                );
-            }
+            let of = |x: &[f64]| SampleAcceleration::evaluate(layout, x, sample).qdd[dof];
+            let what = format!("{label} {sample:?} qdd dof {dof}");
+            assert_row_matches_differences(layout, x, sample, dof, &row, of, &what);
         }
     }
 
