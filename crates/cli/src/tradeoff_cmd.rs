@@ -114,8 +114,7 @@ pub fn run(args: TradeoffArgs) -> Result<()> {
         ),
         None => "stand-in".to_string(),
     };
-    let limits = &scenario.limits;
-    let best_probability = probability.best_probability(limits.sg_range_mps, limits.sc_range_mps);
+    let best_probability = PlanningProblem::best_reachable_rho(&scenario, probability.as_ref());
     let lower_bound_s = lower_bound(&scenario, &probability, best_probability)?;
     for dir in ["points", "trajectories"] {
         std::fs::create_dir_all(args.out.join(dir))

@@ -271,6 +271,16 @@ fn other(backend: SolverBackend) -> SolverBackend {
 }
 
 impl PlanningProblem {
+    /// The best rho any admissible (S_g, S_c) of the scenario gives, taken where the uncertainty
+    /// row takes it (S_g plus the margin of `uncertainty.rho_at`): a gamma above it is
+    /// infeasible.
+    pub fn best_reachable_rho(scenario: &Scenario, probability: &dyn SuccessProbability) -> f64 {
+        let limits = &scenario.limits;
+        let margin = scenario.rho_speed_margin_mps();
+        let rho_speeds = limits.sg_range_mps.map(|v| v + margin);
+        probability.best_probability(rho_speeds, limits.sc_range_mps)
+    }
+
     /// Build every group and refuse, with a reason, a scenario that no trajectory can satisfy:
     /// gamma above the best probability any admissible (S_g, S_c) gives.
     pub fn new(
@@ -281,10 +291,8 @@ impl PlanningProblem {
         scenario.validate()?;
         robot::validate_obstacles(&scenario.obstacles).map_err(PlanError::Robot)?;
         let limits = &scenario.limits;
-        // rho is imposed at S_g plus the margin of `uncertainty.rho_at`.
         let margin = scenario.rho_speed_margin_mps();
-        let rho_speeds = limits.sg_range_mps.map(|v| v + margin);
-        let best = probability.best_probability(rho_speeds, limits.sc_range_mps);
+        let best = Self::best_reachable_rho(&scenario, probability.as_ref());
         let gamma = scenario.uncertainty.gamma;
         if gamma > best {
             return Err(PlanError::Infeasible(format!(
