@@ -247,6 +247,7 @@ pub fn run(args: StompBenchArgs) -> Result<()> {
                 &src.polynomial,
                 &stomp,
                 &src.scenario.refinement,
+                src.scenario.lead_s(),
                 src.scenario.hold_s(),
             )
             .with_context(|| format!("STOMP on {}", src.case))?;

@@ -212,8 +212,8 @@ pub fn print_human(s: &PlanSummary) {
     }
     if let Some(m) = &s.metrics {
         println!(
-            "  T = {:.3} s, T1 = {:.3} s, T2 = {:.3} s, S_g = {:.3} m/s, S_c = {:.3} m/s, rho = {:.4} (at S_g {:.3} m/s)",
-            m.duration_s, m.t1_s, m.t2_s, m.sg_mps, m.sc_mps, m.rho, m.rho_speed_mps.unwrap_or(m.sg_mps)
+            "  T = {:.3} s, T1 = {:.3} s, T2 = {:.3} s, S_g = {:.3} m/s, S_c = {:.3} m/s, rho = {:.4}",
+            m.duration_s, m.t1_s, m.t2_s, m.sg_mps, m.sc_mps, m.rho
         );
         println!(
             "  avg base speed {:.3} m/s, pose error {:.2e} mm / {:.2e} rad, non-holonomic slip {:.3e} m (max {:.3e} m/s)",

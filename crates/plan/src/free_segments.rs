@@ -41,20 +41,21 @@ pub struct SegmentRecord {
 const MIN_SEGMENT_S: f64 = 0.05;
 
 /// STOMP on both free segments of `polynomial`; the spliced trajectory and the per-segment
-/// records. The depart starts `hold_s` after T2: the hold rows fix the gripper's twist there
-/// (0 without them). Deterministic: the approach uses `settings.seed`, the depart
+/// records. The approach ends `lead_s` before T1 and the depart starts `hold_s` after T2: the
+/// lead-in and hold rows fix the gripper's twist there (0 without them). Deterministic: the approach uses `settings.seed`, the depart
 /// `settings.seed + 1`.
 pub fn refine_free_segments(
     polynomial: &PolynomialTrajectory,
     problem: &StompProblem,
     spec: &RefinementSpec,
+    lead_s: f64,
     hold_s: f64,
 ) -> Result<(SplicedTrajectory, Vec<SegmentRecord>), StompError> {
     let timing = polynomial.timing;
     let mut spliced = SplicedTrajectory::plain(polynomial.clone());
     let mut records = Vec::new();
     for (segment, a, b, seed_offset) in [
-        (FreeSegment::Approach, 0.0, timing.t1_s, 0),
+        (FreeSegment::Approach, 0.0, timing.t1_s - lead_s, 0),
         (
             FreeSegment::Depart,
             timing.t2_s + hold_s,

@@ -107,12 +107,8 @@ pub struct PlanMetrics {
     pub avg_base_speed_mps: f64,
     pub sg_mps: f64,
     pub sc_mps: f64,
-    /// rho_sigma at (`rho_speed_mps`, S_c): the probability the plan guarantees.
+    /// rho_sigma(S_g, S_c): the probability the plan guarantees.
     pub rho: f64,
-    /// The gripper speed rho is taken at: S_g, or S_g plus the grasp band's margin
-    /// (`uncertainty.rho_at`). Absent in files written before the choice existed (S_g then).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub rho_speed_mps: Option<f64>,
     pub pose_error_mm: f64,
     pub orientation_error_rad: f64,
     /// Lateral slip of the base, integral of |xdot sin(phi) - ydot cos(phi)| dt over [0, T] on the

@@ -265,6 +265,14 @@ impl SampleTime {
         }
     }
 
+    /// The instant `offset_s` seconds before T1 (the lead-in's samples).
+    pub fn before_t1(offset_s: f64) -> Self {
+        Self {
+            weights: [1.0, 0.0, 0.0],
+            offset_s: -offset_s,
+        }
+    }
+
     pub fn at_end() -> Self {
         Self {
             weights: [0.0, 0.0, 1.0],

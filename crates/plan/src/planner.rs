@@ -84,6 +84,8 @@ pub struct GroupCatalogue {
     pub acceleration: Option<Arc<dyn ConstraintGroup>>,
     /// The hold after T2 (stage 3 on, beside the grasp twist it extends).
     pub hold: Option<Arc<dyn ConstraintGroup>>,
+    /// The lead-in before T1 (stage 3 on, likewise).
+    pub lead_in: Option<Arc<dyn ConstraintGroup>>,
 }
 
 impl GroupCatalogue {
@@ -106,6 +108,7 @@ impl GroupCatalogue {
         }
         if n >= 3 {
             g.push(self.grasp_velocity.clone());
+            g.extend(self.lead_in.clone());
             g.extend(self.hold.clone());
         }
         if n >= 4 {
@@ -271,14 +274,11 @@ fn other(backend: SolverBackend) -> SolverBackend {
 }
 
 impl PlanningProblem {
-    /// The best rho any admissible (S_g, S_c) of the scenario gives, taken where the uncertainty
-    /// row takes it (S_g plus the margin of `uncertainty.rho_at`): a gamma above it is
+    /// The best rho any admissible (S_g, S_c) of the scenario gives: a gamma above it is
     /// infeasible.
     pub fn best_reachable_rho(scenario: &Scenario, probability: &dyn SuccessProbability) -> f64 {
         let limits = &scenario.limits;
-        let margin = scenario.rho_speed_margin_mps();
-        let rho_speeds = limits.sg_range_mps.map(|v| v + margin);
-        probability.best_probability(rho_speeds, limits.sc_range_mps)
+        probability.best_probability(limits.sg_range_mps, limits.sc_range_mps)
     }
 
     /// Build every group and refuse, with a reason, a scenario that no trajectory can satisfy:
@@ -291,12 +291,11 @@ impl PlanningProblem {
         scenario.validate()?;
         robot::validate_obstacles(&scenario.obstacles).map_err(PlanError::Robot)?;
         let limits = &scenario.limits;
-        let margin = scenario.rho_speed_margin_mps();
         let best = Self::best_reachable_rho(&scenario, probability.as_ref());
         let gamma = scenario.uncertainty.gamma;
         if gamma > best {
             return Err(PlanError::Infeasible(format!(
-                "gamma = {gamma} is above the best success probability {best:.4} that any S_g in {:?} m/s (rho taken at S_g + {margin:.4} m/s, uncertainty.rho_at) and S_c in {:?} m/s reach ({})",
+                "gamma = {gamma} is above the best success probability {best:.4} that any S_g in {:?} m/s and S_c in {:?} m/s reach ({})",
                 limits.sg_range_mps,
                 limits.sc_range_mps,
                 probability.describe()
@@ -432,7 +431,6 @@ impl PlanningProblem {
             uncertainty: Arc::new(UncertaintyThreshold::new(
                 gamma,
                 closing,
-                scenario.rho_speed_margin_mps(),
                 probability.clone(),
                 layout,
             )),
@@ -467,7 +465,17 @@ impl PlanningProblem {
             hold: (scenario.hold_s() > 0.0).then(|| {
                 Arc::new(GraspHold::new(
                     grasp_twist.clone(),
+                    GraspWindow::AfterT2,
                     scenario.hold_s(),
+                    m,
+                    layout,
+                )) as Arc<dyn ConstraintGroup>
+            }),
+            lead_in: (scenario.lead_s() > 0.0).then(|| {
+                Arc::new(GraspHold::new(
+                    grasp_twist.clone(),
+                    GraspWindow::BeforeT1,
+                    scenario.lead_s(),
                     m,
                     layout,
                 )) as Arc<dyn ConstraintGroup>
@@ -1056,7 +1064,13 @@ impl PlanningProblem {
                 spec.stomp_nodes_range = spec.stomp_nodes_range.map(|n| 2 * n);
                 spec.stomp_settings.max_iterations *= 3;
             }
-            match refine_free_segments(polynomial, &problem, &spec, self.scenario.hold_s()) {
+            match refine_free_segments(
+                polynomial,
+                &problem,
+                &spec,
+                self.scenario.lead_s(),
+                self.scenario.hold_s(),
+            ) {
                 Ok((spliced, segments)) => {
                     let check = self.check(&spliced);
                     if check.passed {
@@ -1219,7 +1233,6 @@ impl PlanningProblem {
         let (avg, slip, mean, worst) =
             base_motion_metrics(trajectory, self.scenario.discretisation.check_rate_hz);
         let (dp, dr) = self.groups.grasp_pose.pose_error(trajectory);
-        let rho_speed = t.sg_mps + self.scenario.rho_speed_margin_mps();
         PlanMetrics {
             duration_s: t.duration_s,
             t1_s: t.t1_s,
@@ -1229,8 +1242,7 @@ impl PlanningProblem {
             avg_base_speed_mps: avg,
             sg_mps: t.sg_mps,
             sc_mps: sc,
-            rho: self.probability.evaluate(rho_speed, sc).0,
-            rho_speed_mps: Some(rho_speed),
+            rho: self.probability.evaluate(t.sg_mps, sc).0,
             pose_error_mm: dp * 1e3,
             orientation_error_rad: dr,
             nonholonomic_violation_m: slip,
@@ -1791,7 +1803,6 @@ mod tests {
             sigma_r_m: 0.007,
             sigma_phi_rad: 0.1745,
             gamma: 0.96,
-            rho_at: Default::default(),
         });
         let (sg, sc) = ([0.02, 1.5], [0.02, 0.15]);
         let bound = attainable_sg_max(&model, sg, sc, 0.96);

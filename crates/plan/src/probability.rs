@@ -94,7 +94,6 @@ mod tests {
             sigma_r_m: 0.007,
             sigma_phi_rad: 10f64.to_radians(),
             gamma: 0.96,
-            rho_at: Default::default(),
         })
     }
 
@@ -120,7 +119,6 @@ mod tests {
             sigma_r_m: 0.012,
             sigma_phi_rad: 15f64.to_radians(),
             gamma: 0.9,
-            rho_at: Default::default(),
         });
         assert!(high.evaluate(0.3, 0.1).0 < m.evaluate(0.3, 0.1).0);
         let rho = m.evaluate(0.26, 0.13).0;

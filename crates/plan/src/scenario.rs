@@ -160,35 +160,6 @@ pub struct UncertaintySpec {
     pub sigma_phi_rad: f64,
     /// Required grasp success probability.
     pub gamma: f64,
-    /// At which gripper speed rho_sigma is evaluated for the uncertainty row and the reported rho.
-    /// Left out of written files when it is the paper's default, so that files and the content
-    /// hashes of resumable runs stay what they were before the choice existed.
-    #[serde(default, skip_serializing_if = "RhoSpeed::is_planned_speed")]
-    pub rho_at: RhoSpeed,
-}
-
-/// The gripper speed at which the guarantee rho_sigma(S_g, S_c) >= gamma is imposed.
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum RhoSpeed {
-    /// At the planned S_g, as the paper does (the default). The grasp-velocity band lets the
-    /// executed gripper pass T2 up to sqrt(3) x `grasp_linear_band_mps` faster (measured: 0.011
-    /// m/s on case 1), where rho is lower, so the guarantee then holds for the nominal speed.
-    #[default]
-    PlannedSpeed,
-    /// At the fastest gripper speed the grasp-velocity band admits, S_g + sqrt(3) x
-    /// `grasp_linear_band_mps` (the band bounds each of the three linear components): rho is
-    /// non-increasing in S_g, so the guarantee holds for every execution the band allows. Not
-    /// the default: on case 1 with the learned P1 model the lower S_g it asks for (0.092 against
-    /// 0.111 m/s) changes stage 4's result and stage 5 then fails on a depart that folds the
-    /// arm through itself (crates/plan/README.md).
-    BandEdge,
-}
-
-impl RhoSpeed {
-    fn is_planned_speed(&self) -> bool {
-        *self == RhoSpeed::PlannedSpeed
-    }
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -222,6 +193,11 @@ pub struct Limits {
     /// limits on the arm's control points (the formulation measured together; crate README).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub hold_s: Option<f64>,
+    /// t_lead: how long before T1 the gripper already moves with the grasp twist, so that it
+    /// arrives on the straight line along n_g at S_g that the learned success model assumes
+    /// (the simulator's gripper comes from afar on that line). Absent or 0: off.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lead_s: Option<f64>,
 }
 
 /// The simulator's default hold period after T2 (`sim::SimParams::lift_duration_s`), the t_hold
@@ -241,6 +217,7 @@ impl Default for Limits {
             yaw_acceleration_radps2: None,
             joint_acceleration_radps2: None,
             hold_s: None,
+            lead_s: None,
         }
     }
 }
@@ -506,15 +483,6 @@ impl Scenario {
     }
 
     /// Approach vector n_g in the world (= in B).
-    /// How much faster than S_g the gripper may pass T2 for the purpose of the guarantee: the
-    /// speed rho is evaluated at is S_g plus this (see [`RhoSpeed`]).
-    pub fn rho_speed_margin_mps(&self) -> f64 {
-        match self.uncertainty.rho_at {
-            RhoSpeed::PlannedSpeed => 0.0,
-            RhoSpeed::BandEdge => 3f64.sqrt() * self.tolerances.grasp_linear_band_mps,
-        }
-    }
-
     pub fn approach_vector(&self) -> Vector3<f64> {
         Vector3::new(self.part.yaw_rad.cos(), self.part.yaw_rad.sin(), 0.0)
     }
@@ -531,6 +499,11 @@ impl Scenario {
     /// t_hold in seconds (0: no hold rows); see [`Limits::hold_s`].
     pub fn hold_s(&self) -> f64 {
         self.limits.hold_s.unwrap_or(0.0)
+    }
+
+    /// t_lead in seconds (0: no lead-in rows); see [`Limits::lead_s`].
+    pub fn lead_s(&self) -> f64 {
+        self.limits.lead_s.unwrap_or(0.0)
     }
 
     /// The acceleration limits the scenario asks for.
@@ -630,6 +603,7 @@ impl Scenario {
                 100.0,
             ),
             ("limits.hold_s", l.hold_s, 0.0, 5.0),
+            ("limits.lead_s", l.lead_s, 0.0, 5.0),
         ];
         for (field, value, lo, hi) in optional {
             if let Some(v) = value {

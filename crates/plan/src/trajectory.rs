@@ -259,9 +259,10 @@ impl JointTrajectory for SplicedTrajectory {
     fn state(&self, t_s: f64) -> ([f64; DOF], [f64; DOF]) {
         let timing = &self.polynomial.timing;
         let (mut q, mut qd) = self.polynomial.state(t_s);
-        // The depart nodes start at T2, or at the end of the hold period when the plan has one.
+        // The approach nodes end at T1, or at the start of the lead-in when the plan has one;
+        // the depart nodes start at T2, or at the end of the hold.
         let segment = if t_s < timing.t1_s {
-            self.approach.as_ref()
+            self.approach.as_ref().filter(|nodes| t_s < nodes.end_s)
         } else {
             self.depart.as_ref().filter(|nodes| t_s > nodes.start_s)
         };

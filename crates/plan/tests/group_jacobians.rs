@@ -169,16 +169,9 @@ fn point_groups_match_finite_differences() {
         sigma_r_m: 0.007,
         sigma_phi_rad: 0.1745,
         gamma: 0.96,
-        rho_at: Default::default(),
     });
     assert_jacobian(
-        &UncertaintyThreshold::new(
-            0.96,
-            0.045,
-            0.0173,
-            Arc::new(model),
-            DecisionLayout::default(),
-        ),
+        &UncertaintyThreshold::new(0.96, 0.045, Arc::new(model), DecisionLayout::default()),
         9,
         1e-6,
     );
@@ -372,10 +365,30 @@ fn acceleration_and_hold_groups_match_finite_differences() {
     let twist = || GraspVelocity::new(Vector3::new(0.6, 0.8, 0.0), 0.01, 0.02, 1.5, kin.clone());
     let paper = DecisionLayout::default();
     assert_jacobian(&AccelerationLimits::new(bounds, 5, 0.0, paper), 50, 1e-6);
-    assert_jacobian(&GraspHold::new(twist(), 0.15, 4, paper), 51, 1e-6);
+    assert_jacobian(
+        &GraspHold::new(twist(), GraspWindow::AfterT2, 0.15, 4, paper),
+        51,
+        1e-6,
+    );
     let l = flat_layout(12);
     assert_flat_jacobian(&AccelerationLimits::new(bounds, 5, 0.08, l), &l, 52, 1e-6);
-    assert_flat_jacobian(&GraspHold::new(twist(), 0.15, 4, l), &l, 53, 1e-6);
+    assert_flat_jacobian(
+        &GraspHold::new(twist(), GraspWindow::AfterT2, 0.15, 4, l),
+        &l,
+        53,
+        1e-6,
+    );
+    assert_jacobian(
+        &GraspHold::new(twist(), GraspWindow::BeforeT1, 0.3, 4, paper),
+        54,
+        1e-6,
+    );
+    assert_flat_jacobian(
+        &GraspHold::new(twist(), GraspWindow::BeforeT1, 0.3, 4, l),
+        &l,
+        55,
+        1e-6,
+    );
     // One limit alone gives its rows only: 6 joint rows at 3 x 5 samples.
     let joints = AccelerationBounds {
         joint_radps2: Some(3.0),
@@ -460,6 +473,7 @@ fn hold_check_sees_the_motion_after_t2() {
     let kin = Kinematics::builtin();
     let hold = GraspHold::new(
         GraspVelocity::new(Vector3::new(1.0, 0.0, 0.0), 0.01, 0.02, 1.5, kin),
+        GraspWindow::AfterT2,
         0.15,
         5,
         DecisionLayout::default(),
@@ -539,4 +553,103 @@ fn control_point_limits_hold_the_whole_flat_arm() {
     let inside = hull.map(|(a, b)| (a + 0.01, b - 0.01));
     let tight = ControlPointLimits::new(inside, l);
     assert!(tight.dense_violation(&trajectory, 1000.0) > tight.check_tolerance());
+}
+
+/// The grasp-velocity band lies below S_g along n_g (rho is imposed at S_g and falls with the
+/// gripper's speed) and is symmetric across n_g: the base driving straight moves the TCP by the
+/// base's velocity, so its rows are known in closed form.
+#[test]
+fn grasp_velocity_band_never_lets_the_gripper_approach_faster_than_sg() {
+    let (c, s) = (0.6, 0.8);
+    let twist = GraspVelocity::new(
+        Vector3::new(c, s, 0.0),
+        0.01,
+        0.02,
+        1.5,
+        Kinematics::builtin(),
+    );
+    let (mut lower, mut upper) = ([0.0; 6], [0.0; 6]);
+    twist.bounds(&mut lower, &mut upper);
+    assert_eq!((lower[0], upper[0]), (-0.02, 0.0));
+    assert_eq!((lower[1], upper[1]), (-0.01, 0.01));
+    assert_eq!((lower[3], upper[3]), (-0.02, 0.02));
+    let q = [1.0, 2.0, 0.3, 0.0, -1.2, 1.6, -0.4, 1.57, 0.0];
+    let inside = |speed_mps: f64, sg: f64| {
+        // The base translating at `speed_mps` along world x.
+        let mut qd = [0.0; DOF];
+        qd[0] = speed_mps;
+        let mut rows = PointRows::new(6);
+        twist.evaluate_values(&q, &qd, sg, &mut rows);
+        assert!((rows.values[0] - (speed_mps * c - sg)).abs() < 1e-12);
+        assert!((rows.values[1] + speed_mps * s).abs() < 1e-12, "across n_g");
+        assert!(rows.values[2].abs() < 1e-12 && rows.values[3..].iter().all(|w| w.abs() < 1e-12));
+        (0..6).all(|k| lower[k] <= rows.values[k] && rows.values[k] <= upper[k])
+    };
+    // A base moving along x also moves the TCP across n_g (0.8 of its speed), within the
+    // +-0.01 m/s band below 0.0125 m/s.
+    let v = 0.012;
+    assert!(inside(v, v * c), "exactly S_g along n_g");
+    assert!(
+        inside(v, v * c + 0.015),
+        "slower than S_g by less than twice the band"
+    );
+    assert!(!inside(v, v * c - 0.001), "faster than S_g");
+    assert!(!inside(v, v * c + 0.021), "slower than the band allows");
+    assert!(!inside(0.013, 0.013 * c), "beyond the band across n_g");
+}
+
+/// The lead-in rows see the gripper before T1: an arm at rest at the grasp instant but swinging
+/// into it passes the grasp-interval rows and fails the lead-in's dense check, and a lead-in
+/// that would start before t = 0 fails outright.
+#[test]
+fn lead_in_check_sees_the_motion_before_t1() {
+    use plan::parametrisation::{PolynomialTrajectory, Timing};
+    let twist = || {
+        GraspVelocity::new(
+            Vector3::new(1.0, 0.0, 0.0),
+            0.01,
+            0.02,
+            1.5,
+            Kinematics::builtin(),
+        )
+    };
+    let lead_in = GraspHold::new(
+        twist(),
+        GraspWindow::BeforeT1,
+        0.15,
+        5,
+        DecisionLayout::default(),
+    );
+    assert_eq!(lead_in.name(), "grasp_lead_in");
+    let big_t = 10.0;
+    let mut coefficients: Vec<Vec<f64>> = plan::parametrisation::DEGREES
+        .iter()
+        .map(|d| vec![0.0; d + 1])
+        .collect();
+    for (j, h) in [0.0, -1.2, 1.6, -0.4, 1.57, 0.0].iter().enumerate() {
+        coefficients[3 + j][0] = *h;
+    }
+    let at = |t_s: f64| Timing {
+        duration_s: big_t,
+        t1_s: t_s,
+        t2_s: t_s,
+        sg_mps: 0.0,
+    };
+    let still = PolynomialTrajectory {
+        coefficients: coefficients.clone(),
+        timing: at(5.0),
+        parametrisation: Parametrisation::Paper,
+    };
+    assert_eq!(lead_in.dense_violation(&still, 1000.0), 0.0);
+    // The shoulder pan's rate (c1 + 2 c2 tau) / T vanishes at tau = 0.5 (t = 5 s) and is
+    // 0.3 rad/s 0.15 s before it.
+    let mut swinging = still.clone();
+    swinging.coefficients[3][1] = -100.0;
+    swinging.coefficients[3][2] = 100.0;
+    let grasp = SampledGroup::new(twist(), &[Interval::Grasp], 5, DecisionLayout::default());
+    assert!(grasp.dense_violation(&swinging, 1000.0) < 1e-12);
+    assert!(lead_in.dense_violation(&swinging, 1000.0) > lead_in.check_tolerance());
+    let mut early = still.clone();
+    early.timing = at(0.1);
+    assert_eq!(lead_in.dense_violation(&early, 1000.0), f64::INFINITY);
 }

@@ -11,7 +11,6 @@ use plan::kinematics::Kinematics;
 use plan::nlp::NlpProblem;
 use plan::parametrisation::{DecisionLayout, PolynomialTrajectory};
 use plan::probability::LogisticStandIn;
-use plan::scenario::RhoSpeed;
 use plan::trajectory::JointTrajectory;
 use plan::{PlanningProblem, Scenario};
 
@@ -21,8 +20,6 @@ fn case(n: usize) -> PlanningProblem {
         env!("CARGO_MANIFEST_DIR")
     );
     let s = Scenario::from_file(Path::new(&path)).expect("the shipped scenarios are valid");
-    // The paper's uncertainty row (rho at the planned S_g), as when the reference was recorded.
-    assert_eq!(s.uncertainty.rho_at, RhoSpeed::PlannedSpeed);
     let kinematics = Kinematics::for_scenario(&s.robot).expect("robot files load");
     let model = Arc::new(LogisticStandIn::for_uncertainty(&s.uncertainty));
     PlanningProblem::new(s, kinematics, model).expect("case builds")

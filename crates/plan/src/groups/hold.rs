@@ -1,49 +1,91 @@
-//! The hold after the grasp: over [T2, T2 + t_hold] the gripper keeps the grasp twist
-//! (S_g n_g, 0) within the bands of the grasp-velocity rows.
+//! The grasp twist (S_g n_g, 0), within the bands of the grasp-velocity rows, extended beyond
+//! [T1, T2]: a lead-in over [T1 - t_lead, T1] and a hold over [T2, T2 + t_hold].
 //!
-//! Why: the learned success model labels a grasp by a simulation in which the gripper, once
-//! closed, keeps moving at S_g along n_g for the simulator's hold period (`lift_duration_s`,
-//! 0.15 s) while lifting the part; the probability rho is only valid for a plan that does the
-//! same. Without these rows a fast plan may accelerate away right after T2 (measured on flat
-//! case 1: the base 1.12 -> 1.99 m/s and arm rates to 2.94 rad/s within the hold, 55 of 1000
-//! physics rollouts dropped the part).
+//! Why: the learned success model labels a grasp by a simulation in which the gripper arrives
+//! on a straight line along n_g at S_g and, once closed, keeps moving so for the simulator's
+//! hold period (`lift_duration_s`, 0.15 s) while lifting the part; the probability rho is only
+//! valid for a plan that does the same. Without the hold a fast plan may accelerate away right
+//! after T2 (measured on flat case 1: the base 1.12 -> 1.99 m/s and arm rates to 2.94 rad/s
+//! within the hold, 55 of 1000 physics rollouts dropped the part). Without the lead-in the
+//! gripper may sweep in sideways and from above until T1 (measured on the demo's case 1 plan:
+//! 2 cm/s across n_g, 2-10 cm/s downwards and 0.1-0.3 rad/s of roll in the second before T1),
+//! and the fingers knock parts the straight approach of the model would have grasped.
 
 use super::{
     bound_violation, ConstraintGroup, GraspVelocity, PointConstraint, PointRows, SampledGroup,
 };
-use crate::parametrisation::{DecisionLayout, SampleTime};
+use crate::parametrisation::{DecisionLayout, SampleTime, Timing};
 use crate::trajectory::JointTrajectory;
 
-/// The grasp twist rows at `m` instants T2 + k t_hold / m (k = 1..=m; T2 itself is a sample of
-/// the grasp interval's rows) and one row T - T2 >= t_hold (the trajectory lasts through the
-/// hold).
+/// Which side of the grasp interval the window lies on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GraspWindow {
+    /// [T1 - t, T1]: the lead-in.
+    BeforeT1,
+    /// [T2, T2 + t]: the hold.
+    AfterT2,
+}
+
+/// The grasp twist rows at `m` instants T2 + k t / m, or T1 - k t / m (k = 1..=m; T1 and T2 are
+/// samples of the grasp interval's rows), and one row that keeps the window inside [0, T]:
+/// T - T2 >= t for the hold, T1 >= t for the lead-in.
 pub struct GraspHold {
     twist: SampledGroup<GraspVelocity>,
-    hold_s: f64,
+    window: GraspWindow,
+    window_s: f64,
     layout: DecisionLayout,
 }
 
 impl GraspHold {
-    pub fn new(twist: GraspVelocity, hold_s: f64, m: usize, layout: DecisionLayout) -> Self {
+    pub fn new(
+        twist: GraspVelocity,
+        window: GraspWindow,
+        window_s: f64,
+        m: usize,
+        layout: DecisionLayout,
+    ) -> Self {
         let m = m.max(1);
         let samples = (1..=m)
-            .map(|k| SampleTime::after_t2(hold_s * k as f64 / m as f64))
+            .map(|k| {
+                let offset_s = window_s * k as f64 / m as f64;
+                match window {
+                    GraspWindow::AfterT2 => SampleTime::after_t2(offset_s),
+                    GraspWindow::BeforeT1 => SampleTime::before_t1(offset_s),
+                }
+            })
             .collect();
         Self {
             twist: SampledGroup::at_samples(twist, samples, layout),
-            hold_s,
+            window,
+            window_s,
             layout,
         }
     }
 
-    pub fn hold_s(&self) -> f64 {
-        self.hold_s
+    /// The window's start and end on a trajectory with this timing.
+    fn span(&self, timing: &Timing) -> (f64, f64) {
+        match self.window {
+            GraspWindow::AfterT2 => (timing.t2_s, timing.t2_s + self.window_s),
+            GraspWindow::BeforeT1 => (timing.t1_s - self.window_s, timing.t1_s),
+        }
+    }
+
+    /// The columns and coefficients of the row that keeps the window inside [0, T].
+    fn inside_row(&self) -> Vec<(usize, f64)> {
+        let l = &self.layout;
+        match self.window {
+            GraspWindow::AfterT2 => vec![(l.duration(), 1.0), (l.t2(), -1.0)],
+            GraspWindow::BeforeT1 => vec![(l.t1(), 1.0)],
+        }
     }
 }
 
 impl ConstraintGroup for GraspHold {
     fn name(&self) -> &str {
-        "grasp_hold"
+        match self.window {
+            GraspWindow::AfterT2 => "grasp_hold",
+            GraspWindow::BeforeT1 => "grasp_lead_in",
+        }
     }
     fn num_rows(&self) -> usize {
         self.twist.num_rows() + 1
@@ -51,12 +93,12 @@ impl ConstraintGroup for GraspHold {
     fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
         let last = self.twist.num_rows();
         self.twist.bounds(&mut lower[..last], &mut upper[..last]);
-        lower[last] = self.hold_s;
+        lower[last] = self.window_s;
         upper[last] = f64::INFINITY;
     }
     fn sparsity(&self) -> Vec<Vec<usize>> {
         let mut out = self.twist.sparsity();
-        let mut last = vec![self.layout.t2(), self.layout.duration()];
+        let mut last: Vec<usize> = self.inside_row().iter().map(|&(c, _)| c).collect();
         last.sort_unstable();
         out.push(last);
         out
@@ -64,36 +106,39 @@ impl ConstraintGroup for GraspHold {
     fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>) {
         let last = self.twist.num_rows();
         let n = self.layout.len();
-        values[last] = x[self.layout.duration()] - x[self.layout.t2()];
+        let inside = self.inside_row();
+        values[last] = inside.iter().map(|&(c, w)| w * x[c]).sum();
         match jacobian {
             Some(j) => {
-                let (twist_rows, duration_row) = j.split_at_mut(last * n);
+                let (twist_rows, inside_row) = j.split_at_mut(last * n);
                 self.twist
                     .evaluate(x, &mut values[..last], Some(twist_rows));
-                duration_row.fill(0.0);
-                duration_row[self.layout.duration()] = 1.0;
-                duration_row[self.layout.t2()] = -1.0;
+                inside_row.fill(0.0);
+                for (c, w) in inside {
+                    inside_row[c] = w;
+                }
             }
             None => self.twist.evaluate(x, &mut values[..last], None),
         }
     }
-    /// The twist rows on the dense grid over [T2, T2 + t_hold]; a trajectory that ends before
-    /// the hold is over (by more than 1 microsecond) fails outright (infinite violation).
+    /// The twist rows on the dense grid over the window; a window that leaves [0, T] (by more
+    /// than 1 microsecond) fails outright (infinite violation).
     fn dense_violation(&self, trajectory: &dyn JointTrajectory, rate_hz: f64) -> f64 {
         let timing = trajectory.timing();
-        if timing.duration_s - timing.t2_s < self.hold_s - 1e-6 {
+        let (start, end) = self.span(&timing);
+        if start < -1e-6 || end > timing.duration_s + 1e-6 {
             return f64::INFINITY;
         }
+        let (start, end) = (start.max(0.0), end.min(timing.duration_s));
         let twist = &self.twist.constraint;
         let r = twist.rows();
         let (mut lo, mut hi) = (vec![0.0; r], vec![0.0; r]);
         twist.bounds(&mut lo, &mut hi);
         let mut rows = PointRows::new(r);
-        let end = (timing.t2_s + self.hold_s).min(timing.duration_s);
-        let steps = (((end - timing.t2_s) * rate_hz).ceil() as usize).max(1);
+        let steps = (((end - start) * rate_hz).ceil() as usize).max(1);
         let mut worst = 0.0f64;
         for k in 0..=steps {
-            let t = timing.t2_s + (end - timing.t2_s) * k as f64 / steps as f64;
+            let t = start + (end - start) * k as f64 / steps as f64;
             let (q, qd) = trajectory.state(t);
             twist.evaluate_values(&q, &qd, timing.sg_mps, &mut rows);
             worst = worst.max(bound_violation(&rows.values, &lo, &hi));

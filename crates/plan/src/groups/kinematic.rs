@@ -154,12 +154,19 @@ pub fn twist_partials(
     out
 }
 
-/// J(Theta) Thetadot = (S_g n_g, 0) on [T1, T2], as bands: |linear - S_g n_g| <= band_v and
-/// |angular| <= band_w per axis. A band because the polynomials cannot hold a constant TCP
-/// twist exactly over an interval while the base moves; the violation is reported.
+/// J(Theta) Thetadot = (S_g n_g, 0) on [T1, T2], as bands. A band because the polynomials
+/// cannot hold a constant TCP twist exactly over an interval while the base moves; the
+/// violation is reported. The linear rows are taken in the grasp frame (n_g, then the
+/// horizontal and the vertical across it), and the band along n_g lies **below** S_g:
+/// S_g - 2 band <= v . n_g <= S_g. The guarantee rho_sigma(S_g, S_c) >= gamma is imposed at
+/// S_g, and rho falls with the gripper's speed, so a gripper that may approach faster than S_g
+/// (a band centred on it) would be held to a rho above the one it gets (measured on the demo
+/// before this: T2 passed at 0.1215 m/s against S_g 0.1107, rho 0.948 there against 0.960).
+/// Across n_g the band is +-band, and the angular rows are +-band per world axis.
 #[derive(Clone)]
 pub struct GraspVelocity {
-    pub approach: Vector3<f64>,
+    /// Rows: n_g, the horizontal unit vector across it, the vertical across both.
+    grasp_frame: Matrix3<f64>,
     pub linear_band_mps: f64,
     pub angular_band_radps: f64,
     pub check_slack: f64,
@@ -167,6 +174,8 @@ pub struct GraspVelocity {
 }
 
 impl GraspVelocity {
+    /// `approach` is n_g, a unit vector with a horizontal component (the grasp strategies
+    /// approach horizontally).
     pub fn new(
         approach: Vector3<f64>,
         linear_band_mps: f64,
@@ -174,13 +183,29 @@ impl GraspVelocity {
         check_slack: f64,
         kinematics: Kinematics,
     ) -> Self {
+        let n = approach.normalize();
+        let across = Vector3::z().cross(&n).normalize();
+        let up = n.cross(&across);
         Self {
-            approach,
+            grasp_frame: Matrix3::from_rows(&[n.transpose(), across.transpose(), up.transpose()]),
             linear_band_mps,
             angular_band_radps,
             check_slack,
             kinematics,
         }
+    }
+
+    /// The TCP twist's rows: linear velocity in the grasp frame minus (S_g, 0, 0), then the
+    /// world angular velocity.
+    fn twist_rows(&self, twist: &Vector6<f64>, sg: f64) -> [f64; 6] {
+        let v = self.grasp_frame * twist.fixed_rows::<3>(0);
+        [v.x - sg, v.y, v.z, twist[3], twist[4], twist[5]]
+    }
+
+    /// A world twist (or its derivative) with its linear part turned into the grasp frame.
+    fn in_grasp_frame(&self, twist: Vector6<f64>) -> Vector6<f64> {
+        let v = self.grasp_frame * twist.fixed_rows::<3>(0);
+        Vector6::new(v.x, v.y, v.z, twist[3], twist[4], twist[5])
     }
 }
 
@@ -195,7 +220,9 @@ impl PointConstraint for GraspVelocity {
         6
     }
     fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
-        for k in 0..6 {
+        lower[0] = -2.0 * self.linear_band_mps;
+        upper[0] = 0.0;
+        for k in 1..6 {
             let b = if k < 3 {
                 self.linear_band_mps
             } else {
@@ -208,25 +235,23 @@ impl PointConstraint for GraspVelocity {
     fn evaluate(&self, q: &[f64; DOF], qd: &[f64; DOF], sg: f64, out: &mut PointRows) {
         let TcpJacobian { jacobian: jac, .. } = self.kinematics.tcp_pose_and_jacobian(q);
         let qd_v = nalgebra::SVector::<f64, DOF>::from_column_slice(qd);
-        let twist = jac * qd_v;
-        let partials = twist_partials(&jac, qd);
+        let rows = self.twist_rows(&(jac * qd_v), sg);
+        let partials = twist_partials(&jac, qd).map(|p| self.in_grasp_frame(p));
+        let columns: [Vector6<f64>; DOF] =
+            std::array::from_fn(|c| self.in_grasp_frame(jac.column(c).into_owned()));
         for k in 0..6 {
-            let target = if k < 3 { sg * self.approach[k] } else { 0.0 };
-            out.values[k] = twist[k] - target;
-            out.d_sg[k] = if k < 3 { -self.approach[k] } else { 0.0 };
+            out.values[k] = rows[k];
+            out.d_sg[k] = if k == 0 { -1.0 } else { 0.0 };
             for c in 0..DOF {
                 out.d_q[k][c] = partials[c][k];
-                out.d_qd[k][c] = jac[(k, c)];
+                out.d_qd[k][c] = columns[c][k];
             }
         }
     }
     fn evaluate_values(&self, q: &[f64; DOF], qd: &[f64; DOF], sg: f64, out: &mut PointRows) {
         let TcpJacobian { jacobian: jac, .. } = self.kinematics.tcp_pose_and_jacobian(q);
         let twist = jac * nalgebra::SVector::<f64, DOF>::from_column_slice(qd);
-        for k in 0..6 {
-            let target = if k < 3 { sg * self.approach[k] } else { 0.0 };
-            out.values[k] = twist[k] - target;
-        }
+        out.values[..6].copy_from_slice(&self.twist_rows(&twist, sg));
     }
     fn check_tolerance(&self) -> f64 {
         (self.check_slack - 1.0) * self.linear_band_mps.min(self.angular_band_radps)

@@ -16,7 +16,7 @@ mod point;
 
 pub use acceleration::{AccelerationBounds, AccelerationLimits};
 pub use control_points::ControlPointLimits;
-pub use hold::GraspHold;
+pub use hold::{GraspHold, GraspWindow};
 pub(crate) use kinematic::soft_min;
 pub use kinematic::{
     twist_partials, BaseRegion, CollisionAvoidance, GraspAreaMembership, GraspPose, GraspVelocity,

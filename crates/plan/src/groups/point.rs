@@ -294,14 +294,12 @@ impl ConstraintGroup for TimingOrder {
     }
 }
 
-/// gamma - rho_sigma(S_g + m, S_c) <= 0 with S_c = (0.085 - w) / (T2 - T1) and m the speed
-/// margin of the scenario's `uncertainty.rho_at` (0 for the paper's row); written as the row
-/// rho >= gamma.
+/// gamma - rho_sigma(S_g, S_c) <= 0 with S_c = (0.085 - w) / (T2 - T1); written as the row
+/// rho >= gamma. The grasp-velocity band keeps the gripper's speed along n_g at or below S_g,
+/// so the guarantee holds for the executed approach too.
 pub struct UncertaintyThreshold {
     pub gamma: f64,
     pub closing_distance_m: f64,
-    /// Added to S_g where rho is evaluated (`Scenario::rho_speed_margin_mps`).
-    pub sg_margin_mps: f64,
     pub model: Arc<dyn SuccessProbability>,
     layout: DecisionLayout,
 }
@@ -310,14 +308,12 @@ impl UncertaintyThreshold {
     pub fn new(
         gamma: f64,
         closing_distance_m: f64,
-        sg_margin_mps: f64,
         model: Arc<dyn SuccessProbability>,
         layout: DecisionLayout,
     ) -> Self {
         Self {
             gamma,
             closing_distance_m,
-            sg_margin_mps,
             model,
             layout,
         }
@@ -345,7 +341,7 @@ impl ConstraintGroup for UncertaintyThreshold {
         let l = &self.layout;
         let duration = (x[l.t2()] - x[l.t1()]).max(1e-9);
         let sc = self.closing_distance_m / duration;
-        let (rho, grad) = self.model.evaluate(x[l.sg()] + self.sg_margin_mps, sc);
+        let (rho, grad) = self.model.evaluate(x[l.sg()], sc);
         values[0] = rho;
         if let Some(j) = jacobian {
             j.fill(0.0);
@@ -359,7 +355,6 @@ impl ConstraintGroup for UncertaintyThreshold {
         let paper = Self::new(
             self.gamma,
             self.closing_distance_m,
-            self.sg_margin_mps,
             self.model.clone(),
             DecisionLayout::default(),
         );
