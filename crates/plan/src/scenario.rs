@@ -195,7 +195,8 @@ pub struct Limits {
     pub hold_s: Option<f64>,
     /// t_lead: how long before T1 the gripper already moves with the grasp twist, so that it
     /// arrives on the straight line along n_g at S_g that the learned success model assumes
-    /// (the simulator's gripper comes from afar on that line). Absent or 0: off.
+    /// (the simulator's gripper comes from afar on that line). Absent: [`DEFAULT_LEAD_S`];
+    /// 0: off (the paper's formulation).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub lead_s: Option<f64>,
 }
@@ -203,6 +204,12 @@ pub struct Limits {
 /// The simulator's default hold period after T2 (`sim::SimParams::lift_duration_s`), the t_hold
 /// to set for plans verified with it (`plan` does not depend on `sim`, so the value is repeated).
 pub const DEFAULT_HOLD_S: f64 = 0.15;
+
+/// The lead-in before T1 when a scenario leaves `limits.lead_s` out. Measured on the demo (case 1,
+/// learned P1 model, 1000 physics rollouts at medium sigma): without it 0.945 (95% 0.929-0.958)
+/// against rho 0.960, 55 parts knocked; with 0.5 s 0.964 (0.951-0.974) against 0.960, 33
+/// knocked, and T 36.88 s instead of 43.54; with 1 s 0.975 against 0.966, T 50.79 s.
+pub const DEFAULT_LEAD_S: f64 = 0.5;
 
 impl Default for Limits {
     fn default() -> Self {
@@ -503,7 +510,7 @@ impl Scenario {
 
     /// t_lead in seconds (0: no lead-in rows); see [`Limits::lead_s`].
     pub fn lead_s(&self) -> f64 {
-        self.limits.lead_s.unwrap_or(0.0)
+        self.limits.lead_s.unwrap_or(DEFAULT_LEAD_S)
     }
 
     /// The acceleration limits the scenario asks for.
