@@ -19,7 +19,9 @@ fn case(n: usize) -> PlanningProblem {
         "{}/../../assets/scenarios/case{n}.toml",
         env!("CARGO_MANIFEST_DIR")
     );
-    let s = Scenario::from_file(Path::new(&path)).expect("the shipped scenarios are valid");
+    let mut s = Scenario::from_file(Path::new(&path)).expect("the shipped scenarios are valid");
+    // The paper's groups only: no lead-in before T1 (on by default, not in the reference).
+    s.limits.lead_s = Some(0.0);
     let kinematics = Kinematics::for_scenario(&s.robot).expect("robot files load");
     let model = Arc::new(LogisticStandIn::for_uncertainty(&s.uncertainty));
     PlanningProblem::new(s, kinematics, model).expect("case builds")
