@@ -43,6 +43,19 @@ pub struct ScenarioArgs {
     /// parametrisation.control_points; validated with the scenario).
     #[arg(long)]
     pub control_points: Option<usize>,
+    /// The arm's carry posture at T (overrides the scenario's refinement.depart_posture).
+    #[arg(long, value_parser = ["on", "off"])]
+    pub depart_posture: Option<String>,
+    /// Arm joints the depart posture holds, comma-separated 1..=6 (overrides
+    /// refinement.depart_posture_joints; validated with the scenario).
+    #[arg(long, value_delimiter = ',')]
+    pub depart_posture_joints: Option<Vec<usize>>,
+    /// Band of the depart posture in rad (overrides refinement.depart_posture_band_rad).
+    #[arg(long)]
+    pub depart_posture_band_rad: Option<f64>,
+    /// Those joints also at rest at T (overrides refinement.depart_at_rest).
+    #[arg(long, value_parser = ["on", "off"])]
+    pub depart_at_rest: Option<String>,
 }
 
 impl ScenarioArgs {
@@ -79,6 +92,19 @@ impl ScenarioArgs {
         }
         if let Some(n) = self.control_points {
             scenario.parametrisation.control_points = n;
+        }
+        let r = &mut scenario.refinement;
+        if let Some(v) = &self.depart_posture {
+            r.depart_posture = v == "on";
+        }
+        if let Some(j) = &self.depart_posture_joints {
+            r.depart_posture_joints = j.clone();
+        }
+        if let Some(b) = self.depart_posture_band_rad {
+            r.depart_posture_band_rad = b;
+        }
+        if let Some(v) = &self.depart_at_rest {
+            r.depart_at_rest = v == "on";
         }
         scenario
             .validate()

@@ -84,6 +84,8 @@ pub struct GroupCatalogue {
     pub acceleration: Option<Arc<dyn ConstraintGroup>>,
     /// The hold after T2 (stage 3 on, beside the grasp twist it extends).
     pub hold: Option<Arc<dyn ConstraintGroup>>,
+    /// The arm's carry posture at T (`refinement.depart_posture`; every stage).
+    pub depart_posture: Option<Arc<dyn ConstraintGroup>>,
 }
 
 impl GroupCatalogue {
@@ -100,6 +102,7 @@ impl GroupCatalogue {
             self.joint_rates.clone(),
         ];
         g.extend(self.acceleration.clone());
+        g.extend(self.depart_posture.clone());
         let n = stage.number();
         if n >= 2 {
             g.push(self.grasp_pose.clone());
@@ -469,6 +472,16 @@ impl PlanningProblem {
                     grasp_twist.clone(),
                     scenario.hold_s(),
                     m,
+                    layout,
+                )) as Arc<dyn ConstraintGroup>
+            }),
+            depart_posture: scenario.refinement.depart_posture.then(|| {
+                let r = &scenario.refinement;
+                Arc::new(DepartPosture::new(
+                    scenario.start.arm_rad,
+                    r.depart_posture_joints.iter().map(|j| j - 1).collect(),
+                    r.depart_posture_band_rad,
+                    r.depart_at_rest,
                     layout,
                 )) as Arc<dyn ConstraintGroup>
             }),
@@ -1301,9 +1314,16 @@ impl PlanningProblem {
             // Ranking the IK branches here by the seed's collision shortfall, as the arm
             // re-seed does, was measured to break case 1 with the stand-in (stage 2 failed,
             // then stage 5): this seed stays the first collision-free solution.
+            // With the depart posture the arm returns to the start's posture at T, which
+            // meets those rows.
+            let end = if sc.refinement.depart_posture {
+                self.start
+            } else {
+                qa
+            };
             return Ok(self
                 .layout
-                .from_paper(&self.assemble_seed(base, tau_g, &qa, &qa)));
+                .from_paper(&self.assemble_seed(base, tau_g, &qa, &end)));
         }
         Err(PlanError::Infeasible(format!(
             "part out of reach: no base pose 0.45-0.85 m around the grasp point {:.3?} lets the arm reach the grasp pose inside the grasping area without collision",
@@ -1529,7 +1549,13 @@ impl PlanningProblem {
         let (q, _) = trajectory.state(t2);
         let mut best: Option<(f64, Vec<f64>)> = None;
         for q_grasp in self.grasp_configurations([q[0], q[1], q[2]]) {
-            for return_to_start in [false, true] {
+            // The depart posture's rows ask for the start's posture at T: only that end.
+            let ends: &[bool] = if self.scenario.refinement.depart_posture {
+                &[true]
+            } else {
+                &[false, true]
+            };
+            for &return_to_start in ends {
                 let mut out = x.to_vec();
                 let end = if return_to_start { self.start } else { q_grasp };
                 self.fit_arm(l, &mut out, t2 / x[l.duration()], &q_grasp, None, &end);

@@ -371,6 +371,15 @@ pub struct RefinementSpec {
     pub stage5_feasibility: bool,
     /// Largest T of that feasibility phase, as a multiple of stage 4's T.
     pub feasibility_duration_factor: f64,
+    /// Hold the arm joints `depart_posture_joints` at T within `depart_posture_band_rad` of
+    /// the start's arm posture, in every stage (a departure from the paper; crate README,
+    /// "Stage 5 and its seed").
+    pub depart_posture: bool,
+    /// Arm joints (1 = shoulder pan .. 6 = wrist 3) the depart posture holds.
+    pub depart_posture_joints: Vec<usize>,
+    pub depart_posture_band_rad: f64,
+    /// With the depart posture: those joints also at rest at T.
+    pub depart_at_rest: bool,
 }
 
 impl Default for RefinementSpec {
@@ -395,6 +404,10 @@ impl Default for RefinementSpec {
             },
             stage5_feasibility: false,
             feasibility_duration_factor: 1.5,
+            depart_posture: false,
+            depart_posture_joints: vec![2, 3, 4],
+            depart_posture_band_rad: 0.5,
+            depart_at_rest: false,
         }
     }
 }
@@ -700,6 +713,27 @@ impl Scenario {
                 "refinement.stomp_nodes_range",
                 format!("[{lo}, {hi}]"),
                 "[lo, hi] with 5 <= lo <= hi <= 2000",
+            ));
+        }
+        in_range(
+            "refinement.depart_posture_band_rad",
+            r.depart_posture_band_rad,
+            0.0,
+            std::f64::consts::PI,
+        )?;
+        let joints = &r.depart_posture_joints;
+        let distinct = joints
+            .iter()
+            .enumerate()
+            .all(|(i, j)| !joints[..i].contains(j));
+        if (r.depart_posture && joints.is_empty())
+            || !distinct
+            || joints.iter().any(|j| !(1..=6).contains(j))
+        {
+            return Err(invalid(
+                "refinement.depart_posture_joints",
+                format!("{joints:?}"),
+                "distinct arm joint numbers 1..=6 (1 = shoulder pan, 6 = wrist 3), at least one with depart_posture on",
             ));
         }
         r.stomp_settings.validate().map_err(|e| match e {

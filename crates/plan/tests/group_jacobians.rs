@@ -165,6 +165,20 @@ fn point_groups_match_finite_differences() {
         8,
         1e-7,
     );
+    let posture = [0.0, -1.2, 1.6, -0.4, 1.57, 0.0];
+    for at_rest in [false, true] {
+        assert_jacobian(
+            &DepartPosture::new(
+                posture,
+                vec![1, 2, 3],
+                0.5,
+                at_rest,
+                DecisionLayout::default(),
+            ),
+            10,
+            1e-7,
+        );
+    }
     let model = LogisticStandIn::for_uncertainty(&UncertaintySpec {
         sigma_r_m: 0.007,
         sigma_phi_rad: 0.1745,
@@ -327,6 +341,16 @@ fn every_group_matches_finite_differences_with_the_flat_parametrisation() {
             1e-6,
         ),
         (Box::new(TimingOrder::new([0.3, 2.25], l)), 1e-7),
+        (
+            Box::new(DepartPosture::new(
+                [0.0, -1.2, 1.6, -0.4, 1.57, 0.0],
+                vec![0, 1, 2, 3, 4, 5],
+                0.3,
+                true,
+                l,
+            )),
+            1e-7,
+        ),
         (Box::new(GraspPose::new(target(), kin.clone(), l)), 1e-6),
         (
             Box::new(SampledGroup::new(
@@ -539,4 +563,48 @@ fn control_point_limits_hold_the_whole_flat_arm() {
     let inside = hull.map(|(a, b)| (a + 0.01, b - 0.01));
     let tight = ControlPointLimits::new(inside, l);
     assert!(tight.dense_violation(&trajectory, 1000.0) > tight.check_tolerance());
+}
+
+/// The depart posture's independent check on a known motion: the shoulder lift from -1.2 rad
+/// with q(t) = -1.2 + 0.8 (t/T)^2 ends at -0.4 rad moving at 1.6 / T rad/s. It is measured on
+/// the trajectory's final state against the band, and with `at_rest` against the rate too.
+#[test]
+fn depart_posture_check_measures_the_final_state() {
+    use plan::parametrisation::{PolynomialTrajectory, Timing};
+    let big_t = 10.0;
+    let mut coefficients: Vec<Vec<f64>> = plan::parametrisation::DEGREES
+        .iter()
+        .map(|d| vec![0.0; d + 1])
+        .collect();
+    coefficients[4][0] = -1.2;
+    coefficients[4][2] = 0.8;
+    let trajectory = PolynomialTrajectory {
+        coefficients,
+        timing: Timing {
+            duration_s: big_t,
+            t1_s: 4.0,
+            t2_s: 5.0,
+            sg_mps: 0.3,
+        },
+        parametrisation: Parametrisation::Paper,
+    };
+    let posture = [0.0, -1.2, 1.6, -0.4, 1.57, 0.0];
+    let layout = DecisionLayout::default();
+    let check = |joints: Vec<usize>, band: f64, at_rest: bool| {
+        DepartPosture::new(posture, joints, band, at_rest, layout)
+            .dense_violation(&trajectory, 1000.0)
+    };
+    // 0.8 rad from the posture: 0.3 rad beyond a 0.5 rad band, none beyond 0.8 rad.
+    assert!((check(vec![1], 0.5, false) - 0.3).abs() < 1e-12);
+    assert!(check(vec![1], 0.8 + 1e-9, false) == 0.0);
+    // At rest: the final rate 2 x 0.8 / T.
+    assert!((check(vec![1], 0.9, true) - 1.6 / big_t).abs() < 1e-12);
+    // Joints the rows leave out do not count (the pan joint is at 0, the posture's value).
+    assert_eq!(check(vec![0], 0.0, true), 0.0);
+    // The rows on the decision vector give the same final state.
+    let x = trajectory.to_decision(&layout);
+    let group = DepartPosture::new(posture, vec![1], 0.5, true, layout);
+    let mut values = vec![0.0; group.num_rows()];
+    group.evaluate(&x, &mut values, None);
+    assert!((values[0] + 0.4).abs() < 1e-12 && (values[1] - 1.6 / big_t).abs() < 1e-12);
 }

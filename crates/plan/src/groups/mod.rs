@@ -13,6 +13,7 @@ mod hold;
 mod kinematic;
 mod path;
 mod point;
+mod posture;
 
 pub use acceleration::{AccelerationBounds, AccelerationLimits};
 pub use control_points::ControlPointLimits;
@@ -23,6 +24,7 @@ pub use kinematic::{
 };
 pub use path::{BaseSpeed, JointLimits, JointRates, NonHolonomic};
 pub use point::{GoalRegionGroup, StartState, TimingOrder, UncertaintyThreshold};
+pub use posture::DepartPosture;
 
 use crate::parametrisation::{DecisionLayout, Interval, SampleState, SampleTime, Timing, DOF};
 use crate::trajectory::{tangent_polynomial, JointTrajectory};
