@@ -56,6 +56,10 @@ pub struct ScenarioArgs {
     /// Those joints also at rest at T (overrides refinement.depart_at_rest).
     #[arg(long, value_parser = ["on", "off"])]
     pub depart_at_rest: Option<String>,
+    /// The depart posture's rows in stage 5 and the check too (overrides
+    /// refinement.depart_posture_stage5).
+    #[arg(long, value_parser = ["on", "off"])]
+    pub depart_posture_stage5: Option<String>,
 }
 
 impl ScenarioArgs {
@@ -105,6 +109,9 @@ impl ScenarioArgs {
         }
         if let Some(v) = &self.depart_at_rest {
             r.depart_at_rest = v == "on";
+        }
+        if let Some(v) = &self.depart_posture_stage5 {
+            r.depart_posture_stage5 = v == "on";
         }
         scenario
             .validate()

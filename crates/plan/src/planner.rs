@@ -84,8 +84,10 @@ pub struct GroupCatalogue {
     pub acceleration: Option<Arc<dyn ConstraintGroup>>,
     /// The hold after T2 (stage 3 on, beside the grasp twist it extends).
     pub hold: Option<Arc<dyn ConstraintGroup>>,
-    /// The arm's carry posture at T (`refinement.depart_posture`; every stage).
+    /// The arm's carry posture at T (`refinement.depart_posture`): stages 1-4, and stage 5
+    /// and the check with `refinement.depart_posture_stage5`.
     pub depart_posture: Option<Arc<dyn ConstraintGroup>>,
+    pub depart_posture_stage5: bool,
 }
 
 impl GroupCatalogue {
@@ -102,8 +104,10 @@ impl GroupCatalogue {
             self.joint_rates.clone(),
         ];
         g.extend(self.acceleration.clone());
-        g.extend(self.depart_posture.clone());
         let n = stage.number();
+        if n <= 4 || self.depart_posture_stage5 {
+            g.extend(self.depart_posture.clone());
+        }
         if n >= 2 {
             g.push(self.grasp_pose.clone());
         }
@@ -122,6 +126,19 @@ impl GroupCatalogue {
 
     pub fn all(&self) -> Vec<Arc<dyn ConstraintGroup>> {
         self.stage(Stage::Collision)
+    }
+
+    /// Stage 5's groups but its collision rows (which the stage builds for its scope).
+    fn collision_stage_base(&self) -> Vec<Arc<dyn ConstraintGroup>> {
+        let mut g = self.stage(Stage::Uncertainty);
+        if let Some(p) = self
+            .depart_posture
+            .as_ref()
+            .filter(|_| !self.depart_posture_stage5)
+        {
+            g.retain(|x| !Arc::ptr_eq(x, p));
+        }
+        g
     }
 }
 
@@ -485,6 +502,7 @@ impl PlanningProblem {
                     layout,
                 )) as Arc<dyn ConstraintGroup>
             }),
+            depart_posture_stage5: scenario.refinement.depart_posture_stage5,
         };
         let sg_mps = if scenario.hold_s() > 0.0 {
             [
@@ -623,13 +641,41 @@ impl PlanningProblem {
     ///
     /// With `grasp_window_fallback` the grasp window runs in the retry only: in the twelve
     /// measured runs it never rescued a first sequence (crate README, "Planning time").
+    ///
+    /// With `refinement.depart_posture` these sequences carry the depart posture's rows, and
+    /// when they give no plan both run again without them (a problem built from the same
+    /// scenario with the posture off); the outcome then carries every failed sequence's stages
+    /// in `retried_stages`, in order. The posture lowered T where it planned but lost plans
+    /// elsewhere (crate README, "The depart posture").
     pub fn solve_sequential(&self) -> Result<PlanOutcome, PlanError> {
+        let started = Instant::now();
+        let outcome = self.solve_sequential_once()?;
+        if outcome.succeeded || !self.scenario.refinement.depart_posture {
+            return Ok(outcome);
+        }
+        let mut scenario = self.scenario.clone();
+        scenario.refinement.depart_posture = false;
+        let without =
+            PlanningProblem::new(scenario, self.kinematics.clone(), self.probability.clone())?;
+        let mut second = without.solve_sequential_once()?;
+        let mut failed = outcome.retried_stages;
+        failed.extend(outcome.stages);
+        failed.append(&mut second.retried_stages);
+        second.retried_stages = failed;
+        second.solve_time_s = started.elapsed().as_secs_f64();
+        Ok(second)
+    }
+
+    /// The plain sequence and, when it gives no plan, the arm re-seeded one (which tries the
+    /// grasp window with `grasp_window_fallback`, with the depart posture too: flat case 3
+    /// planned only there, crate README "The depart posture").
+    fn solve_sequential_once(&self) -> Result<PlanOutcome, PlanError> {
         let started = Instant::now();
         let first = self.sequence(Stage::Collision, false, false)?;
         if first.succeeded {
             return Ok(first);
         }
-        let mut second = self.solve_sequential_until_with(Stage::Collision, true)?;
+        let mut second = self.sequence(Stage::Collision, true, true)?;
         second.retried_stages = first.stages;
         second.solve_time_s = started.elapsed().as_secs_f64();
         Ok(second)
@@ -672,10 +718,11 @@ impl PlanningProblem {
         let started = Instant::now();
         let mut x = self.initial_seed()?;
         let mut stages = Vec::new();
-        let method = if reseed_arm {
-            "sequential_arm_reseeded"
-        } else {
-            "sequential"
+        let method = match (reseed_arm, self.groups.depart_posture.is_some()) {
+            (false, false) => "sequential",
+            (true, false) => "sequential_arm_reseeded",
+            (false, true) => "sequential_depart_posture",
+            (true, true) => "sequential_arm_reseeded_depart_posture",
         };
         for stage in Stage::SEQUENCE.into_iter().take(last.number().min(4)) {
             let name = format!("{stage:?}");
@@ -863,7 +910,7 @@ impl PlanningProblem {
         let (mut arm_extra, mut base_extra) = (arm_extra.to_vec(), Vec::new());
         let groups_for = |arm_extra: &[SampleTime], base_extra: &[SampleTime]| {
             let (arm, base) = self.collision_groups(scope, arm_extra, base_extra);
-            let mut groups = self.groups.stage(Stage::Uncertainty);
+            let mut groups = self.groups.collision_stage_base();
             groups.push(arm.clone());
             if let Some(b) = &base {
                 groups.push(b.clone());

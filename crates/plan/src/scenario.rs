@@ -380,6 +380,9 @@ pub struct RefinementSpec {
     pub depart_posture_band_rad: f64,
     /// With the depart posture: those joints also at rest at T.
     pub depart_at_rest: bool,
+    /// The depart posture's rows in stage 5 (and so in the independent check) too; without,
+    /// they only shape stages 1-4, i.e. stage 5's seed.
+    pub depart_posture_stage5: bool,
 }
 
 impl Default for RefinementSpec {
@@ -404,10 +407,14 @@ impl Default for RefinementSpec {
             },
             stage5_feasibility: false,
             feasibility_duration_factor: 1.5,
-            depart_posture: false,
+            // Measured (crate README, "The depart posture"): with it paper case 4 plans at
+            // T = 22.1 s instead of 50.5 s; where it gives no plan the sequences run again
+            // without it.
+            depart_posture: true,
             depart_posture_joints: vec![2, 3, 4],
             depart_posture_band_rad: 0.5,
             depart_at_rest: false,
+            depart_posture_stage5: true,
         }
     }
 }

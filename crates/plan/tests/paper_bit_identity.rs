@@ -20,7 +20,11 @@ fn case(n: usize) -> PlanningProblem {
         "{}/../../assets/scenarios/case{n}.toml",
         env!("CARGO_MANIFEST_DIR")
     );
-    let s = Scenario::from_file(Path::new(&path)).expect("the shipped scenarios are valid");
+    let mut s = Scenario::from_file(Path::new(&path)).expect("the shipped scenarios are valid");
+    // The paper's formulation, as when the reference was recorded: the depart posture (on by
+    // default since, a departure from the paper) adds its rows and changes the first seed's
+    // arm end.
+    s.refinement.depart_posture = false;
     // The paper's uncertainty row (rho at the planned S_g), as when the reference was recorded.
     assert_eq!(s.uncertainty.rho_at, RhoSpeed::PlannedSpeed);
     let kinematics = Kinematics::for_scenario(&s.robot).expect("robot files load");

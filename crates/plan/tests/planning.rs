@@ -99,6 +99,23 @@ fn every_case_file_parses_and_bad_fields_are_named() {
     let s = Scenario::from_toml_str(&with).expect("valid limits");
     assert_eq!(s.limits.joint_acceleration_radps2, Some(4.0));
     assert_eq!(s.hold_s(), 0.2);
+    for (joints, value) in [
+        (vec![0, 2], "[0, 2]"),
+        (vec![3, 3], "[3, 3]"),
+        (vec![], "[]"),
+    ] {
+        let mut bad = case(1);
+        bad.refinement.depart_posture_joints = joints;
+        assert!(
+            matches!(bad.validate(), Err(PlanError::InvalidField { field, value: v, .. }) if field == "refinement.depart_posture_joints" && v == value),
+            "{value}"
+        );
+    }
+    let mut bad = case(1);
+    bad.refinement.depart_posture_band_rad = 4.0;
+    assert!(
+        matches!(bad.validate(), Err(PlanError::InvalidField { field, value, .. }) if field == "refinement.depart_posture_band_rad" && value == "4")
+    );
     let bad = text.replace("[part]", "[part]\ncolour = \"red\"");
     assert!(
         matches!(Scenario::from_toml_str(&bad), Err(PlanError::Parse { message }) if message.contains("colour"))
@@ -148,7 +165,11 @@ fn a_part_out_of_reach_is_infeasible() {
 /// once it has been added.
 #[test]
 fn stages_run_in_order_and_each_satisfies_its_groups() {
-    let p = problem(case(1)).unwrap();
+    // The paper's stages: with the depart posture (the default) case 1's first sequence
+    // fails at stage 2 (measured, crate README "The depart posture").
+    let mut s = case(1);
+    s.refinement.depart_posture = false;
+    let p = problem(s).unwrap();
     let outcome = p.solve_sequential_until(Stage::Uncertainty).unwrap();
     let order: Vec<usize> = outcome.stages.iter().map(|s| s.stage).collect();
     assert_eq!(order, vec![1, 2, 3, 4]);
@@ -214,7 +235,11 @@ fn stages_run_in_order_and_each_satisfies_its_groups() {
 /// group on the 1 kHz grid, with the grasp happening at the part and rho above gamma.
 #[test]
 fn case1_plan_passes_the_independent_check() {
-    let p = problem(case(1)).unwrap();
+    // Without the depart posture: with it (the default) both posture sequences fail on case 1
+    // and the planner solves exactly this problem next, so the plan is the same.
+    let mut s = case(1);
+    s.refinement.depart_posture = false;
+    let p = problem(s).unwrap();
     let outcome = p.solve_sequential().unwrap();
     assert_eq!(outcome.stages.len(), 5);
     assert!(outcome.stages.iter().all(|s| s.converged));
@@ -265,6 +290,43 @@ fn case1_plan_passes_the_independent_check() {
         m.rho
     );
     assert!(m.duration_s > m.t2_s && m.t2_s > m.t1_s && m.t1_s > 0.0);
+}
+
+/// The depart posture (default on): stage 1 of case 4 ends with the shoulder lift, elbow and
+/// wrist 1 within the band of the start's posture at T, which the independent check measures
+/// on the trajectory's final state; and the sequence names it.
+#[test]
+fn depart_posture_holds_the_arm_at_t_from_stage_one() {
+    let s = case(4);
+    assert!(s.refinement.depart_posture);
+    let band = s.refinement.depart_posture_band_rad;
+    let joints = s.refinement.depart_posture_joints.clone();
+    let start = s.start.arm_rad;
+    let p = problem(s).unwrap();
+    let posture = p
+        .groups
+        .depart_posture
+        .clone()
+        .expect("the posture group is built");
+    assert!(p
+        .groups
+        .stage(Stage::BasePath)
+        .iter()
+        .any(|g| Arc::ptr_eq(g, &posture)));
+    let outcome = p.solve_sequential_until(Stage::BasePath).unwrap();
+    assert_eq!(outcome.method, "sequential_depart_posture");
+    assert!(
+        outcome.stages[0].converged,
+        "{:?}",
+        outcome.stages[0].attempts
+    );
+    let trajectory = outcome.trajectory.as_ref().unwrap();
+    let (q, _) = trajectory.state(trajectory.timing.duration_s);
+    for j in joints {
+        let off = (q[2 + j] - start[j - 1]).abs();
+        assert!(off <= band + 1e-5, "joint {j}: {off} rad from the posture");
+    }
+    assert!(posture.dense_violation(trajectory, 1000.0) <= posture.check_tolerance());
 }
 
 /// A start with the upper arm below the shoulder's horizontal plane is outside the planning
