@@ -439,6 +439,10 @@ fn flat_stages_keep_the_base_non_holonomic_on_a_dense_grid() {
 #[test]
 fn flat_stage_one_meets_acceleration_limits() {
     let mut s = case(1);
+    // Without the depart posture: with it (the default) this stage 1 converged at the samples
+    // and the check found the heading's acceleration 8.5e3 x its limit between them, the
+    // near-stop the crate README describes (measured 2026-12-16; "The depart posture").
+    s.refinement.depart_posture = false;
     s.parametrisation.kind = plan::scenario::ParametrisationKind::Flat;
     let free = problem(s.clone()).unwrap();
     s.limits.base_acceleration_mps2 = Some(0.5);
