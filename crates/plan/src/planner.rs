@@ -86,6 +86,10 @@ pub struct GroupCatalogue {
     pub hold: Option<Arc<dyn ConstraintGroup>>,
     /// The lead-in before T1 (stage 3 on, likewise).
     pub lead_in: Option<Arc<dyn ConstraintGroup>>,
+    /// The arm's carry posture at T (`refinement.depart_posture`): stages 1-4, and stage 5
+    /// and the check with `refinement.depart_posture_stage5`.
+    pub depart_posture: Option<Arc<dyn ConstraintGroup>>,
+    pub depart_posture_stage5: bool,
 }
 
 impl GroupCatalogue {
@@ -103,6 +107,9 @@ impl GroupCatalogue {
         ];
         g.extend(self.acceleration.clone());
         let n = stage.number();
+        if n <= 4 || self.depart_posture_stage5 {
+            g.extend(self.depart_posture.clone());
+        }
         if n >= 2 {
             g.push(self.grasp_pose.clone());
         }
@@ -122,6 +129,19 @@ impl GroupCatalogue {
 
     pub fn all(&self) -> Vec<Arc<dyn ConstraintGroup>> {
         self.stage(Stage::Collision)
+    }
+
+    /// Stage 5's groups but its collision rows (which the stage builds for its scope).
+    fn collision_stage_base(&self) -> Vec<Arc<dyn ConstraintGroup>> {
+        let mut g = self.stage(Stage::Uncertainty);
+        if let Some(p) = self
+            .depart_posture
+            .as_ref()
+            .filter(|_| !self.depart_posture_stage5)
+        {
+            g.retain(|x| !Arc::ptr_eq(x, p));
+        }
+        g
     }
 }
 
@@ -480,6 +500,17 @@ impl PlanningProblem {
                     layout,
                 )) as Arc<dyn ConstraintGroup>
             }),
+            depart_posture: scenario.refinement.depart_posture.then(|| {
+                let r = &scenario.refinement;
+                Arc::new(DepartPosture::new(
+                    scenario.start.arm_rad,
+                    r.depart_posture_joints.iter().map(|j| j - 1).collect(),
+                    r.depart_posture_band_rad,
+                    r.depart_at_rest,
+                    layout,
+                )) as Arc<dyn ConstraintGroup>
+            }),
+            depart_posture_stage5: scenario.refinement.depart_posture_stage5,
         };
         let sg_mps = if scenario.hold_s() > 0.0 {
             [
@@ -618,13 +649,41 @@ impl PlanningProblem {
     ///
     /// With `grasp_window_fallback` the grasp window runs in the retry only: in the twelve
     /// measured runs it never rescued a first sequence (crate README, "Planning time").
+    ///
+    /// With `refinement.depart_posture` these sequences carry the depart posture's rows, and
+    /// when they give no plan both run again without them (a problem built from the same
+    /// scenario with the posture off); the outcome then carries every failed sequence's stages
+    /// in `retried_stages`, in order. The posture lowered T where it planned but lost plans
+    /// elsewhere (crate README, "The depart posture").
     pub fn solve_sequential(&self) -> Result<PlanOutcome, PlanError> {
+        let started = Instant::now();
+        let outcome = self.solve_sequential_once()?;
+        if outcome.succeeded || !self.scenario.refinement.depart_posture {
+            return Ok(outcome);
+        }
+        let mut scenario = self.scenario.clone();
+        scenario.refinement.depart_posture = false;
+        let without =
+            PlanningProblem::new(scenario, self.kinematics.clone(), self.probability.clone())?;
+        let mut second = without.solve_sequential_once()?;
+        let mut failed = outcome.retried_stages;
+        failed.extend(outcome.stages);
+        failed.append(&mut second.retried_stages);
+        second.retried_stages = failed;
+        second.solve_time_s = started.elapsed().as_secs_f64();
+        Ok(second)
+    }
+
+    /// The plain sequence and, when it gives no plan, the arm re-seeded one (which tries the
+    /// grasp window with `grasp_window_fallback`, with the depart posture too: flat case 3
+    /// planned only there, crate README "The depart posture").
+    fn solve_sequential_once(&self) -> Result<PlanOutcome, PlanError> {
         let started = Instant::now();
         let first = self.sequence(Stage::Collision, false, false)?;
         if first.succeeded {
             return Ok(first);
         }
-        let mut second = self.solve_sequential_until_with(Stage::Collision, true)?;
+        let mut second = self.sequence(Stage::Collision, true, true)?;
         second.retried_stages = first.stages;
         second.solve_time_s = started.elapsed().as_secs_f64();
         Ok(second)
@@ -667,10 +726,11 @@ impl PlanningProblem {
         let started = Instant::now();
         let mut x = self.initial_seed()?;
         let mut stages = Vec::new();
-        let method = if reseed_arm {
-            "sequential_arm_reseeded"
-        } else {
-            "sequential"
+        let method = match (reseed_arm, self.groups.depart_posture.is_some()) {
+            (false, false) => "sequential",
+            (true, false) => "sequential_arm_reseeded",
+            (false, true) => "sequential_depart_posture",
+            (true, true) => "sequential_arm_reseeded_depart_posture",
         };
         for stage in Stage::SEQUENCE.into_iter().take(last.number().min(4)) {
             let name = format!("{stage:?}");
@@ -858,7 +918,7 @@ impl PlanningProblem {
         let (mut arm_extra, mut base_extra) = (arm_extra.to_vec(), Vec::new());
         let groups_for = |arm_extra: &[SampleTime], base_extra: &[SampleTime]| {
             let (arm, base) = self.collision_groups(scope, arm_extra, base_extra);
-            let mut groups = self.groups.stage(Stage::Uncertainty);
+            let mut groups = self.groups.collision_stage_base();
             groups.push(arm.clone());
             if let Some(b) = &base {
                 groups.push(b.clone());
@@ -1313,9 +1373,16 @@ impl PlanningProblem {
             // Ranking the IK branches here by the seed's collision shortfall, as the arm
             // re-seed does, was measured to break case 1 with the stand-in (stage 2 failed,
             // then stage 5): this seed stays the first collision-free solution.
+            // With the depart posture the arm returns to the start's posture at T, which
+            // meets those rows.
+            let end = if sc.refinement.depart_posture {
+                self.start
+            } else {
+                qa
+            };
             return Ok(self
                 .layout
-                .from_paper(&self.assemble_seed(base, tau_g, &qa, &qa)));
+                .from_paper(&self.assemble_seed(base, tau_g, &qa, &end)));
         }
         Err(PlanError::Infeasible(format!(
             "part out of reach: no base pose 0.45-0.85 m around the grasp point {:.3?} lets the arm reach the grasp pose inside the grasping area without collision",
@@ -1541,7 +1608,13 @@ impl PlanningProblem {
         let (q, _) = trajectory.state(t2);
         let mut best: Option<(f64, Vec<f64>)> = None;
         for q_grasp in self.grasp_configurations([q[0], q[1], q[2]]) {
-            for return_to_start in [false, true] {
+            // The depart posture's rows ask for the start's posture at T: only that end.
+            let ends: &[bool] = if self.scenario.refinement.depart_posture {
+                &[true]
+            } else {
+                &[false, true]
+            };
+            for &return_to_start in ends {
                 let mut out = x.to_vec();
                 let end = if return_to_start { self.start } else { q_grasp };
                 self.fit_arm(l, &mut out, t2 / x[l.duration()], &q_grasp, None, &end);

@@ -355,6 +355,18 @@ pub struct RefinementSpec {
     pub stage5_feasibility: bool,
     /// Largest T of that feasibility phase, as a multiple of stage 4's T.
     pub feasibility_duration_factor: f64,
+    /// Hold the arm joints `depart_posture_joints` at T within `depart_posture_band_rad` of
+    /// the start's arm posture, in every stage (a departure from the paper; crate README,
+    /// "Stage 5 and its seed").
+    pub depart_posture: bool,
+    /// Arm joints (1 = shoulder pan .. 6 = wrist 3) the depart posture holds.
+    pub depart_posture_joints: Vec<usize>,
+    pub depart_posture_band_rad: f64,
+    /// With the depart posture: those joints also at rest at T.
+    pub depart_at_rest: bool,
+    /// The depart posture's rows in stage 5 (and so in the independent check) too; without,
+    /// they only shape stages 1-4, i.e. stage 5's seed.
+    pub depart_posture_stage5: bool,
 }
 
 impl Default for RefinementSpec {
@@ -379,6 +391,14 @@ impl Default for RefinementSpec {
             },
             stage5_feasibility: false,
             feasibility_duration_factor: 1.5,
+            // Opt-in (crate README, "The depart posture"): paper case 4 plans at T = 22.1 s
+            // instead of 50.5 s with it, but wherever it gives no plan the fallback doubles the
+            // planning time, and it was measured without the lead-in that is now on.
+            depart_posture: false,
+            depart_posture_joints: vec![2, 3, 4],
+            depart_posture_band_rad: 0.5,
+            depart_at_rest: false,
+            depart_posture_stage5: true,
         }
     }
 }
@@ -681,6 +701,27 @@ impl Scenario {
                 "refinement.stomp_nodes_range",
                 format!("[{lo}, {hi}]"),
                 "[lo, hi] with 5 <= lo <= hi <= 2000",
+            ));
+        }
+        in_range(
+            "refinement.depart_posture_band_rad",
+            r.depart_posture_band_rad,
+            0.0,
+            std::f64::consts::PI,
+        )?;
+        let joints = &r.depart_posture_joints;
+        let distinct = joints
+            .iter()
+            .enumerate()
+            .all(|(i, j)| !joints[..i].contains(j));
+        if (r.depart_posture && joints.is_empty())
+            || !distinct
+            || joints.iter().any(|j| !(1..=6).contains(j))
+        {
+            return Err(invalid(
+                "refinement.depart_posture_joints",
+                format!("{joints:?}"),
+                "distinct arm joint numbers 1..=6 (1 = shoulder pan, 6 = wrist 3), at least one with depart_posture on",
             ));
         }
         r.stomp_settings.validate().map_err(|e| match e {

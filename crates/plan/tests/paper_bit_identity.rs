@@ -20,8 +20,10 @@ fn case(n: usize) -> PlanningProblem {
         env!("CARGO_MANIFEST_DIR")
     );
     let mut s = Scenario::from_file(Path::new(&path)).expect("the shipped scenarios are valid");
-    // The paper's groups only: no lead-in before T1 (on by default, not in the reference).
+    // The paper's formulation, as when the reference was recorded: neither the lead-in before
+    // T1 nor the depart posture (departures from the paper) add their rows.
     s.limits.lead_s = Some(0.0);
+    s.refinement.depart_posture = false;
     let kinematics = Kinematics::for_scenario(&s.robot).expect("robot files load");
     let model = Arc::new(LogisticStandIn::for_uncertainty(&s.uncertainty));
     PlanningProblem::new(s, kinematics, model).expect("case builds")
