@@ -488,12 +488,30 @@ fn acceleration_check_measures_known_accelerations() {
     }
 }
 
+/// The base at the origin and the arm at rest in a home posture, the paper's polynomials.
+fn resting_arm(
+    timing: plan::parametrisation::Timing,
+) -> plan::parametrisation::PolynomialTrajectory {
+    let mut coefficients: Vec<Vec<f64>> = plan::parametrisation::DEGREES
+        .iter()
+        .map(|d| vec![0.0; d + 1])
+        .collect();
+    for (j, h) in [0.0, -1.2, 1.6, -0.4, 1.57, 0.0].iter().enumerate() {
+        coefficients[3 + j][0] = *h;
+    }
+    plan::parametrisation::PolynomialTrajectory {
+        coefficients,
+        timing,
+        parametrisation: Parametrisation::Paper,
+    }
+}
+
 /// The hold rows see the gripper after T2: a trajectory whose arm is still at T2 but swings
 /// right after it passes the grasp-interval rows and fails the hold's dense check, and one that
 /// ends before the hold is over fails it outright.
 #[test]
 fn hold_check_sees_the_motion_after_t2() {
-    use plan::parametrisation::{PolynomialTrajectory, Timing};
+    use plan::parametrisation::Timing;
     let kin = Kinematics::builtin();
     let hold = GraspHold::new(
         GraspVelocity::new(Vector3::new(1.0, 0.0, 0.0), 0.01, 0.02, 1.5, kin),
@@ -503,14 +521,6 @@ fn hold_check_sees_the_motion_after_t2() {
         DecisionLayout::default(),
     );
     let big_t = 10.0;
-    let mut coefficients: Vec<Vec<f64>> = plan::parametrisation::DEGREES
-        .iter()
-        .map(|d| vec![0.0; d + 1])
-        .collect();
-    let home = [0.0, -1.2, 1.6, -0.4, 1.57, 0.0];
-    for (j, h) in home.iter().enumerate() {
-        coefficients[3 + j][0] = *h;
-    }
     let timing = |t2_s: f64| Timing {
         duration_s: big_t,
         t1_s: t2_s - 1.0,
@@ -518,11 +528,7 @@ fn hold_check_sees_the_motion_after_t2() {
         sg_mps: 0.0,
     };
     // At rest with S_g = 0: the twist is held exactly.
-    let still = PolynomialTrajectory {
-        coefficients: coefficients.clone(),
-        timing: timing(5.0),
-        parametrisation: Parametrisation::Paper,
-    };
+    let still = resting_arm(timing(5.0));
     assert_eq!(hold.dense_violation(&still, 1000.0), 0.0);
     // The shoulder pan accelerating from rest at T1 = T2 = 0 (its rate grows as 2 c2 t / T^2:
     // 0.3 rad/s after 0.15 s): at rest through the grasp interval, moving in the hold.
@@ -627,7 +633,7 @@ fn grasp_velocity_band_never_lets_the_gripper_approach_faster_than_sg() {
 /// that would start before t = 0 fails outright.
 #[test]
 fn lead_in_check_sees_the_motion_before_t1() {
-    use plan::parametrisation::{PolynomialTrajectory, Timing};
+    use plan::parametrisation::Timing;
     let twist = || {
         GraspVelocity::new(
             Vector3::new(1.0, 0.0, 0.0),
@@ -645,25 +651,13 @@ fn lead_in_check_sees_the_motion_before_t1() {
         DecisionLayout::default(),
     );
     assert_eq!(lead_in.name(), "grasp_lead_in");
-    let big_t = 10.0;
-    let mut coefficients: Vec<Vec<f64>> = plan::parametrisation::DEGREES
-        .iter()
-        .map(|d| vec![0.0; d + 1])
-        .collect();
-    for (j, h) in [0.0, -1.2, 1.6, -0.4, 1.57, 0.0].iter().enumerate() {
-        coefficients[3 + j][0] = *h;
-    }
     let at = |t_s: f64| Timing {
-        duration_s: big_t,
+        duration_s: 10.0,
         t1_s: t_s,
         t2_s: t_s,
         sg_mps: 0.0,
     };
-    let still = PolynomialTrajectory {
-        coefficients: coefficients.clone(),
-        timing: at(5.0),
-        parametrisation: Parametrisation::Paper,
-    };
+    let still = resting_arm(at(5.0));
     assert_eq!(lead_in.dense_violation(&still, 1000.0), 0.0);
     // The shoulder pan's rate (c1 + 2 c2 tau) / T vanishes at tau = 0.5 (t = 5 s) and is
     // 0.3 rad/s 0.15 s before it.

@@ -46,6 +46,28 @@ pub trait ConstraintGroup: Send + Sync {
     fn check_tolerance(&self) -> f64;
 }
 
+/// The rows of a group of the final state (one row per entry of `values`) and, when asked,
+/// their Jacobian through the end sample's chain rule: goal region and depart posture.
+pub(crate) fn rows_at_end(
+    layout: &DecisionLayout,
+    x: &[f64],
+    rows_at: impl FnOnce(&[f64; DOF], &[f64; DOF], &mut PointRows),
+    values: &mut [f64],
+    jacobian: Option<&mut [f64]>,
+) {
+    let state = SampleState::evaluate(layout, x, &SampleTime::at_end());
+    let mut rows = PointRows::new(values.len());
+    rows_at(&state.q, &state.qd, &mut rows);
+    values.copy_from_slice(&rows.values);
+    if let Some(j) = jacobian {
+        let n = layout.len();
+        j.fill(0.0);
+        for (r, row) in j.chunks_exact_mut(n).enumerate() {
+            state.accumulate(layout, &rows.d_q[r], &rows.d_qd[r], row);
+        }
+    }
+}
+
 /// Values and partials of a pointwise constraint at one instant.
 #[derive(Debug, Clone)]
 pub struct PointRows {

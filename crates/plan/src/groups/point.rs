@@ -7,8 +7,8 @@ use std::sync::Arc;
 /// shipped scenarios (1e-5, in each row's units).
 pub const POINT_CHECK_TOLERANCE: f64 = 1e-5;
 
-use super::{point_group_violation, ConstraintGroup, PointRows};
-use crate::parametrisation::{DecisionLayout, Parametrisation, SampleState, SampleTime, DOF};
+use super::{point_group_violation, rows_at_end, ConstraintGroup, PointRows};
+use crate::parametrisation::{DecisionLayout, Parametrisation, SampleTime, DOF};
 use crate::probability::SuccessProbability;
 use crate::trajectory::JointTrajectory;
 
@@ -199,22 +199,13 @@ impl ConstraintGroup for GoalRegionGroup {
         rows
     }
     fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>) {
-        let state = SampleState::evaluate(&self.layout, x, &SampleTime::at_end());
-        let mut rows = PointRows::new(self.num_rows());
-        self.rows_at(&state.q, &state.qd, &mut rows);
-        values.copy_from_slice(&rows.values);
-        if let Some(j) = jacobian {
-            let n = self.layout.len();
-            j.fill(0.0);
-            for k in 0..self.num_rows() {
-                state.accumulate(
-                    &self.layout,
-                    &rows.d_q[k],
-                    &rows.d_qd[k],
-                    &mut j[k * n..(k + 1) * n],
-                );
-            }
-        }
+        rows_at_end(
+            &self.layout,
+            x,
+            |q, qd, rows| self.rows_at(q, qd, rows),
+            values,
+            jacobian,
+        );
     }
     fn dense_violation(&self, trajectory: &dyn JointTrajectory, _rate_hz: f64) -> f64 {
         // In metres and radians rather than the squared-distance row.

@@ -8,8 +8,8 @@
 //! collision-free posture (the start's), so every stage ends the depart near it.
 
 use super::point::POINT_CHECK_TOLERANCE;
-use super::{ConstraintGroup, PointRows};
-use crate::parametrisation::{DecisionLayout, SampleState, SampleTime, DOF};
+use super::{rows_at_end, ConstraintGroup, PointRows};
+use crate::parametrisation::{DecisionLayout, SampleTime, DOF};
 use crate::trajectory::JointTrajectory;
 
 /// |theta_k(T) - posture_k| <= band for each arm joint k in `joints` (0-based arm indices, so
@@ -92,22 +92,13 @@ impl ConstraintGroup for DepartPosture {
         rows
     }
     fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>) {
-        let state = SampleState::evaluate(&self.layout, x, &SampleTime::at_end());
-        let mut rows = PointRows::new(self.num_rows());
-        self.rows_at(&state.q, &state.qd, &mut rows);
-        values.copy_from_slice(&rows.values);
-        if let Some(j) = jacobian {
-            let n = self.layout.len();
-            j.fill(0.0);
-            for r in 0..self.num_rows() {
-                state.accumulate(
-                    &self.layout,
-                    &rows.d_q[r],
-                    &rows.d_qd[r],
-                    &mut j[r * n..(r + 1) * n],
-                );
-            }
-        }
+        rows_at_end(
+            &self.layout,
+            x,
+            |q, qd, rows| self.rows_at(q, qd, rows),
+            values,
+            jacobian,
+        );
     }
     fn dense_violation(&self, trajectory: &dyn JointTrajectory, _rate_hz: f64) -> f64 {
         // The trajectory's own final state, in rad and rad/s (not the decision vector).
