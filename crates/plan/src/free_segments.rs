@@ -42,8 +42,8 @@ const MIN_SEGMENT_S: f64 = 0.05;
 
 /// STOMP on both free segments of `polynomial`; the spliced trajectory and the per-segment
 /// records. The approach ends `lead_s` before T1 and the depart starts `hold_s` after T2: the
-/// lead-in and hold rows fix the gripper's twist there (0 without them). Deterministic: the approach uses `settings.seed`, the depart
-/// `settings.seed + 1`.
+/// lead-in and hold rows fix the gripper's twist there (0 without them). Deterministic: the
+/// approach uses `settings.seed`, the depart `settings.seed + 1`.
 pub fn refine_free_segments(
     polynomial: &PolynomialTrajectory,
     problem: &StompProblem,

@@ -198,8 +198,9 @@ impl GraspVelocity {
     /// The TCP twist's rows: linear velocity in the grasp frame minus (S_g, 0, 0), then the
     /// world angular velocity.
     fn twist_rows(&self, twist: &Vector6<f64>, sg: f64) -> [f64; 6] {
-        let v = self.grasp_frame * twist.fixed_rows::<3>(0);
-        [v.x - sg, v.y, v.z, twist[3], twist[4], twist[5]]
+        let mut rows: [f64; 6] = self.in_grasp_frame(*twist).into();
+        rows[0] -= sg;
+        rows
     }
 
     /// A world twist (or its derivative) with its linear part turned into the grasp frame.
