@@ -378,6 +378,18 @@ impl PlanningProblem {
             tol.check_slack,
             kinematics.clone(),
         );
+        // The grasp twist extended over a window beside [T1, T2]; none for a zero window.
+        let grasp_window = |window: GraspWindow, window_s: f64| {
+            (window_s > 0.0).then(|| {
+                Arc::new(GraspHold::new(
+                    grasp_twist.clone(),
+                    window,
+                    window_s,
+                    m,
+                    layout,
+                )) as Arc<dyn ConstraintGroup>
+            })
+        };
         let groups = GroupCatalogue {
             timing: Arc::new(TimingOrder::new(scenario.grasp_duration_range_s(), layout)),
             start: Arc::new(StartState::new(start, layout)),
@@ -482,24 +494,8 @@ impl PlanningProblem {
                     layout,
                 )) as Arc<dyn ConstraintGroup>
             }),
-            hold: (scenario.hold_s() > 0.0).then(|| {
-                Arc::new(GraspHold::new(
-                    grasp_twist.clone(),
-                    GraspWindow::AfterT2,
-                    scenario.hold_s(),
-                    m,
-                    layout,
-                )) as Arc<dyn ConstraintGroup>
-            }),
-            lead_in: (scenario.lead_s() > 0.0).then(|| {
-                Arc::new(GraspHold::new(
-                    grasp_twist.clone(),
-                    GraspWindow::BeforeT1,
-                    scenario.lead_s(),
-                    m,
-                    layout,
-                )) as Arc<dyn ConstraintGroup>
-            }),
+            hold: grasp_window(GraspWindow::AfterT2, scenario.hold_s()),
+            lead_in: grasp_window(GraspWindow::BeforeT1, scenario.lead_s()),
             depart_posture: scenario.refinement.depart_posture.then(|| {
                 let r = &scenario.refinement;
                 Arc::new(DepartPosture::new(
