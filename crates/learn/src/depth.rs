@@ -188,14 +188,15 @@ pub fn is_deep_success(classifier: &BoundaryClassifier, p: &ScaledPoint, d_ft: f
 }
 
 fn svm_deep_success(svm: &SvmBoundary, p: &ScaledPoint, d_ft: f64) -> bool {
-    let (f0, g0) = svm.value_and_gradient(p);
+    let mut kernels = Vec::with_capacity(svm.support_vectors.len());
+    let (f0, g0) = svm.value_gradient_and_kernels(p, &mut kernels);
     if f0 < 0.0 {
         return false;
     }
     if d_ft <= 0.0 {
         return true;
     }
-    if svm.positive_on_ball(p, d_ft) {
+    if svm.positive_on_ball(p, d_ft, f0, &g0, &kernels) {
         return true;
     }
     let mut starts: Vec<[f64; 3]> = Vec::with_capacity(2);
