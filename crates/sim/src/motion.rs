@@ -11,7 +11,7 @@ pub enum PalmMotion {
     /// SPEC section 1: the TCP moves along the approach vector at constant speed with a fixed
     /// orientation, passing the grasp pose at T2 = 0. After T2 it keeps moving along n_g at the
     /// same speed and rises at `lift_speed_mps` for `lift_duration_s`, which ends the rollout.
-    /// A strategy whose supports stand in the way (the plate's fixture, 9 mm ahead of the lower
+    /// A strategy whose supports stand in the way (the plate's fixture, 24 mm ahead of the lower
     /// finger) sets `hold_advance_m`: the approach speed then falls uniformly to zero over that
     /// distance instead.
     ConstantApproach {

@@ -21,8 +21,11 @@ pub enum BuiltinPart {
     /// Upright cylinder, 50 mm diameter, 100 mm tall, 0.25 kg, friction 0.8; side grasp. Simulated
     /// as a 32-sided prism 50 mm across its faces (50.1 mm across its vertical edges).
     P2,
-    /// Flat plate 120 x 80 x 8 mm, 0.15 kg, friction 0.8, on a 50 x 50 x 100 mm fixture; grasped
-    /// across its thickness at its -x edge.
+    /// Flat plate 120 x 80 x 8 mm, 0.15 kg, friction 0.8, on a 20 x 20 x 100 mm fixture; grasped
+    /// across its thickness at its -x edge. The fixture was 50 mm wide until 2026-12-16: its edge
+    /// then stood 9 mm from the lower finger, so a plate lying 5 mm nearer than nominal was
+    /// knocked at every speed, and at the medium pose uncertainty (7 mm) no (S_g, S_c) reached a
+    /// success probability above 0.47 (the paper's cases 3 and 5 ask for 0.96).
     P3,
 }
 
@@ -133,7 +136,7 @@ impl PartModel {
                 Pose::translation(0.0, 0.0, 0.004),
                 0.15,
                 0.008,
-                Some([0.025, 0.025, 0.050]),
+                Some([0.010, 0.010, 0.050]),
             ),
         };
         Self {

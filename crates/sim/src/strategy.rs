@@ -31,9 +31,10 @@ pub struct GraspStrategy {
 }
 
 /// P3's lower finger ends 34 mm short of the plate's centre at the grasp (TCP 45 mm back, pad
-/// half-length 11 mm), 9 mm before the 50 mm fixture: kept moving, it strikes the fixture before
-/// the lift (0.12 m/s) raises it over the fixture's top. It may advance 4 mm, under half of that
-/// clearance, so it still clears the fixture when the part lies 4 mm nearer than nominal.
+/// half-length 11 mm), 24 mm before the 20 mm fixture: kept moving, it strikes the fixture before
+/// the lift (0.12 m/s) raises it over the fixture's top. It may advance 4 mm, so it still clears
+/// the fixture when the part lies up to 20 mm nearer than nominal (about 17 mm at 15 deg of yaw,
+/// where the fixture's corner turns toward the finger).
 const P3_HOLD_ADVANCE_M: f64 = 0.004;
 
 impl GraspStrategy {
