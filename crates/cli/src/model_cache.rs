@@ -1,6 +1,7 @@
 //! Probability models built on demand and reused by the content hash of everything they are
-//! learned from (part, simulator settings, offset box, speed grid, active-learning settings,
-//! seed): a changed input gets a new file, an interrupted build resumes its own file.
+//! learned from (part with its geometry and grasp strategy, simulator settings, offset box, speed
+//! grid, active-learning settings, seed): a changed input gets a new file, an interrupted build
+//! resumes its own file.
 
 use std::path::{Path, PathBuf};
 
@@ -11,12 +12,15 @@ use learn::{
     SpeedGrid,
 };
 use serde::Serialize;
-use sim::{BuiltinPart, SimParams};
+use sim::{BuiltinPart, GraspStrategy, PartFingerprint, PartModel, SimParams};
 
 /// What one model is learned from.
 #[derive(Debug, Clone, Serialize)]
 pub struct ModelRecipe {
     pub part: BuiltinPart,
+    /// What the built-in part is in this version (hashed with the rest).
+    pub geometry: PartFingerprint,
+    pub strategy: GraspStrategy,
     pub spec: BuildSpec,
     pub sim: SimParams,
 }
@@ -60,6 +64,8 @@ impl ModelRecipe {
         settings.validate()?;
         Ok(Self {
             part,
+            geometry: PartModel::builtin(part).fingerprint(),
+            strategy: GraspStrategy::builtin(part),
             spec: BuildSpec {
                 bounds,
                 grid,
@@ -72,13 +78,7 @@ impl ModelRecipe {
 
     /// FNV-1a 64 of the recipe's JSON, in hex: stable across runs and machines.
     pub fn content_hash(&self) -> String {
-        let text = serde_json::to_string(self).expect("a recipe serialises");
-        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-        for b in text.bytes() {
-            h ^= u64::from(b);
-            h = h.wrapping_mul(0x0100_0000_01b3);
-        }
-        format!("{h:016x}")
+        crate::pipeline::content_hash(serde_json::to_string(self).expect("a recipe serialises"))
     }
 
     /// `dir/<part>-<hash>.json`.
@@ -107,5 +107,32 @@ impl ModelRecipe {
             .with_context(|| format!("building {}", path.display()))?;
         bar.finish_and_clear();
         Ok(path)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A model learned on one version of a built-in part is not reused for another: the name
+    /// stays, the file name does not.
+    #[test]
+    fn the_recipe_hash_follows_the_part_geometry_and_strategy() {
+        let recipe = ModelRecipe::standard(BuiltinPart::P3).unwrap();
+        let mut wider_fixture = recipe.clone();
+        wider_fixture.geometry.fixture_half_extents_m = Some([0.025, 0.025, 0.05]);
+        let mut deeper_grasp = recipe.clone();
+        deeper_grasp.strategy.tcp_position_p_m[0] -= 0.005;
+        let dir = Path::new("models");
+        assert_ne!(recipe.path_in(dir), wider_fixture.path_in(dir));
+        assert_ne!(recipe.path_in(dir), deeper_grasp.path_in(dir));
+        assert_eq!(
+            recipe.path_in(dir),
+            ModelRecipe::standard(BuiltinPart::P3).unwrap().path_in(dir)
+        );
+        assert!(recipe
+            .path_in(dir)
+            .to_string_lossy()
+            .starts_with("models/P3-"));
     }
 }

@@ -36,6 +36,6 @@ pub use gripper::ClosingProfile;
 pub use motion::PalmMotion;
 pub use outcome::{OutcomeKind, PartOffset, PoseRecord, RolloutOutcome, Trace, TraceFrame};
 pub use params::SimParams;
-pub use part::{BuiltinPart, Decomposition, MeshPartSpec, PartFile, PartModel};
+pub use part::{BuiltinPart, Decomposition, MeshPartSpec, PartFile, PartFingerprint, PartModel};
 pub use simulator::{GraspSimulator, APPROACH_SPEED_RANGE_MPS, MAX_OFFSET_M};
 pub use strategy::GraspStrategy;

@@ -205,6 +205,26 @@ impl PartModel {
         self.fixture_half_extents_m.map_or(0.0, |h| 2.0 * h[2])
     }
 
+    /// The numbers that decide this part's rollouts besides the simulator settings, for content
+    /// hashes of what is learned from it: a built-in part whose geometry changes between versions
+    /// (P3's fixture did) must not reuse a model learned on the old one.
+    pub fn fingerprint(&self) -> PartFingerprint {
+        let aabb = self.shape.compute_aabb(&self.shape_pose_p);
+        let (lo, hi) = (aabb.mins, aabb.maxs);
+        PartFingerprint {
+            name: self.name.clone(),
+            bounding_box_p_m: [
+                [f64::from(lo.x), f64::from(lo.y), f64::from(lo.z)],
+                [f64::from(hi.x), f64::from(hi.y), f64::from(hi.z)],
+            ],
+            volume_m3: f64::from(self.shape.mass_properties(1.0).mass()),
+            mass_kg: self.mass_kg,
+            friction: self.friction,
+            width_at_grasp_m: self.width_at_grasp_m,
+            fixture_half_extents_m: self.fixture_half_extents_m,
+        }
+    }
+
     /// The eight corners of the part's bounding box, in P: the part-fixed points whose motion
     /// relative to the gripper measures slip.
     pub(crate) fn bounding_corners_p(&self) -> [Vector; 8] {
@@ -218,6 +238,19 @@ impl PartModel {
             )
         })
     }
+}
+
+/// See [`PartModel::fingerprint`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PartFingerprint {
+    pub name: String,
+    /// The collider's bounding box in P, min and max corners.
+    pub bounding_box_p_m: [[f64; 3]; 2],
+    pub volume_m3: f64,
+    pub mass_kg: f64,
+    pub friction: f64,
+    pub width_at_grasp_m: f64,
+    pub fixture_half_extents_m: Option<[f64; 3]>,
 }
 
 /// How a mesh becomes a collider.
