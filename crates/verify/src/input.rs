@@ -12,8 +12,11 @@ use plan::Scenario;
 use crate::error::{invalid, VerifyError};
 
 /// Tolerance on S_c at the gripper's range ends: the planner's S_c = (0.085 - w) / (T2 - T1)
-/// is computed from the times and may land a rounding error outside the datasheet range.
-const SC_ROUNDING_MPS: f64 = 1e-9;
+/// is computed from the times, which meet their bound to the solver's constraint tolerance, so
+/// it may land slightly outside the datasheet range (the first full `reproduce` had a plan at
+/// 0.15 + 2.9e-9 m/s, which a 1e-9 tolerance rejected). 1e-6 m/s is 7 ppm of the range's top,
+/// far below anything the simulation resolves; the replay closes at the clamped value.
+const SC_ROUNDING_MPS: f64 = 1e-6;
 const SC_RANGE_MPS: (f64, f64) = (0.02, 0.15);
 
 /// A planned grasp as verification sees it.

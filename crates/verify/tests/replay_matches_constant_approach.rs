@@ -94,9 +94,10 @@ fn straight_drive(scenario: &Scenario, robot: &RobotModel, sg: f64, sc: f64) -> 
     }
 }
 
-fn offsets() -> Vec<PartOffset> {
+/// 45 offsets: three along the approach (`dx_mm`), five across, three yaws.
+fn offsets(dx_mm: [f64; 3]) -> Vec<PartOffset> {
     let mut v = Vec::new();
-    for dx in [-10.0, 0.0, 10.0] {
+    for dx in dx_mm {
         for dy in [-15.0, -5.0, 0.0, 5.0, 15.0] {
             for dphi in [-10.0f64, 0.0, 10.0] {
                 v.push(PartOffset::new(dx * 1e-3, dy * 1e-3, dphi.to_radians()));
@@ -107,7 +108,7 @@ fn offsets() -> Vec<PartOffset> {
 }
 
 /// Labels differing between the built-in constant approach and the replayed plan, of 45.
-fn differing(file: &str, sg: f64, sc: f64) -> (usize, Vec<OutcomeKind>) {
+fn differing(file: &str, sg: f64, sc: f64, dx_mm: [f64; 3]) -> (usize, Vec<OutcomeKind>) {
     let scenario = scenario(file);
     let robot = RobotModel::builtin();
     let grasp = straight_drive(&scenario, &robot, sg, sc);
@@ -121,7 +122,7 @@ fn differing(file: &str, sg: f64, sc: f64) -> (usize, Vec<OutcomeKind>) {
     let simulator = GraspSimulator::builtin(builtin_part(scenario.part.kind), params).unwrap();
     let mut differ = 0;
     let mut labels = Vec::new();
-    for offset in offsets() {
+    for offset in offsets(dx_mm) {
         let built_in = simulator.rollout(sg, sc, offset).unwrap().outcome;
         let replayed = simulator
             .rollout_motion(&replay.motion, &replay.closing, offset)
@@ -145,13 +146,16 @@ const ALLOWED_DIFFERENCES: usize = 1;
 
 #[test]
 fn replayed_straight_drive_gives_the_constant_approach_labels() {
-    for (file, sg, sc) in [
-        ("case1.toml", 0.3, 0.1),
-        ("case1.toml", 0.1, 0.1),
-        ("case2.toml", 0.3, 0.1),
-        ("case3.toml", 0.2, 0.1),
+    // The plate P3 tolerates +-10 mm along the approach at every yaw here; 24 mm nearer, its
+    // lower finger strikes the fixture.
+    let near = [-10.0, 0.0, 10.0];
+    for (file, sg, sc, dx_mm) in [
+        ("case1.toml", 0.3, 0.1, near),
+        ("case1.toml", 0.1, 0.1, near),
+        ("case2.toml", 0.3, 0.1, near),
+        ("case3.toml", 0.2, 0.1, [-24.0, 0.0, 10.0]),
     ] {
-        let (differ, labels) = differing(file, sg, sc);
+        let (differ, labels) = differing(file, sg, sc, dx_mm);
         let successes = labels
             .iter()
             .filter(|k| **k == OutcomeKind::Success)
