@@ -512,15 +512,9 @@ mod tests {
         assert!(!model.predict(&far));
     }
 
-    /// Our support-vector evaluation must agree with linfa's own decision value.
-    #[test]
-    /// Wide kernels with large, cancelling weights (the learner's usual fit on overlapping
-    /// labels: C = 1000, gamma 2): wherever the ball test claims f > 0 on a ball, no point of the ball, sampled
-    /// densely on its sphere and inside it, has f <= 0; and it proves most points that are at
-    /// least twice the radius deep by the first-order bound.
-    fn ball_proof_is_rigorous_and_proves_most_deep_points() {
-        let mut rng = ChaCha8Rng::seed_from_u64(21);
-        let pts: Vec<ScaledPoint> = (0..300)
+    /// `n` points uniform in the scaled box [-1, 1]^3.
+    fn uniform_points(rng: &mut ChaCha8Rng, n: usize) -> Vec<ScaledPoint> {
+        (0..n)
             .map(|_| {
                 [
                     rng.gen_range(-1.0..1.0),
@@ -528,7 +522,17 @@ mod tests {
                     rng.gen_range(-1.0..1.0),
                 ]
             })
-            .collect();
+            .collect()
+    }
+
+    /// Wide kernels with large, cancelling weights (the learner's usual fit on overlapping
+    /// labels: C = 1000, gamma 2): wherever the ball test claims f > 0 on a ball, no point of
+    /// the ball, sampled densely on its sphere and inside it, has f <= 0; and it proves most
+    /// points that are at least twice the radius deep by the first-order bound.
+    #[test]
+    fn ball_proof_is_rigorous_and_proves_most_deep_points() {
+        let mut rng = ChaCha8Rng::seed_from_u64(21);
+        let pts = uniform_points(&mut rng, 300);
         // A slanted thin slab with 5% of the labels flipped, like overlapping rollout labels.
         let labels: Vec<bool> = pts
             .iter()
@@ -600,18 +604,11 @@ mod tests {
         );
     }
 
+    /// Our support-vector evaluation must agree with linfa's own decision value.
     #[test]
     fn decision_value_matches_linfa() {
         let mut rng = ChaCha8Rng::seed_from_u64(3);
-        let pts: Vec<ScaledPoint> = (0..200)
-            .map(|_| {
-                [
-                    rng.gen_range(-1.0..1.0),
-                    rng.gen_range(-1.0..1.0),
-                    rng.gen_range(-1.0..1.0),
-                ]
-            })
-            .collect();
+        let pts = uniform_points(&mut rng, 200);
         let labels: Vec<bool> = pts
             .iter()
             .map(|p| p[0] * p[0] + 2.0 * p[1] * p[1] + p[2] * p[2] < 0.4)
