@@ -317,24 +317,13 @@ impl DecisionFunction for SvmBoundary {
     }
 
     fn value_and_gradient(&self, p: &ScaledPoint) -> (f64, [f64; 3]) {
-        let g = self.hyperparams.gamma;
-        let mut f = -self.bias;
-        let mut grad = [0.0; 3];
-        for (x, w) in self.support_vectors.iter().zip(&self.weights) {
-            let k = w * (-g * dist2(x, p)).exp();
-            f += k;
-            // d/dp exp(-g |x - p|^2) = 2 g (x - p) exp(..)
-            for j in 0..3 {
-                grad[j] += 2.0 * g * (x[j] - p[j]) * k;
-            }
-        }
-        (f, grad)
+        self.sum_kernels(p, |_, _| {})
     }
 }
 
 impl SvmBoundary {
     /// f(p) and its gradient, as [`DecisionFunction::value_and_gradient`] computes them (the same
-    /// operations, so the same bits), and each support vector's distance to p with its unweighted
+    /// loop, so the same bits), and each support vector's distance to p with its unweighted
     /// kernel exp(-gamma |x_i - p|^2), which [`Self::positive_on_ball`] reuses instead of
     /// evaluating the exponential again.
     pub(crate) fn value_gradient_and_kernels(
@@ -342,8 +331,19 @@ impl SvmBoundary {
         p: &ScaledPoint,
         kernels: &mut Vec<KernelTerm>,
     ) -> (f64, [f64; 3]) {
-        let g = self.hyperparams.gamma;
         kernels.clear();
+        self.sum_kernels(p, |d2, kernel| {
+            kernels.push(KernelTerm {
+                distance: d2.sqrt(),
+                kernel,
+            })
+        })
+    }
+
+    /// f(p) and its gradient in one pass over the support vectors, handing each vector's squared
+    /// distance to p and unweighted kernel to `on_term` (inlined: a no-op costs nothing).
+    fn sum_kernels(&self, p: &ScaledPoint, mut on_term: impl FnMut(f64, f64)) -> (f64, [f64; 3]) {
+        let g = self.hyperparams.gamma;
         let mut f = -self.bias;
         let mut grad = [0.0; 3];
         for (x, w) in self.support_vectors.iter().zip(&self.weights) {
@@ -351,13 +351,11 @@ impl SvmBoundary {
             let e = (-g * d2).exp();
             let k = w * e;
             f += k;
+            // d/dp exp(-g |x - p|^2) = 2 g (x - p) exp(..)
             for j in 0..3 {
                 grad[j] += 2.0 * g * (x[j] - p[j]) * k;
             }
-            kernels.push(KernelTerm {
-                distance: d2.sqrt(),
-                kernel: e,
-            });
+            on_term(d2, e);
         }
         (f, grad)
     }
