@@ -171,7 +171,8 @@ pub struct RunResult {
     pub input_hash: String,
     pub spec: RunSpec,
     pub planned: bool,
-    /// Why there is no plan (infeasible, a stage that failed, the independent check).
+    /// Why there is no plan (infeasible, a stage that failed, the independent check), or why a
+    /// plan has no verification.
     pub reason: Option<String>,
     pub summary: Option<PlanSummary>,
     pub seeds: Option<SeedTally>,
@@ -517,16 +518,23 @@ fn run_one(
             let rel = PathBuf::from("runs").join(format!("{id}.traj.json"));
             let path = out.join(&rel);
             write_trajectory(&path, &file)?;
-            let verification = verify::verify_file(&file, &path, settings, &|| {})
-                .with_context(|| format!("verifying run {id}"))?;
+            // A plan whose replay cannot run (a validation the plan fails) is a row that says
+            // so, not the end of the whole reproduction.
+            let (verification, reason) = match verify::verify_file(&file, &path, settings, &|| {}) {
+                Ok(v) => (Some(v), None),
+                Err(e) => {
+                    tracing::warn!("run {id}: verification failed: {e:#}");
+                    (None, Some(format!("verification failed: {e:#}")))
+                }
+            };
             RunResult {
                 input_hash,
                 spec: spec.clone(),
                 planned: true,
-                reason: None,
+                reason,
                 summary: Some(file.summary.clone()),
                 seeds,
-                verification: Some(verification),
+                verification,
                 trajectory: Some(rel),
                 elapsed_s: started.elapsed().as_secs_f64(),
             }
@@ -691,9 +699,12 @@ fn report_markdown(
         md.push_str(&t.markdown());
         let _ = writeln!(md, "\n(CSV: `{}.csv`)\n", t.name);
     }
-    let failed: Vec<&RunResult> = results.iter().filter(|r| !r.planned).collect();
+    let failed: Vec<&RunResult> = results
+        .iter()
+        .filter(|r| !r.planned || r.verification.is_none())
+        .collect();
     if !failed.is_empty() {
-        md.push_str("## Runs without a plan\n\n");
+        md.push_str("## Runs without a plan or without its verification\n\n");
         for r in failed {
             let _ = writeln!(
                 md,

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use anyhow::{bail, Context, Result};
 use learn::{RhoSettings, Sigma, SuccessModel, SuccessSurface};
-use plan::probability::SuccessProbability;
+use plan::probability::{SuccessProbability, TrustedRanges};
 use plan::scenario::PartKind;
 
 use crate::probability_cmd::fit_surface;
@@ -73,5 +73,15 @@ impl SuccessProbability for LearnedSurface {
 
     fn describe(&self) -> String {
         self.description.clone()
+    }
+
+    /// Below the grid's slowest S_g rho is held (above, conservative); faster than its fastest
+    /// S_g and outside its S_c range the surface would be an extrapolation.
+    fn trusted_ranges_mps(&self) -> Option<TrustedRanges> {
+        let (sg, sc) = self.surface.domain();
+        Some(TrustedRanges {
+            sg_mps: [0.0, sg[1]],
+            sc_mps: sc,
+        })
     }
 }

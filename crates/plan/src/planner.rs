@@ -37,7 +37,7 @@ use crate::parametrisation::{
 };
 use crate::probability::SuccessProbability;
 use crate::program::{Objective, TrajectoryProgram, VariableBounds};
-use crate::scenario::{ArmCollisionScope, Scenario, SolverBackend, GRIPPER_FULL_OPENING_M};
+use crate::scenario::{ArmCollisionScope, Limits, Scenario, SolverBackend, GRIPPER_FULL_OPENING_M};
 use crate::stomp::StompProblem;
 use crate::trajectory::{JointTrajectory, SplicedTrajectory};
 
@@ -293,12 +293,62 @@ fn other(backend: SolverBackend) -> SolverBackend {
     }
 }
 
+/// The scenario's S_g and S_c ranges narrowed to where the probability is backed by data;
+/// `Err` names the speed whose range has nothing left.
+fn trusted_speed_ranges(
+    limits: &Limits,
+    probability: &dyn SuccessProbability,
+) -> Result<([f64; 2], [f64; 2]), PlanError> {
+    let (sg, sc) = (limits.sg_range_mps, limits.sc_range_mps);
+    let Some(trusted) = probability.trusted_ranges_mps() else {
+        return Ok((sg, sc));
+    };
+    let narrow = |name: &str, range: [f64; 2], data: [f64; 2]| {
+        let narrowed = [range[0].max(data[0]), range[1].min(data[1])];
+        if narrowed[0] < narrowed[1] {
+            Ok(narrowed)
+        } else {
+            Err(PlanError::Infeasible(format!(
+                "the scenario's {name} range {range:?} m/s lies outside {data:?} m/s, where {} is backed by data",
+                probability.describe()
+            )))
+        }
+    };
+    Ok((
+        narrow("S_g", sg, trusted.sg_mps)?,
+        narrow("S_c", sc, trusted.sc_mps)?,
+    ))
+}
+
+/// The scenario with its speed ranges narrowed by [`trusted_speed_ranges`]: every later use,
+/// from the seed to the variable bounds and the closing-time range, reads them from it.
+fn within_trusted_ranges(
+    mut scenario: Scenario,
+    probability: &dyn SuccessProbability,
+) -> Result<Scenario, PlanError> {
+    let (sg, sc) = trusted_speed_ranges(&scenario.limits, probability)?;
+    let limits = &mut scenario.limits;
+    if (sg, sc) != (limits.sg_range_mps, limits.sc_range_mps) {
+        tracing::info!(
+            "speed ranges narrowed to where the probability model is learned: S_g {:?} -> {sg:?}, S_c {:?} -> {sc:?} m/s",
+            limits.sg_range_mps,
+            limits.sc_range_mps
+        );
+        limits.sg_range_mps = sg;
+        limits.sc_range_mps = sc;
+    }
+    Ok(scenario)
+}
+
 impl PlanningProblem {
     /// The best rho any admissible (S_g, S_c) of the scenario gives: a gamma above it is
     /// infeasible.
+    /// Only speeds where the probability is backed by data count (`NEG_INFINITY` when there
+    /// are none).
     pub fn best_reachable_rho(scenario: &Scenario, probability: &dyn SuccessProbability) -> f64 {
-        let limits = &scenario.limits;
-        probability.best_probability(limits.sg_range_mps, limits.sc_range_mps)
+        trusted_speed_ranges(&scenario.limits, probability).map_or(f64::NEG_INFINITY, |(sg, sc)| {
+            probability.best_probability(sg, sc)
+        })
     }
 
     /// Build every group and refuse, with a reason, a scenario that no trajectory can satisfy:
@@ -310,6 +360,7 @@ impl PlanningProblem {
     ) -> Result<Self, PlanError> {
         scenario.validate()?;
         robot::validate_obstacles(&scenario.obstacles).map_err(PlanError::Robot)?;
+        let scenario = within_trusted_ranges(scenario, probability.as_ref())?;
         let limits = &scenario.limits;
         let best = Self::best_reachable_rho(&scenario, probability.as_ref());
         let gamma = scenario.uncertainty.gamma;
@@ -537,6 +588,11 @@ impl PlanningProblem {
             arm_planning_limits_rad: limits_rad,
             layout,
         })
+    }
+
+    /// Where T, T1, T2, S_g and each DOF's coefficients sit in the decision vector.
+    pub fn layout(&self) -> &DecisionLayout {
+        &self.layout
     }
 
     pub fn program(&self, groups: Vec<Arc<dyn ConstraintGroup>>) -> TrajectoryProgram {

@@ -28,6 +28,20 @@ pub trait SuccessProbability: Send + Sync {
 
     /// One line naming the model and its origin, for reports.
     fn describe(&self) -> String;
+
+    /// The (S_g, S_c) ranges in which rho is backed by data, when it is not everywhere: a learned
+    /// surface beyond its grid is an extrapolation, so the planner keeps both speeds inside these
+    /// ranges. `None` (the default): defined for every admissible speed (an analytic model).
+    fn trusted_ranges_mps(&self) -> Option<TrustedRanges> {
+        None
+    }
+}
+
+/// Where a [`SuccessProbability`] may be used: S_g in `sg_mps`, S_c in `sc_mps` (m/s).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrustedRanges {
+    pub sg_mps: [f64; 2],
+    pub sc_mps: [f64; 2],
 }
 
 /// An analytic, smooth **stand-in** for the learned rho_sigma, used until a model file from the

@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use plan::check::check_trajectory;
 use plan::kinematics::Kinematics;
-use plan::probability::LogisticStandIn;
+use plan::probability::{LogisticStandIn, SuccessProbability, TrustedRanges};
 use plan::scenario::ArmCollisionScope;
 use plan::trajectory::JointTrajectory;
 use plan::{PlanError, PlanningProblem, Scenario, Stage};
@@ -142,6 +142,58 @@ fn gamma_above_the_best_probability_is_infeasible() {
     let mut s = case(1);
     s.uncertainty.gamma = best - 1e-3;
     assert!(problem(s).is_ok());
+}
+
+/// A probability backed by data on part of the speeds only, as a learned grid is.
+struct Gridded {
+    inner: LogisticStandIn,
+    trusted: TrustedRanges,
+}
+
+impl SuccessProbability for Gridded {
+    fn evaluate(&self, sg_mps: f64, sc_mps: f64) -> (f64, [f64; 2]) {
+        self.inner.evaluate(sg_mps, sc_mps)
+    }
+    fn describe(&self) -> String {
+        "gridded stand-in".into()
+    }
+    fn trusted_ranges_mps(&self) -> Option<TrustedRanges> {
+        Some(self.trusted)
+    }
+}
+
+/// S_g and S_c stay where the model has data: the variable bound, the closing-time range and
+/// the seed all follow the narrowed ranges, and a scenario with no trusted speed is refused.
+#[test]
+fn speeds_stay_inside_the_models_trusted_ranges() {
+    let s = case(1);
+    let build = |s: Scenario, sg: [f64; 2], sc: [f64; 2]| {
+        let kinematics = Kinematics::for_scenario(&s.robot).expect("robot files load");
+        let model = Gridded {
+            inner: LogisticStandIn::for_uncertainty(&s.uncertainty),
+            trusted: TrustedRanges {
+                sg_mps: sg,
+                sc_mps: sc,
+            },
+        };
+        PlanningProblem::new(s, kinematics, Arc::new(model))
+    };
+    let p = build(s.clone(), [0.0, 0.25], [0.03, 0.15]).expect("case 1 builds");
+    assert_eq!(p.scenario.limits.sg_range_mps, [0.02, 0.25]);
+    assert_eq!(p.scenario.limits.sc_range_mps, [0.03, 0.15]);
+    assert_eq!(p.bounds.sg_mps, [0.02, 0.25]);
+    let closing = 0.085 - s.part.kind.width_at_grasp_m();
+    let [_, longest] = p.scenario.grasp_duration_range_s();
+    assert!((longest - closing / 0.03).abs() < 1e-12, "{longest}");
+    let seed = p.initial_seed().expect("case 1 seeds");
+    let sg_seed = seed[p.layout().sg()];
+    assert!((0.02..=0.25).contains(&sg_seed), "seed S_g {sg_seed}");
+    // The best reachable rho only counts trusted speeds: the stand-in is best at the slowest
+    // S_g, which stays inside.
+    match build(s, [1.6, 2.0], [0.03, 0.15]) {
+        Err(PlanError::Infeasible(reason)) => assert!(reason.contains("S_g range"), "{reason}"),
+        other => panic!("no trusted S_g accepted: {:?}", other.err()),
+    }
 }
 
 #[test]
