@@ -3,9 +3,11 @@
 //! the paper's, Fig. 3, Fig. 5, rho_sigma heat maps, a top-down view per case, report.md.
 //!
 //! Slow parts are resumable and parallel: models are files named by the content hash of
-//! their inputs (an interrupted build resumes), each planning run writes its own result file
-//! keyed by a hash of its inputs (a rerun skips it), and the runs go in parallel (the NLP
-//! solves are serialised by the planner's lock, verification rollouts use every core).
+//! their inputs (an interrupted build resumes), the rho_sigma surfaces are fitted once into
+//! `surfaces/`, each planning run writes its own result file keyed by a hash of its inputs (a
+//! rerun skips it), and the runs go in worker processes, as many at once as there are cores:
+//! inside one process the planner's lock serialises every Ipopt solve (Debian's sequential
+//! MUMPS is not thread-safe), and Ipopt was most of the planning time.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -59,9 +61,41 @@ pub struct ReproduceArgs {
     /// polynomials or the differentially flat base with B-spline arm.
     #[arg(long, value_parser = ["paper", "flat"], default_value = "paper")]
     parametrisation: String,
+    /// Internal: plan and verify only this run (its id) into `--out` and exit. The parent
+    /// runs each planning run in a worker process of its own, so that the Ipopt solves of
+    /// two runs can overlap (inside one process they are serialised) and a run that crashes
+    /// becomes a failed row.
+    #[arg(long, hide = true)]
+    worker_run: Option<String>,
 }
 
 impl ReproduceArgs {
+    /// This binary with these arguments, for the one run `id`.
+    fn worker_command(&self, id: &str) -> Result<std::process::Command> {
+        let exe = std::env::current_exe().context("locating the movegrasp binary")?;
+        let mut cmd = std::process::Command::new(exe);
+        let cases: Vec<String> = self.cases.iter().map(u8::to_string).collect();
+        cmd.arg("reproduce")
+            .arg("--out")
+            .arg(&self.out)
+            .arg("--cases")
+            .arg(cases.join(","))
+            .arg("--parametrisation")
+            .arg(&self.parametrisation)
+            .arg("--worker-run")
+            .arg(id);
+        if self.quick {
+            cmd.arg("--quick");
+        }
+        if let Some(n) = self.seeds {
+            cmd.arg("--seeds").arg(n.to_string());
+        }
+        if let Some(n) = self.rollouts {
+            cmd.arg("--rollouts").arg(n.to_string());
+        }
+        Ok(cmd)
+    }
+
     fn parametrisation(&self) -> ParametrisationKind {
         if self.parametrisation == "flat" {
             ParametrisationKind::Flat
@@ -287,18 +321,35 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
         runs.iter().map(|r| (part_of(r.case), r.sigma)).collect();
     needed.sort_by_key(|(p, s)| (format!("{p:?}"), *s));
     needed.dedup();
-    let mut surfaces: BTreeMap<(String, SigmaLevel), Arc<LearnedSurface>> = BTreeMap::new();
-    for &(part, level) in &needed {
-        let (r, phi) = level.values();
-        let s = LearnedSurface::load(&model_of(part), part, r, phi)?;
-        surfaces.insert((format!("{part:?}"), level), Arc::new(s));
-    }
-
-    // 3. The planning runs, in parallel, each resumable.
     let verify_settings = VerifySettings {
         rollouts: budgets.rollouts,
         ..VerifySettings::default()
     };
+    if let Some(id) = &args.worker_run {
+        let Some(spec) = runs.iter().find(|r| r.id() == *id) else {
+            bail!("--worker-run {id}: no such run among the chosen cases");
+        };
+        let part = part_of(spec.case);
+        let surface = cached_surface(out, &model_of(part), part, spec.sigma)?;
+        run_one(
+            spec,
+            budgets.sg_max_mps,
+            Arc::new(surface),
+            &model_of(part),
+            &verify_settings,
+            out,
+        )?;
+        return Ok(());
+    }
+    let surfaces: BTreeMap<(String, SigmaLevel), Arc<LearnedSurface>> = needed
+        .par_iter()
+        .map(|&(part, level)| {
+            let s = cached_surface(out, &model_of(part), part, level)?;
+            Ok(((format!("{part:?}"), level), Arc::new(s)))
+        })
+        .collect::<Result<_>>()?;
+
+    // 3. The planning runs, each resumable, each in a worker process, two at a time.
     let bar = ProgressBar::new(runs.len() as u64);
     bar.set_style(
         ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} plans {msg}")
@@ -306,25 +357,30 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
             .progress_chars("=> "),
     );
     bar.enable_steady_tick(std::time::Duration::from_millis(500));
-    let results: Vec<RunResult> = runs
-        .par_iter()
-        .map(|spec| {
-            let part = part_of(spec.case);
-            let surface: Arc<dyn SuccessProbability> =
-                surfaces[&(format!("{part:?}"), spec.sigma)].clone();
-            let r = run_one(
-                spec,
-                budgets.sg_max_mps,
-                surface,
-                &model_of(part),
-                &verify_settings,
-                out,
-            );
-            bar.inc(1);
-            bar.set_message(format!("(last: {})", spec.id()));
-            r
-        })
-        .collect::<Result<_>>()?;
+    let workers = std::thread::available_parallelism().map_or(2, |n| n.get());
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(workers)
+        .build()
+        .context("starting the worker pool")?;
+    let results: Vec<RunResult> = pool.install(|| {
+        runs.par_iter()
+            .map(|spec| {
+                let key = run_key(
+                    spec,
+                    budgets.sg_max_mps,
+                    &model_of(part_of(spec.case)),
+                    &verify_settings,
+                )?;
+                let r = match cached_run(out, spec, &key) {
+                    Some(r) => Ok(r),
+                    None => run_in_worker(&args, spec, &key, out),
+                };
+                bar.inc(1);
+                bar.set_message(format!("(last: {})", spec.id()));
+                r
+            })
+            .collect::<Result<_>>()
+    })?;
     bar.finish_and_clear();
     let by_id: BTreeMap<String, &RunResult> = results.iter().map(|r| (r.spec.id(), r)).collect();
     let ours = |spec: &RunSpec| -> Ours {
@@ -478,15 +534,18 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
 
 /// Plans, verifies and records one run, or reuses its result file when its inputs are
 /// unchanged.
-fn run_one(
+/// A run's scenario and the hash of everything its result depends on.
+struct RunKey {
+    scenario: Scenario,
+    input_hash: String,
+}
+
+fn run_key(
     spec: &RunSpec,
     sg_max_mps: Option<f64>,
-    surface: Arc<dyn SuccessProbability>,
     model: &Path,
     settings: &VerifySettings,
-    out: &Path,
-) -> Result<RunResult> {
-    let started = Instant::now();
+) -> Result<RunKey> {
     let scenario = spec.scenario(sg_max_mps)?;
     let model_name = model
         .file_name()
@@ -498,15 +557,88 @@ fn run_one(
         serde_json::to_string(settings)?,
         binary_fingerprint()
     ));
+    Ok(RunKey {
+        scenario,
+        input_hash,
+    })
+}
+
+fn result_path(out: &Path, spec: &RunSpec) -> PathBuf {
+    out.join("runs").join(format!("{}.json", spec.id()))
+}
+
+/// The run's result file when it was written for the same inputs.
+fn cached_run(out: &Path, spec: &RunSpec, key: &RunKey) -> Option<RunResult> {
+    let text = std::fs::read_to_string(result_path(out, spec)).ok()?;
+    serde_json::from_str::<RunResult>(&text)
+        .ok()
+        .filter(|old| old.input_hash == key.input_hash)
+}
+
+/// Runs `spec` in a worker process (log in `runs/<id>.log`) and reads the result it wrote. A
+/// worker that fails or dies is a failed row, not written, so a rerun tries it again.
+fn run_in_worker(
+    args: &ReproduceArgs,
+    spec: &RunSpec,
+    key: &RunKey,
+    out: &Path,
+) -> Result<RunResult> {
+    let started = Instant::now();
     let id = spec.id();
-    let result_path = out.join("runs").join(format!("{id}.json"));
-    if let Ok(text) = std::fs::read_to_string(&result_path) {
-        if let Ok(old) = serde_json::from_str::<RunResult>(&text) {
-            if old.input_hash == input_hash {
-                return Ok(old);
-            }
-        }
+    let log_path = out.join("runs").join(format!("{id}.log"));
+    let log = std::fs::File::create(&log_path)
+        .with_context(|| format!("creating {}", log_path.display()))?;
+    let status = args
+        .worker_command(&id)?
+        .stdin(std::process::Stdio::null())
+        .stdout(log.try_clone().context("sharing the worker log")?)
+        .stderr(log)
+        .status()
+        .with_context(|| format!("starting the worker of run {id}"))?;
+    if let Some(r) = cached_run(out, spec, key).filter(|_| status.success()) {
+        return Ok(r);
     }
+    let tail = std::fs::read_to_string(&log_path).unwrap_or_default();
+    let last = tail
+        .lines()
+        .rev()
+        .find(|l| !l.trim().is_empty())
+        .unwrap_or("");
+    Ok(RunResult {
+        input_hash: key.input_hash.clone(),
+        spec: spec.clone(),
+        planned: false,
+        reason: Some(format!(
+            "the worker process of the run ended with {status} without a result ({}: {last})",
+            log_path.display()
+        )),
+        summary: None,
+        seeds: None,
+        verification: None,
+        trajectory: None,
+        elapsed_s: started.elapsed().as_secs_f64(),
+    })
+}
+
+fn run_one(
+    spec: &RunSpec,
+    sg_max_mps: Option<f64>,
+    surface: Arc<dyn SuccessProbability>,
+    model: &Path,
+    settings: &VerifySettings,
+    out: &Path,
+) -> Result<RunResult> {
+    let started = Instant::now();
+    let key = run_key(spec, sg_max_mps, model, settings)?;
+    if let Some(old) = cached_run(out, spec, &key) {
+        return Ok(old);
+    }
+    let RunKey {
+        scenario,
+        input_hash,
+    } = key;
+    let id = spec.id();
+    let result_path = result_path(out, spec);
     let method = match spec.no_sequencing_seeds {
         None => Method::Sequential,
         Some(n) => Method::NoSequencing(n),
@@ -557,6 +689,28 @@ fn run_one(
     )
     .with_context(|| format!("writing {}", result_path.display()))?;
     Ok(result)
+}
+
+/// The rho_sigma surface of `model` at `level`, fitted once per model, sigma and binary and
+/// kept in `surfaces/` for the worker processes and reruns.
+fn cached_surface(
+    out: &Path,
+    model: &Path,
+    part: PartKind,
+    level: SigmaLevel,
+) -> Result<LearnedSurface> {
+    let stem = model
+        .file_stem()
+        .map_or(String::new(), |n| n.to_string_lossy().into_owned());
+    let dir = out.join("surfaces");
+    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
+    let file = dir.join(format!(
+        "{stem}-{}-{}.json",
+        level.name(),
+        content_hash(binary_fingerprint())
+    ));
+    let (r, phi) = level.values();
+    LearnedSurface::load_cached(model, part, r, phi, Some(&file))
 }
 
 fn trajectory_of(

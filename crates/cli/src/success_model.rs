@@ -5,6 +5,7 @@ use std::path::Path;
 
 use anyhow::{bail, Context, Result};
 use learn::{RhoSettings, Sigma, SuccessModel, SuccessSurface};
+use plan::output::write_atomically;
 use plan::probability::{SuccessProbability, TrustedRanges};
 use plan::scenario::PartKind;
 
@@ -22,6 +23,19 @@ impl LearnedSurface {
     /// Loads `path`, checks that it was learned for `part`, and fits the conservative surface at
     /// (sigma_r, sigma_phi) from the model's boundaries (no rollouts).
     pub fn load(path: &Path, part: PartKind, sigma_r_m: f64, sigma_phi_rad: f64) -> Result<Self> {
+        Self::load_cached(path, part, sigma_r_m, sigma_phi_rad, None)
+    }
+
+    /// As [`Self::load`], with the fitted surface kept in the file `cache`: read from it when
+    /// it holds a valid surface for this sigma, else fitted and written there (atomically).
+    /// The caller names the file after the model and the binary that fits it.
+    pub fn load_cached(
+        path: &Path,
+        part: PartKind,
+        sigma_r_m: f64,
+        sigma_phi_rad: f64,
+        cache: Option<&Path>,
+    ) -> Result<Self> {
         let model = SuccessModel::load(path)
             .with_context(|| format!("loading the probability model {}", path.display()))?;
         let expected = format!("{part:?}");
@@ -40,8 +54,22 @@ impl LearnedSurface {
             );
         }
         let sigma = Sigma::new(sigma_r_m, sigma_phi_rad)?;
-        let surface = fit_surface(&model, &sigma, &RhoSettings::default())
-            .with_context(|| format!("fitting rho_sigma from {}", path.display()))?;
+        let cached = cache
+            .and_then(|c| std::fs::read_to_string(c).ok())
+            .and_then(|text| serde_json::from_str::<SuccessSurface>(&text).ok())
+            .filter(|s| s.sigma == sigma && s.validate().is_ok());
+        let surface = match cached {
+            Some(s) => s,
+            None => {
+                let s = fit_surface(&model, &sigma, &RhoSettings::default())
+                    .with_context(|| format!("fitting rho_sigma from {}", path.display()))?;
+                if let Some(c) = cache {
+                    write_atomically(c, serde_json::to_string(&s)?.as_bytes())
+                        .with_context(|| format!("writing {}", c.display()))?;
+                }
+                s
+            }
+        };
         let description = format!(
             "learned model {} (part {}, sigma_r {:.1} mm, sigma_phi {:.1} deg, {} pairs)",
             path.display(),
