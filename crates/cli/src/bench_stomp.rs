@@ -248,7 +248,8 @@ pub fn run(args: StompBenchArgs) -> Result<()> {
                 &stomp,
                 &src.scenario.refinement,
                 src.scenario.lead_s(),
-                src.scenario.hold_s(),
+                problem.depart_after_t2_s(&src.polynomial.timing),
+                None,
             )
             .with_context(|| format!("STOMP on {}", src.case))?;
             times.push(started.elapsed().as_secs_f64());

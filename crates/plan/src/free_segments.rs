@@ -1,8 +1,8 @@
 //! STOMP on the plan's free segments (paper Sec. V-B, last paragraph): the arm's motion over
-//! [0, T1] (approach) and [T2 + t_hold, T] (depart) is sampled from the polynomial, refined by
+//! [0, T1] (approach) and [T2 + t_after, T] (depart) is sampled from the polynomial, refined by
 //! [`crate::stomp::refine`] with the base held on its polynomial path, and spliced back as
-//! [`ArmNodes`]. The grasp interval, the hold after it, the base and the states at 0, T1, T2 and
-//! T are the polynomial's.
+//! [`ArmNodes`]. The grasp interval, the hold after it, the base and the states at 0, T1 and T2
+//! are the polynomial's, and so is the state at T unless the depart is sent to a carry posture.
 
 use std::time::Instant;
 
@@ -19,7 +19,7 @@ use crate::trajectory::SplicedTrajectory;
 pub enum FreeSegment {
     /// [0, T1]
     Approach,
-    /// [T2 + t_hold, T] (t_hold = 0 without hold rows)
+    /// [T2 + t_after, T]: t_after covers the hold and the fingers still closing after T2
     Depart,
 }
 
@@ -41,15 +41,20 @@ pub struct SegmentRecord {
 const MIN_SEGMENT_S: f64 = 0.05;
 
 /// STOMP on both free segments of `polynomial`; the spliced trajectory and the per-segment
-/// records. The approach ends `lead_s` before T1 and the depart starts `hold_s` after T2: the
-/// lead-in and hold rows fix the gripper's twist there (0 without them). Deterministic: the
+/// records. The approach ends `lead_s` before T1 and the depart starts `depart_after_t2_s`
+/// after T2: the lead-in rows fix the gripper's twist before T1, and after T2 the hold rows
+/// and the fingers still closing need the polynomial's grasp motion. With `depart_end` the
+/// depart segment ends at rest in that arm posture instead of the polynomial's state at T:
+/// stages 1-4 leave the arm after T2 to its limits and rates only, and a polynomial folded
+/// into the base at T gives STOMP fixed end timesteps it cannot clear. Deterministic: the
 /// approach uses `settings.seed`, the depart `settings.seed + 1`.
 pub fn refine_free_segments(
     polynomial: &PolynomialTrajectory,
     problem: &StompProblem,
     spec: &RefinementSpec,
     lead_s: f64,
-    hold_s: f64,
+    depart_after_t2_s: f64,
+    depart_end: Option<[f64; 6]>,
 ) -> Result<(SplicedTrajectory, Vec<SegmentRecord>), StompError> {
     let timing = polynomial.timing;
     let mut spliced = SplicedTrajectory::plain(polynomial.clone());
@@ -58,7 +63,7 @@ pub fn refine_free_segments(
         (FreeSegment::Approach, 0.0, timing.t1_s - lead_s, 0),
         (
             FreeSegment::Depart,
-            timing.t2_s + hold_s,
+            timing.t2_s + depart_after_t2_s,
             timing.duration_s,
             1,
         ),
@@ -70,7 +75,13 @@ pub fn refine_free_segments(
         let [lo, hi] = spec.stomp_nodes_range;
         let n = ((b - a) * spec.stomp_nodes_per_s).round() as usize;
         let n = n.clamp(lo, hi);
-        let (base, arm) = SplicedTrajectory::sample_segment(polynomial, a, b, n);
+        let (base, mut arm) = SplicedTrajectory::sample_segment(polynomial, a, b, n);
+        let end = depart_end.filter(|_| segment == FreeSegment::Depart);
+        if let Some(q) = end {
+            // STOMP holds two timesteps at each end: both at the posture, at rest.
+            arm[n - 2] = q;
+            arm[n - 1] = q;
+        }
         let input = ArmSegment {
             dt_s: (b - a) / (n - 1) as f64,
             base,
@@ -79,7 +90,10 @@ pub fn refine_free_segments(
         let mut settings = spec.stomp_settings.clone();
         settings.seed = settings.seed.wrapping_add(seed_offset);
         let (refined, report) = refine(&input, problem, &settings)?;
-        let nodes = SplicedTrajectory::nodes_joining(polynomial, a, b, refined.arm);
+        let nodes = match end {
+            Some(q) => SplicedTrajectory::nodes_joining_to_rest(polynomial, a, b, refined.arm, q),
+            None => SplicedTrajectory::nodes_joining(polynomial, a, b, refined.arm),
+        };
         match segment {
             FreeSegment::Approach => spliced.approach = Some(nodes),
             FreeSegment::Depart => spliced.depart = Some(nodes),

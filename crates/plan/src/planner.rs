@@ -32,8 +32,8 @@ use crate::kinematics::Kinematics;
 use crate::nlp::{IpoptSolver, NlpSolver, SlsqpSolver, SolveStatus, SolverSettings};
 use crate::output::{base_motion_metrics, PlanMetrics};
 use crate::parametrisation::{
-    DecisionLayout, Interval, Parametrisation, PolynomialTrajectory, SampleTime, ALL_INTERVALS,
-    DEGREES, DOF,
+    DecisionLayout, Interval, Parametrisation, PolynomialTrajectory, SampleTime, Timing,
+    ALL_INTERVALS, DEGREES, DOF,
 };
 use crate::probability::SuccessProbability;
 use crate::program::{Objective, TrajectoryProgram, VariableBounds};
@@ -173,6 +173,10 @@ pub struct StageRecord {
     /// what the collision rows ask of the stage before it starts.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub seed_collisions: Vec<CollisionRun>,
+    /// Stage 1 only: the factor its seed's durations were stretched by when the seed itself
+    /// failed (see [`STAGE1_SEED_STRETCH`]); the attempts of every try are in `attempts`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seed_stretch: Option<f64>,
     /// Largest row violation of each of this stage's groups at the stage's result.
     pub group_violations: Vec<(String, f64)>,
     pub solve_time_s: f64,
@@ -271,6 +275,13 @@ pub const MAX_STOMP_ROUNDS: usize = 1;
 /// STOMP runs at doubled timestep density (and tripled iteration limit) after a spliced
 /// trajectory fails the check.
 const STOMP_DENSITY_RETRIES: usize = 1;
+
+/// Factors by which stage 1 stretches T, T1 and T2 of its seed (the path, in normalised time,
+/// unchanged; T2 - T1 kept) when it fails from the seed itself. Stage 1 costs seconds, and its
+/// failures were Ipopt running T to its bound from a seed whose timing it could not repair
+/// (measured on case 6 with the learned P1 model once the speed ranges had narrowed to the
+/// model's grid: iteration limit at T = 120 s, then SLSQP `Failure`).
+pub const STAGE1_SEED_STRETCH: [f64; 2] = [1.5, 2.5];
 
 /// Grid rate (Hz) of the collision scan that ranks arm seeds.
 const SEED_SCAN_RATE_HZ: f64 = 20.0;
@@ -590,6 +601,30 @@ impl PlanningProblem {
         })
     }
 
+    /// How long after T2 the arm stays the polynomial's before STOMP's depart segment starts:
+    /// the hold (`limits.hold_s`), and at least until the fingers, which touch the part at T2,
+    /// have closed fully. Measured on case 6 with the learned P1 model: a depart that STOMP
+    /// bent from T2 on (towards the carry posture) swept the gripper 4 cm/s sideways while the
+    /// fingers were still closing, and 977 of 1000 rollouts knocked the part.
+    pub fn depart_after_t2_s(&self, timing: &Timing) -> f64 {
+        let grasp_s = timing.t2_s - timing.t1_s;
+        let closing_m = GRIPPER_FULL_OPENING_M - self.scenario.part.kind.width_at_grasp_m();
+        let closing_after_t2_s = grasp_s * (GRIPPER_FULL_OPENING_M / closing_m - 1.0);
+        self.scenario.hold_s().max(closing_after_t2_s)
+    }
+
+    /// `x` with T and T2 stretched by `factor` and T1 moved with T2 (the closing time kept):
+    /// the same path in normalised time, travelled `factor` times slower.
+    fn stretched(&self, x: &[f64], factor: f64) -> Vec<f64> {
+        let l = &self.layout;
+        let mut y = x.to_vec();
+        let grasp_s = x[l.t2()] - x[l.t1()];
+        y[l.duration()] = (x[l.duration()] * factor).min(self.bounds.duration_s[1]);
+        y[l.t2()] = x[l.t2()] * y[l.duration()] / x[l.duration()];
+        y[l.t1()] = y[l.t2()] - grasp_s;
+        y
+    }
+
     /// Where T, T1, T2, S_g and each DOF's coefficients sit in the decision vector.
     pub fn layout(&self) -> &DecisionLayout {
         &self.layout
@@ -686,6 +721,7 @@ impl PlanningProblem {
             attempts,
             refined_samples: 0,
             seed_collisions: Vec::new(),
+            seed_stretch: None,
             group_violations: program.group_violations(&best),
             solve_time_s: started.elapsed().as_secs_f64(),
             trajectory: Some(PolynomialTrajectory::from_decision(&self.layout, &best)),
@@ -786,8 +822,28 @@ impl PlanningProblem {
         };
         for stage in Stage::SEQUENCE.into_iter().take(last.number().min(4)) {
             let name = format!("{stage:?}");
-            let (record, next) =
+            let (mut record, mut next) =
                 self.solve_groups(stage.number(), &name, self.groups.stage(stage), &x);
+            if stage == Stage::BasePath {
+                for factor in STAGE1_SEED_STRETCH {
+                    if record.converged {
+                        break;
+                    }
+                    let seed = self.stretched(&x, factor);
+                    let (retry, result) =
+                        self.solve_groups(stage.number(), &name, self.groups.stage(stage), &seed);
+                    let mut attempts = std::mem::take(&mut record.attempts);
+                    attempts.extend(retry.attempts.iter().cloned());
+                    let solve_time_s = record.solve_time_s + retry.solve_time_s;
+                    record = StageRecord {
+                        attempts,
+                        solve_time_s,
+                        seed_stretch: Some(factor),
+                        ..retry
+                    };
+                    next = result;
+                }
+            }
             let ok = record.converged;
             stages.push(record);
             x = next;
@@ -1154,8 +1210,11 @@ impl PlanningProblem {
     /// judges the arm at its timesteps only, so the spliced trajectory must pass the
     /// independent check to be kept; when it does not, STOMP runs once more at twice the
     /// timestep density with three times the iteration limit ([`STOMP_DENSITY_RETRIES`]; deep
-    /// self-collisions left by the polynomial need more than 200 iterations, measured on case 1). A spliced trajectory that never passes is
-    /// replaced by the polynomial alone, and the STOMP record says so.
+    /// self-collisions left by the polynomial need more than 200 iterations, measured on case
+    /// 1), and then once more so with the depart ending at rest in the start's arm posture
+    /// (the polynomial's arm at T can be folded into the base, and STOMP never moves its end
+    /// timesteps). A spliced trajectory that never passes is replaced by the polynomial alone,
+    /// and the STOMP record says so.
     pub fn refine_after_stages(
         &self,
         polynomial: &PolynomialTrajectory,
@@ -1169,19 +1228,22 @@ impl PlanningProblem {
         let problem = self.stomp_problem();
         let mut spec = spec.clone();
         let mut notes = Vec::new();
+        let carry: [f64; 6] = std::array::from_fn(|j| self.start[3 + j]);
         let mut attempt = 0;
         loop {
-            if attempt > 0 {
+            if attempt == 1 {
                 spec.stomp_nodes_per_s *= 2.0;
                 spec.stomp_nodes_range = spec.stomp_nodes_range.map(|n| 2 * n);
                 spec.stomp_settings.max_iterations *= 3;
             }
+            let depart_end = (attempt > STOMP_DENSITY_RETRIES).then_some(carry);
             match refine_free_segments(
                 polynomial,
                 &problem,
                 &spec,
                 self.scenario.lead_s(),
-                self.scenario.hold_s(),
+                self.depart_after_t2_s(&polynomial.timing),
+                depart_end,
             ) {
                 Ok((spliced, segments)) => {
                     let check = self.check(&spliced);
@@ -1196,10 +1258,15 @@ impl PlanningProblem {
                         return (spliced, Some(run));
                     }
                     notes.push(format!(
-                        "at {} timesteps/s and {} iterations the spliced trajectory failed the \
-                         independent check ({})",
+                        "at {} timesteps/s and {} iterations{} the spliced trajectory failed \
+                         the independent check ({})",
                         spec.stomp_nodes_per_s,
                         spec.stomp_settings.max_iterations,
+                        if depart_end.is_some() {
+                            ", the depart ending in the start's arm posture,"
+                        } else {
+                            ""
+                        },
                         check
                             .groups
                             .iter()
@@ -1208,7 +1275,7 @@ impl PlanningProblem {
                             .collect::<Vec<_>>()
                             .join(", ")
                     ));
-                    if attempt == STOMP_DENSITY_RETRIES {
+                    if attempt == STOMP_DENSITY_RETRIES + 1 {
                         notes.push("the polynomial is kept".into());
                         let run = StompRun {
                             segments,
@@ -1919,6 +1986,42 @@ mod tests {
     use super::*;
     use crate::probability::LogisticStandIn;
     use crate::scenario::UncertaintySpec;
+
+    /// Stage 1's stretched seed is the same path travelled `factor` times slower, with the
+    /// closing time T2 - T1 kept.
+    #[test]
+    fn a_stretched_seed_keeps_the_path_and_the_closing_time() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../assets/scenarios/case1.toml"
+        );
+        let scenario = Scenario::from_file(std::path::Path::new(path)).unwrap();
+        let kinematics = Kinematics::for_scenario(&scenario.robot).unwrap();
+        let model = Arc::new(LogisticStandIn::for_uncertainty(&scenario.uncertainty));
+        let problem = PlanningProblem::new(scenario, kinematics, model).unwrap();
+        let x = problem.initial_seed().unwrap();
+        let factor = 1.5;
+        let y = problem.stretched(&x, factor);
+        let (a, b) = (
+            PolynomialTrajectory::from_decision(problem.layout(), &x),
+            PolynomialTrajectory::from_decision(problem.layout(), &y),
+        );
+        let (ta, tb) = (a.timing, b.timing);
+        assert!((tb.duration_s - factor * ta.duration_s).abs() < 1e-12);
+        assert!((tb.t2_s - factor * ta.t2_s).abs() < 1e-12);
+        assert!(((tb.t2_s - tb.t1_s) - (ta.t2_s - ta.t1_s)).abs() < 1e-12);
+        for k in 0..=20 {
+            let t = ta.duration_s * k as f64 / 20.0;
+            let ((qa, qda), (qb, qdb)) = (a.state(t), b.state(factor * t));
+            for i in 0..DOF {
+                assert!((qa[i] - qb[i]).abs() < 1e-9, "DOF {i} at {t} s");
+                assert!(
+                    (qda[i] - factor * qdb[i]).abs() < 1e-9,
+                    "rate of DOF {i} at {t} s"
+                );
+            }
+        }
+    }
 
     /// The S_g bound excludes only speeds where no S_c reaches gamma, and keeps the best one
     /// that does (the stand-in falls monotonically with S_g).

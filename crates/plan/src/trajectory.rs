@@ -222,9 +222,34 @@ impl SplicedTrajectory {
         polynomial: &PolynomialTrajectory,
         start_s: f64,
         end_s: f64,
-        mut positions: Vec<[f64; 6]>,
+        positions: Vec<[f64; 6]>,
     ) -> ArmNodes {
         let ends = [start_s, end_s].map(|t| arm_state_and_acceleration(polynomial, t));
+        Self::nodes_between(ends, start_s, end_s, positions)
+    }
+
+    /// Nodes on [start_s, end_s] through `positions` from the polynomial's exact arm state at
+    /// start_s to rest in `end` at end_s.
+    pub fn nodes_joining_to_rest(
+        polynomial: &PolynomialTrajectory,
+        start_s: f64,
+        end_s: f64,
+        positions: Vec<[f64; 6]>,
+        end: [f64; 6],
+    ) -> ArmNodes {
+        let ends = [
+            arm_state_and_acceleration(polynomial, start_s),
+            (end, [0.0; 6], [0.0; 6]),
+        ];
+        Self::nodes_between(ends, start_s, end_s, positions)
+    }
+
+    fn nodes_between(
+        ends: [([f64; 6], [f64; 6], [f64; 6]); 2],
+        start_s: f64,
+        end_s: f64,
+        mut positions: Vec<[f64; 6]>,
+    ) -> ArmNodes {
         let n = positions.len();
         positions[0] = ends[0].0;
         positions[n - 1] = ends[1].0;
@@ -368,6 +393,45 @@ mod tests {
             (3..DOF).any(|i| (q[i] - qp[i]).abs() > 1e-3),
             "refined after the hold"
         );
+    }
+
+    /// A depart sent to a carry posture: the polynomial's state at T2 bit for bit, continuous
+    /// after it, and at rest exactly in the posture at T; the base untouched.
+    #[test]
+    fn a_depart_to_rest_ends_in_its_posture_and_joins_at_t2() {
+        let p = polynomial();
+        let t = p.timing;
+        let carry = [0.1, -1.2, 1.6, -0.4, 1.57, 0.0];
+        let (_, arm) = SplicedTrajectory::sample_segment(&p, t.t2_s, t.duration_s, 12);
+        let s = SplicedTrajectory {
+            approach: None,
+            depart: Some(SplicedTrajectory::nodes_joining_to_rest(
+                &p,
+                t.t2_s,
+                t.duration_s,
+                arm,
+                carry,
+            )),
+            polynomial: p.clone(),
+        };
+        assert_eq!(JointTrajectory::state(&s, t.t2_s), p.state(t.t2_s));
+        let (q, qd) = JointTrajectory::state(&s, t.duration_s);
+        let (qp, _) = p.state(t.duration_s);
+        assert_eq!(q[..3], qp[..3]);
+        for j in 0..6 {
+            assert!(
+                (q[3 + j] - carry[j]).abs() < 1e-12,
+                "joint {j}: {}",
+                q[3 + j]
+            );
+            assert!(qd[3 + j].abs() < 1e-12, "rate of joint {j}: {}", qd[3 + j]);
+        }
+        let (q, qd) = JointTrajectory::state(&s, t.t2_s + 1e-7);
+        let (qb, qdb) = p.state(t.t2_s);
+        for i in 3..DOF {
+            assert!((q[i] - qb[i]).abs() < 1e-6, "position of DOF {i}");
+            assert!((qd[i] - qdb[i]).abs() < 1e-5, "rate of DOF {i}");
+        }
     }
 
     #[test]

@@ -42,8 +42,12 @@ pub enum PalmMotion {
 
 impl PalmMotion {
     /// A sampled motion, checked: at least two samples, finite, strictly increasing times, finite
-    /// poses with unit quaternions.
-    pub fn sampled(times_s: Vec<f64>, poses: Vec<Pose>) -> Result<Self, SimError> {
+    /// poses with unit quaternions. Each quaternion is taken with the sign nearer its
+    /// predecessor: q and -q are one rotation, but a palm pose whose sign flips between steps
+    /// reads as a full turn in one step to the kinematic body (measured: a plan's TCP
+    /// orientations converted from rotation matrices flip sign where the matrix's diagonal
+    /// vanishes, as at a part yaw of pi/2, and 97% of its verification rollouts knocked the part).
+    pub fn sampled(times_s: Vec<f64>, mut poses: Vec<Pose>) -> Result<Self, SimError> {
         if times_s.len() < 2 || times_s.len() != poses.len() {
             return Err(SimError::Invalid {
                 field: "times_s",
@@ -68,6 +72,11 @@ impl PalmMotion {
                 field: "poses",
                 reason: format!("pose {i} is not finite or its rotation is not a unit quaternion"),
             });
+        }
+        for i in 1..poses.len() {
+            if poses[i].rotation.dot(poses[i - 1].rotation) < 0.0 {
+                poses[i].rotation = -poses[i].rotation;
+            }
         }
         Ok(Self::Sampled { times_s, poses })
     }

@@ -153,6 +153,8 @@ fn replayed_straight_drive_gives_the_constant_approach_labels() {
         ("case1.toml", 0.3, 0.1, near),
         ("case1.toml", 0.1, 0.1, near),
         ("case2.toml", 0.3, 0.1, near),
+        // Part yaw pi/2: the replay lives in the part's frame, whatever the part's yaw.
+        ("case6.toml", 0.1, 0.1, near),
         ("case3.toml", 0.2, 0.1, [-24.0, 0.0, 10.0]),
     ] {
         let (differ, labels) = differing(file, sg, sc, dx_mm);
