@@ -349,7 +349,7 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
         })
         .collect::<Result<_>>()?;
 
-    // 3. The planning runs, each resumable, each in a worker process, two at a time.
+    // 3. The planning runs, each resumable, each in a worker process, one per core at a time.
     let bar = ProgressBar::new(runs.len() as u64);
     bar.set_style(
         ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} plans {msg}")
@@ -532,8 +532,6 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
     Ok(())
 }
 
-/// Plans, verifies and records one run, or reuses its result file when its inputs are
-/// unchanged.
 /// A run's scenario and the hash of everything its result depends on.
 struct RunKey {
     scenario: Scenario,
@@ -620,6 +618,8 @@ fn run_in_worker(
     })
 }
 
+/// Plans, verifies and records one run (in the worker process), or reuses its result file
+/// when its inputs are unchanged.
 fn run_one(
     spec: &RunSpec,
     sg_max_mps: Option<f64>,

@@ -103,8 +103,8 @@ impl SuccessProbability for LearnedSurface {
         self.description.clone()
     }
 
-    /// Below the grid's slowest S_g rho is held (above, conservative); faster than its fastest
-    /// S_g and outside its S_c range the surface would be an extrapolation.
+    /// Every S_g up to the grid's fastest (below its slowest, `evaluate` holds rho, which is
+    /// conservative) and the grid's S_c range: beyond them the surface would extrapolate.
     fn trusted_ranges_mps(&self) -> Option<TrustedRanges> {
         let (sg, sc) = self.surface.domain();
         Some(TrustedRanges {

@@ -173,10 +173,10 @@ pub struct StageRecord {
     /// what the collision rows ask of the stage before it starts.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub seed_collisions: Vec<CollisionRun>,
-    /// Stage 1 only: the factor its seed's durations were stretched by when the seed itself
-    /// failed (see [`STAGE1_SEED_STRETCH`]); the attempts of every try are in `attempts`.
+    /// Stage 1 only: the seed its result came from when the first seed failed (see
+    /// [`Stage1Retry`]); the attempts of every try are in `attempts`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub seed_stretch: Option<f64>,
+    pub seed_retry: Option<Stage1Retry>,
     /// Largest row violation of each of this stage's groups at the stage's result.
     pub group_violations: Vec<(String, f64)>,
     pub solve_time_s: f64,
@@ -283,6 +283,23 @@ const STOMP_DENSITY_RETRIES: usize = 1;
 /// model's grid: iteration limit at T = 120 s, then SLSQP `Failure`).
 pub const STAGE1_SEED_STRETCH: [f64; 2] = [1.5, 2.5];
 
+/// The last stage-1 retry rebuilds the first seed with S_g at most this. The seed's arm
+/// carries the twist (S_g n_g, 0) at the grasp, and where rho clears gamma up to the grid's
+/// fastest speed the seed took S_g = 1.2 m/s, whose arm rates stage 1 could not repair
+/// (measured: case 4 at low sigma, `slsqp: Failure` after Ipopt at T = 120 s, also from the
+/// stretched seeds). 0.3 m/s is about the paper's S_g at medium sigma (0.26-0.42).
+pub const STAGE1_SEED_SG_CAP_MPS: f64 = 0.3;
+
+/// A seed stage 1 retries from when the first seed fails.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Stage1Retry {
+    /// The first seed stretched in time by this factor ([`STAGE1_SEED_STRETCH`]).
+    Stretched(f64),
+    /// The first seed rebuilt with S_g at most this (m/s; [`STAGE1_SEED_SG_CAP_MPS`]).
+    SlowerGrasp(f64),
+}
+
 /// Grid rate (Hz) of the collision scan that ranks arm seeds.
 const SEED_SCAN_RATE_HZ: f64 = 20.0;
 
@@ -353,9 +370,8 @@ fn within_trusted_ranges(
 
 impl PlanningProblem {
     /// The best rho any admissible (S_g, S_c) of the scenario gives: a gamma above it is
-    /// infeasible.
-    /// Only speeds where the probability is backed by data count (`NEG_INFINITY` when there
-    /// are none).
+    /// infeasible. Only speeds where the probability is backed by data count
+    /// (`NEG_INFINITY` when there are none).
     pub fn best_reachable_rho(scenario: &Scenario, probability: &dyn SuccessProbability) -> f64 {
         trusted_speed_ranges(&scenario.limits, probability).map_or(f64::NEG_INFINITY, |(sg, sc)| {
             probability.best_probability(sg, sc)
@@ -603,9 +619,9 @@ impl PlanningProblem {
 
     /// How long after T2 the arm stays the polynomial's before STOMP's depart segment starts:
     /// the hold (`limits.hold_s`), and at least until the fingers, which touch the part at T2,
-    /// have closed fully. Measured on case 6 with the learned P1 model: a depart that STOMP
-    /// bent from T2 on (towards the carry posture) swept the gripper 4 cm/s sideways while the
-    /// fingers were still closing, and 977 of 1000 rollouts knocked the part.
+    /// have closed fully. The simulator that labelled the model keeps the gripper on its
+    /// approach through that time; a depart bent by STOMP from T2 on (towards the carry
+    /// posture, say) could pull it sideways with the part not yet held.
     pub fn depart_after_t2_s(&self, timing: &Timing) -> f64 {
         let grasp_s = timing.t2_s - timing.t1_s;
         let closing_m = GRIPPER_FULL_OPENING_M - self.scenario.part.kind.width_at_grasp_m();
@@ -721,7 +737,7 @@ impl PlanningProblem {
             attempts,
             refined_samples: 0,
             seed_collisions: Vec::new(),
-            seed_stretch: None,
+            seed_retry: None,
             group_violations: program.group_violations(&best),
             solve_time_s: started.elapsed().as_secs_f64(),
             trajectory: Some(PolynomialTrajectory::from_decision(&self.layout, &best)),
@@ -825,11 +841,18 @@ impl PlanningProblem {
             let (mut record, mut next) =
                 self.solve_groups(stage.number(), &name, self.groups.stage(stage), &x);
             if stage == Stage::BasePath {
-                for factor in STAGE1_SEED_STRETCH {
+                let retries = STAGE1_SEED_STRETCH
+                    .map(Stage1Retry::Stretched)
+                    .into_iter()
+                    .chain([Stage1Retry::SlowerGrasp(STAGE1_SEED_SG_CAP_MPS)]);
+                for retry_seed in retries {
                     if record.converged {
                         break;
                     }
-                    let seed = self.stretched(&x, factor);
+                    let seed = match retry_seed {
+                        Stage1Retry::Stretched(factor) => self.stretched(&x, factor),
+                        Stage1Retry::SlowerGrasp(cap) => self.initial_seed_with(Some(cap))?,
+                    };
                     let (retry, result) =
                         self.solve_groups(stage.number(), &name, self.groups.stage(stage), &seed);
                     let mut attempts = std::mem::take(&mut record.attempts);
@@ -838,7 +861,7 @@ impl PlanningProblem {
                     record = StageRecord {
                         attempts,
                         solve_time_s,
-                        seed_stretch: Some(factor),
+                        seed_retry: Some(retry_seed),
                         ..retry
                     };
                     next = result;
@@ -1435,6 +1458,11 @@ impl PlanningProblem {
     /// (S_g n_g, 0) there, times from the speed limits. Fails with `Infeasible` when no base
     /// pose around the part lets IK reach the grasp pose collision-free.
     pub fn initial_seed(&self) -> Result<Vec<f64>, PlanError> {
+        self.initial_seed_with(None)
+    }
+
+    /// [`Self::initial_seed`] with the seed's S_g at most `sg_cap_mps`.
+    fn initial_seed_with(&self, sg_cap_mps: Option<f64>) -> Result<Vec<f64>, PlanError> {
         let sc = &self.scenario;
         let start_xy = sc.start.base_xy_m;
         let goal_xy = sc.goal.base_xy_m;
@@ -1501,7 +1529,7 @@ impl PlanningProblem {
             };
             return Ok(self
                 .layout
-                .from_paper(&self.assemble_seed(base, tau_g, &qa, &end)));
+                .from_paper(&self.assemble_seed(base, tau_g, &qa, &end, sg_cap_mps)));
         }
         Err(PlanError::Infeasible(format!(
             "part out of reach: no base pose 0.45-0.85 m around the grasp point {:.3?} lets the arm reach the grasp pose inside the grasping area without collision",
@@ -1615,6 +1643,7 @@ impl PlanningProblem {
         tau_g: f64,
         q_grasp: &[f64; DOF],
         arm_end: &[f64; DOF],
+        sg_cap_mps: Option<f64>,
     ) -> Vec<f64> {
         // Seeds are built as the paper's polynomials; `initial_seed` converts them.
         let l = &DecisionLayout::default();
@@ -1647,7 +1676,9 @@ impl PlanningProblem {
         let [dmin, dmax] = sc.grasp_duration_range_s();
         let grasp_duration = 0.5 * (dmin + dmax).min(2.0 * dmin);
         let closing = GRIPPER_FULL_OPENING_M - sc.part.kind.width_at_grasp_m();
-        let sg = self.seed_gripper_speed(closing / grasp_duration);
+        let sg = self
+            .seed_gripper_speed(closing / grasp_duration)
+            .min(sg_cap_mps.unwrap_or(f64::INFINITY));
 
         // Arm: the joint rates at the grasp that give the TCP twist (S_g n_g, 0).
         let state_at = |big_t: f64| {

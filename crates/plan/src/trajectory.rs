@@ -171,10 +171,11 @@ impl ArmNodes {
 }
 
 /// The plan after STOMP: the polynomial everywhere except the arm on the free segments
-/// [0, T1] (approach) and [T2 + t_hold, T] (depart; t_hold = 0 without hold rows), where refined
-/// nodes replace it. The base, the whole grasp interval [T1, T2], the hold and the states at 0,
-/// T1, T2 and T are the polynomial's, so the grasp, the probability guarantee, the start and the
-/// goal are untouched.
+/// [0, T1] (approach) and [T2 + t_after, T] (depart; t_after covers the hold and the fingers'
+/// closing), where refined nodes replace it. The base, the whole grasp interval [T1, T2], the
+/// time after it and the states at 0, T1 and T2 are the polynomial's, so the grasp, the
+/// probability guarantee and the start are untouched; the arm's state at T is too, unless the
+/// depart ends at rest in a carry posture, which the goal's rows (base pose, zero rates) allow.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SplicedTrajectory {
     pub polynomial: PolynomialTrajectory,
