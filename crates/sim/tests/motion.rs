@@ -6,11 +6,10 @@ use sim::{
     SimParams,
 };
 
-#[test]
-fn a_sampled_copy_of_the_constant_approach_gives_the_same_labels() {
+/// P1's simulator and its built-in constant approach at `sg`.
+fn p1_constant_approach(sg: f64) -> (GraspSimulator, PalmMotion) {
     let sim = GraspSimulator::builtin(BuiltinPart::P1, SimParams::default()).unwrap();
     let p = *sim.params();
-    let (sg, sc) = (0.3, 0.1);
     let strategy = GraspStrategy::builtin(BuiltinPart::P1);
     let constant = PalmMotion::ConstantApproach {
         grasp_pose: strategy.tcp_pose_p(),
@@ -20,6 +19,13 @@ fn a_sampled_copy_of_the_constant_approach_gives_the_same_labels() {
         lift_speed_mps: p.lift_speed_mps as f32,
         lift_duration_s: p.lift_duration_s as f32,
     };
+    (sim, constant)
+}
+
+#[test]
+fn a_sampled_copy_of_the_constant_approach_gives_the_same_labels() {
+    let (sg, sc) = (0.3, 0.1);
+    let (sim, constant) = p1_constant_approach(sg);
     // 2 ms samples from 1 s before T2 to the end of the hold.
     let times: Vec<f64> = (0..=575).map(|i| -1.0 + 0.002 * i as f64).collect();
     let poses = times.iter().map(|t| constant.tcp_pose(*t)).collect();
@@ -44,18 +50,8 @@ fn a_sampled_copy_of_the_constant_approach_gives_the_same_labels() {
 /// with consistent signs, and its interpolated poses never flip.
 #[test]
 fn quaternion_signs_of_the_samples_do_not_change_the_replay() {
-    let sim = GraspSimulator::builtin(BuiltinPart::P1, SimParams::default()).unwrap();
-    let p = *sim.params();
     let (sg, sc) = (0.1, 0.1);
-    let strategy = GraspStrategy::builtin(BuiltinPart::P1);
-    let constant = PalmMotion::ConstantApproach {
-        grasp_pose: strategy.tcp_pose_p(),
-        approach: strategy.approach(),
-        speed_mps: sg as f32,
-        hold_advance_m: strategy.hold_advance_m.map(|d| d as f32),
-        lift_speed_mps: p.lift_speed_mps as f32,
-        lift_duration_s: p.lift_duration_s as f32,
-    };
+    let (sim, constant) = p1_constant_approach(sg);
     let times: Vec<f64> = (0..=115).map(|i| -1.0 + 0.01 * i as f64).collect();
     let poses: Vec<_> = times.iter().map(|t| constant.tcp_pose(*t)).collect();
     let flipped = poses
