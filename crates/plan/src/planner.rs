@@ -446,7 +446,7 @@ impl PlanningProblem {
             }
             Err(e) => return Err(PlanError::Robot(e.to_string())),
         };
-        let closing = GRIPPER_FULL_OPENING_M - scenario.part.kind.width_at_grasp_m();
+        let closing = scenario.closing_distance_m();
         let g = &scenario.goal;
         // The grasp twist rows of [T1, T2]; the hold after T2 imposes the same rows.
         let grasp_twist = GraspVelocity::new(
@@ -624,7 +624,7 @@ impl PlanningProblem {
     /// posture, say) could pull it sideways with the part not yet held.
     pub fn depart_after_t2_s(&self, timing: &Timing) -> f64 {
         let grasp_s = timing.t2_s - timing.t1_s;
-        let closing_m = GRIPPER_FULL_OPENING_M - self.scenario.part.kind.width_at_grasp_m();
+        let closing_m = self.scenario.closing_distance_m();
         let closing_after_t2_s = grasp_s * (GRIPPER_FULL_OPENING_M / closing_m - 1.0);
         self.scenario.hold_s().max(closing_after_t2_s)
     }
@@ -781,13 +781,17 @@ impl PlanningProblem {
     /// The plain sequence and, when it gives no plan, the arm re-seeded one (which tries the
     /// grasp window with `grasp_window_fallback`, with the depart posture too: flat case 3
     /// planned only there, crate README "The depart posture").
+    ///
+    /// Both sequences start with the same stage 1 from the same seed (the re-seed comes after
+    /// it), so it is solved once and the second reuses its record and result.
     fn solve_sequential_once(&self) -> Result<PlanOutcome, PlanError> {
         let started = Instant::now();
-        let first = self.sequence(Stage::Collision, false, false)?;
+        let stage1 = self.base_path_stage()?;
+        let first = self.sequence(Stage::Collision, false, false, stage1.clone(), started)?;
         if first.succeeded {
             return Ok(first);
         }
-        let mut second = self.sequence(Stage::Collision, true, true)?;
+        let mut second = self.sequence(Stage::Collision, true, true, stage1, started)?;
         second.retried_stages = first.stages;
         second.solve_time_s = started.elapsed().as_secs_f64();
         Ok(second)
@@ -816,65 +820,86 @@ impl PlanningProblem {
         last: Stage,
         reseed_arm: bool,
     ) -> Result<PlanOutcome, PlanError> {
-        self.sequence(last, reseed_arm, true)
+        let started = Instant::now();
+        let stage1 = self.base_path_stage()?;
+        self.sequence(last, reseed_arm, true, stage1, started)
     }
 
-    /// One sequence; `last_resort` says whether no retry follows it, which a
-    /// `grasp_window_fallback` stage 5 needs before it tries the window.
+    /// Stage 1 from the first seed, with its retries from other seeds when it fails
+    /// ([`Stage1Retry`]): the stage's record and its result.
+    fn base_path_stage(&self) -> Result<(StageRecord, Vec<f64>), PlanError> {
+        let x = self.initial_seed()?;
+        let stage = Stage::BasePath;
+        let name = format!("{stage:?}");
+        let (mut record, mut next) =
+            self.solve_groups(stage.number(), &name, self.groups.stage(stage), &x);
+        let retries = STAGE1_SEED_STRETCH
+            .map(Stage1Retry::Stretched)
+            .into_iter()
+            .chain([Stage1Retry::SlowerGrasp(STAGE1_SEED_SG_CAP_MPS)]);
+        for retry_seed in retries {
+            if record.converged {
+                break;
+            }
+            let seed = match retry_seed {
+                Stage1Retry::Stretched(factor) => self.stretched(&x, factor),
+                Stage1Retry::SlowerGrasp(cap) => self.initial_seed_with(Some(cap))?,
+            };
+            let (retry, result) =
+                self.solve_groups(stage.number(), &name, self.groups.stage(stage), &seed);
+            let mut attempts = std::mem::take(&mut record.attempts);
+            attempts.extend(retry.attempts.iter().cloned());
+            let solve_time_s = record.solve_time_s + retry.solve_time_s;
+            record = StageRecord {
+                attempts,
+                solve_time_s,
+                seed_retry: Some(retry_seed),
+                ..retry
+            };
+            next = result;
+        }
+        Ok((record, next))
+    }
+
+    /// One sequence from stage 1's record and result (`stage1`, [`Self::base_path_stage`]);
+    /// `last_resort` says whether no retry follows it, which a `grasp_window_fallback` stage 5
+    /// needs before it tries the window. `started` times the whole solve.
     fn sequence(
         &self,
         last: Stage,
         reseed_arm: bool,
         last_resort: bool,
+        stage1: (StageRecord, Vec<f64>),
+        started: Instant,
     ) -> Result<PlanOutcome, PlanError> {
-        let started = Instant::now();
-        let mut x = self.initial_seed()?;
-        let mut stages = Vec::new();
         let method = match (reseed_arm, self.groups.depart_posture.is_some()) {
             (false, false) => "sequential",
             (true, false) => "sequential_arm_reseeded",
             (false, true) => "sequential_depart_posture",
             (true, true) => "sequential_arm_reseeded_depart_posture",
         };
-        for stage in Stage::SEQUENCE.into_iter().take(last.number().min(4)) {
-            let name = format!("{stage:?}");
-            let (mut record, mut next) =
-                self.solve_groups(stage.number(), &name, self.groups.stage(stage), &x);
-            if stage == Stage::BasePath {
-                let retries = STAGE1_SEED_STRETCH
-                    .map(Stage1Retry::Stretched)
-                    .into_iter()
-                    .chain([Stage1Retry::SlowerGrasp(STAGE1_SEED_SG_CAP_MPS)]);
-                for retry_seed in retries {
-                    if record.converged {
-                        break;
-                    }
-                    let seed = match retry_seed {
-                        Stage1Retry::Stretched(factor) => self.stretched(&x, factor),
-                        Stage1Retry::SlowerGrasp(cap) => self.initial_seed_with(Some(cap))?,
-                    };
-                    let (retry, result) =
-                        self.solve_groups(stage.number(), &name, self.groups.stage(stage), &seed);
-                    let mut attempts = std::mem::take(&mut record.attempts);
-                    attempts.extend(retry.attempts.iter().cloned());
-                    let solve_time_s = record.solve_time_s + retry.solve_time_s;
-                    record = StageRecord {
-                        attempts,
-                        solve_time_s,
-                        seed_retry: Some(retry_seed),
-                        ..retry
-                    };
-                    next = result;
-                }
+        let (record, mut x) = stage1;
+        let ok = record.converged;
+        let mut stages = vec![record];
+        if reseed_arm {
+            if let Some(reseeded) = self.reseed_arm(&x) {
+                x = reseeded;
             }
+        }
+        if !ok {
+            return Ok(self.finish(method, stages, &x, None, started));
+        }
+        for stage in Stage::SEQUENCE
+            .into_iter()
+            .take(last.number().min(4))
+            .skip(1)
+        {
+            let name = format!("{stage:?}");
+            let (record, next) =
+                self.solve_groups(stage.number(), &name, self.groups.stage(stage), &x);
             let ok = record.converged;
             stages.push(record);
             x = next;
-            if reseed_arm && stage == Stage::BasePath {
-                if let Some(reseeded) = self.reseed_arm(&x) {
-                    x = reseeded;
-                }
-            }
             if !ok {
                 return Ok(self.finish(method, stages, &x, None, started));
             }
@@ -1425,7 +1450,7 @@ impl PlanningProblem {
 
     pub fn metrics(&self, trajectory: &dyn JointTrajectory) -> PlanMetrics {
         let t = &trajectory.timing();
-        let closing = GRIPPER_FULL_OPENING_M - self.scenario.part.kind.width_at_grasp_m();
+        let closing = self.scenario.closing_distance_m();
         let grasp_time = t.t2_s - t.t1_s;
         let sc = if grasp_time > 0.0 {
             closing / grasp_time
@@ -1675,7 +1700,7 @@ impl PlanningProblem {
         let mut big_t = (max_speed_tau / (0.6 * sc.limits.base_speed_mps)).max(2.0);
         let [dmin, dmax] = sc.grasp_duration_range_s();
         let grasp_duration = 0.5 * (dmin + dmax).min(2.0 * dmin);
-        let closing = GRIPPER_FULL_OPENING_M - sc.part.kind.width_at_grasp_m();
+        let closing = sc.closing_distance_m();
         let sg = self
             .seed_gripper_speed(closing / grasp_duration)
             .min(sg_cap_mps.unwrap_or(f64::INFINITY));

@@ -514,9 +514,15 @@ impl Scenario {
         Vector3::new(self.part.yaw_rad.cos(), self.part.yaw_rad.sin(), 0.0)
     }
 
+    /// How far the fingers close from fully open to the part's width at the grasp, 0.085 - w
+    /// (m): S_c = that / (T2 - T1).
+    pub fn closing_distance_m(&self) -> f64 {
+        GRIPPER_FULL_OPENING_M - self.part.kind.width_at_grasp_m()
+    }
+
     /// The admissible grasp duration T2 - T1 = (0.085 - w) / S_c over the S_c range.
     pub fn grasp_duration_range_s(&self) -> [f64; 2] {
-        let closing = GRIPPER_FULL_OPENING_M - self.part.kind.width_at_grasp_m();
+        let closing = self.closing_distance_m();
         [
             closing / self.limits.sc_range_mps[1],
             closing / self.limits.sc_range_mps[0],

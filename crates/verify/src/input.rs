@@ -6,7 +6,6 @@
 use std::path::Path;
 
 use plan::output::{TrajectoryFile, TrajectorySample, TRAJECTORY_FILE_VERSION};
-use plan::scenario::GRIPPER_FULL_OPENING_M;
 use plan::Scenario;
 
 use crate::error::{invalid, VerifyError};
@@ -152,7 +151,7 @@ impl PlannedGrasp {
                 "0.02 to 0.15 m/s (Robotiq 2F-85)",
             ));
         }
-        let closing_m = GRIPPER_FULL_OPENING_M - self.scenario.part.kind.width_at_grasp_m();
+        let closing_m = self.scenario.closing_distance_m();
         let implied = closing_m / (self.t2_s - self.t1_s);
         if (implied - self.sc_mps).abs() > 1e-6 * implied.max(1.0) {
             return Err(invalid(
