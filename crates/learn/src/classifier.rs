@@ -15,6 +15,7 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
+use crate::ball_proof::KernelTerm;
 use crate::offset::dist2;
 use crate::{LearnError, ScaledPoint};
 
@@ -324,7 +325,7 @@ impl DecisionFunction for SvmBoundary {
 impl SvmBoundary {
     /// f(p) and its gradient, as [`DecisionFunction::value_and_gradient`] computes them (the same
     /// loop, so the same bits), and each support vector's distance to p with its unweighted
-    /// kernel exp(-gamma |x_i - p|^2), which [`Self::positive_on_ball`] reuses instead of
+    /// kernel exp(-gamma |x_i - p|^2), which the ball proof (`ball_proof`) reuses instead of
     /// evaluating the exponential again.
     pub(crate) fn value_gradient_and_kernels(
         &self,
@@ -359,114 +360,6 @@ impl SvmBoundary {
         }
         (f, grad)
     }
-
-    /// Rigorous check that f > 0 on the whole ball of radius R = `radius` around `p`. `f`, `grad`
-    /// and `kernels` are what [`Self::value_gradient_and_kernels`] returned at `p`. `false` means
-    /// "not proven", not "fails".
-    ///
-    /// Two Taylor bounds along every ray p + s u, |u| = 1, s <= R, the sharper first:
-    /// - third order, f(p + s u) >= f - |grad f| R + min(lambda_min(H), 0) R^2 / 2 - L3 R^3 / 6,
-    ///   with H the Hessian at p and L3 = 3.91 gamma^1.5 sum |w_i| a bound of every directional
-    ///   third derivative (a kernel along a line is c exp(-gamma (a + s)^2), c <= 1, whose third
-    ///   derivative is at most gamma^1.5 max_y |(12 y - 8 y^3) exp(-y^2)| = 3.9036 gamma^1.5);
-    ///   lambda_min is bounded below by Gershgorin's discs and by -|H|_F, whichever is higher.
-    ///   With the wide kernels and large weights the learner picks (gamma 2-12, sum |w| ~ 5e4 on
-    ///   P1) the weights cancel in H, so this proves 2.4 x as many Monte-Carlo offsets as the
-    ///   second-order bound below, which sums them in absolute value.
-    /// - second order, f(p + u) >= f - |grad f| R - M R^2 / 2, M bounding the Hessian's norm over
-    ///   the ball per support vector; it proves points the first misses where R is large.
-    pub(crate) fn positive_on_ball(
-        &self,
-        p: &ScaledPoint,
-        radius: f64,
-        f: f64,
-        grad: &[f64; 3],
-        kernels: &[KernelTerm],
-    ) -> bool {
-        if f <= 0.0 {
-            return false;
-        }
-        let g = self.hyperparams.gamma;
-        let slack = f - crate::offset::norm(grad) * radius;
-        if slack <= 0.0 {
-            return false;
-        }
-        let half_r2 = 0.5 * radius * radius;
-        let abs_weights: f64 = self.weights.iter().map(|w| w.abs()).sum();
-        let third = 3.91 * g.powf(1.5) * abs_weights * radius.powi(3) / 6.0;
-        let lambda_min = self.hessian_lambda_min_bound(p, kernels);
-        if slack + lambda_min.min(0.0) * half_r2 - third > 0.0 {
-            return true;
-        }
-        // Hessian of exp(-g s), s = |d|^2, has norm 2 g e^{-t} max(1, |2t - 1|) with t = g s.
-        // That factor h(t) falls on [0, 1], rises on [1, 1.5], falls after: its maximum over an
-        // interval is at an end or at t = 1.5. Its exponentials follow from the kernel at p by
-        // exp(-g (r +- R)^2) = exp(-g r^2) exp(-+2 g r R) exp(-g R^2).
-        let shape = |t: f64| (2.0 * t - 1.0).abs().max(1.0);
-        let e_r2 = (-g * radius * radius).exp();
-        let mut m = 0.0;
-        for (term, w) in kernels.iter().zip(&self.weights) {
-            let r = term.distance;
-            let cross = (-2.0 * g * r * radius).exp();
-            let hi = g * (r + radius).powi(2);
-            let mut hmax = term.kernel * cross * e_r2 * shape(hi);
-            let lo = if r > radius {
-                let lo = g * (r - radius).powi(2);
-                // Far vectors: exp(2 g r R) would overflow where the product underflows.
-                let e_lo = if cross > f64::MIN_POSITIVE {
-                    term.kernel * e_r2 / cross
-                } else {
-                    (-lo).exp()
-                };
-                hmax = hmax.max(e_lo * shape(lo));
-                lo
-            } else {
-                hmax = hmax.max(1.0);
-                0.0
-            };
-            if lo < 1.5 && hi > 1.5 {
-                hmax = hmax.max(2.0 * (-1.5f64).exp());
-            }
-            m += 2.0 * g * w.abs() * hmax;
-        }
-        slack - m * half_r2 > 0.0
-    }
-
-    /// A lower bound of the smallest eigenvalue of f's Hessian at `p`,
-    /// H = sum_i w_i k_i (4 gamma^2 d_i d_i^T - 2 gamma I), d_i = x_i - p: the larger of
-    /// Gershgorin's bound and -|H|_F.
-    fn hessian_lambda_min_bound(&self, p: &ScaledPoint, kernels: &[KernelTerm]) -> f64 {
-        let g = self.hyperparams.gamma;
-        let mut h = [[0.0; 3]; 3];
-        for ((x, w), term) in self.support_vectors.iter().zip(&self.weights).zip(kernels) {
-            let k = w * term.kernel;
-            let d = [x[0] - p[0], x[1] - p[1], x[2] - p[2]];
-            for i in 0..3 {
-                for j in 0..3 {
-                    h[i][j] += k * 4.0 * g * g * d[i] * d[j];
-                }
-                h[i][i] -= k * 2.0 * g;
-            }
-        }
-        let frobenius = h.iter().flatten().map(|v| v * v).sum::<f64>().sqrt();
-        let gershgorin = (0..3)
-            .map(|i| {
-                h[i][i]
-                    - (0..3)
-                        .filter(|&j| j != i)
-                        .map(|j| h[i][j].abs())
-                        .sum::<f64>()
-            })
-            .fold(f64::INFINITY, f64::min);
-        gershgorin.max(-frobenius)
-    }
-}
-
-/// One support vector's distance to a query point and its unweighted kernel there.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct KernelTerm {
-    distance: f64,
-    kernel: f64,
 }
 
 #[cfg(test)]
@@ -521,85 +414,6 @@ mod tests {
                 ]
             })
             .collect()
-    }
-
-    /// Wide kernels with large, cancelling weights (the learner's usual fit on overlapping
-    /// labels: C = 1000, gamma 2): wherever the ball test claims f > 0 on a ball, no point of
-    /// the ball, sampled densely on its sphere and inside it, has f <= 0; and it proves most
-    /// points that are at least twice the radius deep by the first-order bound.
-    #[test]
-    fn ball_proof_is_rigorous_and_proves_most_deep_points() {
-        let mut rng = ChaCha8Rng::seed_from_u64(21);
-        let pts = uniform_points(&mut rng, 300);
-        // A slanted thin slab with 5% of the labels flipped, like overlapping rollout labels.
-        let labels: Vec<bool> = pts
-            .iter()
-            .map(|p| {
-                let inside =
-                    (p[0] - 0.3 * p[2]).powi(2) / 0.04 + p[1] * p[1] / 0.3 + p[2] * p[2] < 1.0;
-                inside != rng.gen_bool(0.05)
-            })
-            .collect();
-        let h = SvmHyperparams {
-            gamma: 2.0,
-            c: 1000.0,
-        };
-        let BoundaryClassifier::Svm(svm) = BoundaryClassifier::fit(&pts, &labels, h, 1e-3).unwrap()
-        else {
-            panic!("both labels present")
-        };
-        let abs_weights: f64 = svm.weights.iter().map(|w| w.abs()).sum();
-        eprintln!(
-            "{} support vectors, sum |w| {abs_weights:.0}",
-            svm.weights.len()
-        );
-        assert!(abs_weights > 1e4, "sum |w| {abs_weights}");
-        let mut kernels = Vec::new();
-        let (mut proven, mut deep) = (0, 0);
-        for radius in [0.005, 0.02, 0.06] {
-            for _ in 0..3000 {
-                let p = [
-                    rng.gen_range(-0.5..0.5),
-                    rng.gen_range(-0.8..0.8),
-                    rng.gen_range(-0.8..0.8),
-                ];
-                let (f, g) = svm.value_gradient_and_kernels(&p, &mut kernels);
-                assert_eq!((f, g), svm.value_and_gradient(&p));
-                let is_deep = f - 2.0 * crate::offset::norm(&g) * radius > 0.0;
-                deep += usize::from(is_deep);
-                if !svm.positive_on_ball(&p, radius, f, &g, &kernels) {
-                    continue;
-                }
-                proven += usize::from(is_deep);
-                for _ in 0..200 {
-                    let u = [
-                        rng.gen_range(-1.0f64..1.0),
-                        rng.gen_range(-1.0f64..1.0),
-                        rng.gen_range(-1.0f64..1.0),
-                    ];
-                    let n = crate::offset::norm(&u);
-                    let s = radius
-                        * if rng.gen_bool(0.5) {
-                            1.0
-                        } else {
-                            rng.gen_range(0.0..1.0)
-                        };
-                    let q = [
-                        p[0] + s * u[0] / n,
-                        p[1] + s * u[1] / n,
-                        p[2] + s * u[2] / n,
-                    ];
-                    assert!(
-                        svm.value(&q) > 0.0,
-                        "proven at {p:?} (R {radius}), f <= 0 at {q:?}"
-                    );
-                }
-            }
-        }
-        assert!(
-            proven as f64 >= 0.8 * deep as f64,
-            "{proven} of {deep} deep points proven"
-        );
     }
 
     /// Our support-vector evaluation must agree with linfa's own decision value.

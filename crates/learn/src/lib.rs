@@ -9,6 +9,7 @@
 //! rho_sigma(S_g, S_c) the planner constrains.
 
 mod active;
+mod ball_proof;
 mod classifier;
 mod depth;
 mod error;
