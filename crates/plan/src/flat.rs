@@ -156,6 +156,14 @@ fn base_column(offsets: [usize; 2], c: usize, i: usize) -> usize {
     }
 }
 
+/// One velocity control point of the base ([`FlatSpline::base_velocity_control_points`]).
+pub(crate) struct VelocityControlPoint {
+    /// d(x, y)/d tau (m per unit tau; divide by T for m/s).
+    pub(crate) value_per_tau: [f64; 2],
+    /// (column, d value_per_tau / d column).
+    pub(crate) partials: Vec<(usize, [f64; 2])>,
+}
+
 impl FlatSpline {
     /// Block sizes per DOF in the decision vector.
     pub fn block_sizes(&self) -> [usize; 9] {
@@ -189,6 +197,44 @@ impl FlatSpline {
                 (x[col], Some((col, 1.0)))
             }
         }
+    }
+
+    /// The base's velocity control points in tau, V_i = p (P_{i+1} - P_i) / (u_{i+p+1} - u_{i+1})
+    /// for i = 1..n-2 (V_0 = 0: the start at rest), each with its partials as (column,
+    /// [d V_x, d V_y] / d column). The velocity in tau is the B-spline of degree p - 1 on these
+    /// points, so at every instant it lies in their convex hull.
+    pub(crate) fn base_velocity_control_points(
+        &self,
+        x: &[f64],
+        offsets: [usize; 2],
+    ) -> Vec<VelocityControlPoint> {
+        let n = self.control_points;
+        (1..n - 1)
+            .map(|i| {
+                let scale = DEGREE as f64 / (knot(n, i + DEGREE + 1) - knot(n, i + 1));
+                let mut point = VelocityControlPoint {
+                    value_per_tau: [0.0; 2],
+                    partials: Vec::with_capacity(4),
+                };
+                for (index, sign) in [(i + 1, scale), (i, -scale)] {
+                    for c in 0..2 {
+                        let (value, term) = self.base_point(x, offsets, c, index);
+                        point.value_per_tau[c] += sign * value;
+                        if let Some((col, m)) = term {
+                            match point.partials.iter_mut().find(|(k, _)| *k == col) {
+                                Some((_, d)) => d[c] += sign * m,
+                                None => {
+                                    let mut d = [0.0; 2];
+                                    d[c] = sign * m;
+                                    point.partials.push((col, d));
+                                }
+                            }
+                        }
+                    }
+                }
+                point
+            })
+            .collect()
     }
 
     /// Base coordinate c at tau (orders 0..=4) with its terms.

@@ -73,6 +73,11 @@ pub struct GroupCatalogue {
     pub goal: Arc<dyn ConstraintGroup>,
     pub nonholonomic: Arc<dyn ConstraintGroup>,
     pub base_speed: Arc<dyn ConstraintGroup>,
+    /// The flat base's speed on its velocity control points, which replaces `base_speed` in
+    /// stage 5 (and so in the check, whose dense rows are the same). Stages 1-4 keep the
+    /// sampled rows: the hull from stage 1 on changed their iterates and lost flat plans
+    /// (crate README, "The base speed on the control points").
+    pub base_speed_hull: Option<Arc<dyn ConstraintGroup>>,
     pub grasp_area: Arc<dyn ConstraintGroup>,
     pub joint_limits: Arc<dyn ConstraintGroup>,
     pub joint_rates: Arc<dyn ConstraintGroup>,
@@ -95,10 +100,15 @@ pub struct GroupCatalogue {
 impl GroupCatalogue {
     /// The groups of one stage, in a fixed order.
     pub fn stage(&self, stage: Stage) -> Vec<Arc<dyn ConstraintGroup>> {
+        let n = stage.number();
+        let base_speed = match &self.base_speed_hull {
+            Some(hull) if n >= 5 => hull.clone(),
+            _ => self.base_speed.clone(),
+        };
         let mut g: Vec<Arc<dyn ConstraintGroup>> = vec![
             self.timing.clone(),
             self.nonholonomic.clone(),
-            self.base_speed.clone(),
+            base_speed,
             self.grasp_area.clone(),
             self.start.clone(),
             self.goal.clone(),
@@ -106,7 +116,6 @@ impl GroupCatalogue {
             self.joint_rates.clone(),
         ];
         g.extend(self.acceleration.clone());
-        let n = stage.number();
         if n <= 4 || self.depart_posture_stage5 {
             g.extend(self.depart_posture.clone());
         }
@@ -134,6 +143,11 @@ impl GroupCatalogue {
     /// Stage 5's groups but its collision rows (which the stage builds for its scope).
     fn collision_stage_base(&self) -> Vec<Arc<dyn ConstraintGroup>> {
         let mut g = self.stage(Stage::Uncertainty);
+        if let Some(hull) = &self.base_speed_hull {
+            for group in g.iter_mut().filter(|x| Arc::ptr_eq(x, &self.base_speed)) {
+                *group = hull.clone();
+            }
+        }
         if let Some(p) = self
             .depart_posture
             .as_ref()
@@ -496,6 +510,8 @@ impl PlanningProblem {
                 m,
                 layout,
             )),
+            base_speed_hull: ControlPointBaseSpeed::new(limits.base_speed_mps, layout)
+                .map(|hull| Arc::new(hull) as Arc<dyn ConstraintGroup>),
             grasp_area: Arc::new(SampledGroup::new(
                 GraspAreaMembership {
                     region: grasp_area.clone(),

@@ -585,6 +585,38 @@ fn control_point_limits_hold_the_whole_flat_arm() {
     assert!(tight.dense_violation(&trajectory, 1000.0) > tight.check_tolerance());
 }
 
+/// The flat base's speed on its velocity control points: exact Jacobian (through the start
+/// ray's d2, d3, the free control points and T), the hull's largest speed at or above the
+/// largest speed the 1 kHz grid finds (the convex hull property), and a limit at the hull's
+/// largest speed passes the check; the paper's polynomials get no such group.
+#[test]
+fn control_point_base_speed_bounds_the_flat_base_everywhere() {
+    use plan::parametrisation::PolynomialTrajectory;
+    assert!(ControlPointBaseSpeed::new(2.0, DecisionLayout::default()).is_none());
+    let l = flat_layout(12);
+    let group = ControlPointBaseSpeed::new(2.0, l).unwrap();
+    assert_eq!(group.num_rows(), 10);
+    assert_flat_jacobian(&group, &l, 62, 1e-8);
+    let mut rng = ChaCha8Rng::seed_from_u64(63);
+    for _ in 0..5 {
+        let x = random_flat_decision(&mut rng, &l);
+        let mut v = vec![0.0; group.num_rows()];
+        group.evaluate(&x, &mut v, None);
+        let hull_max_mps = v.iter().copied().fold(0.0, f64::max).sqrt();
+        let trajectory = PolynomialTrajectory::from_decision(&l, &x);
+        let dense_max_mps = SampledGroup::new(BaseSpeed { limit_mps: 0.0 }, &ALL_INTERVALS, 2, l)
+            .dense_violation(&trajectory, 1000.0)
+            .sqrt();
+        assert!(
+            dense_max_mps <= hull_max_mps * (1.0 + 1e-12) && dense_max_mps > 0.5 * hull_max_mps,
+            "dense {dense_max_mps} m/s, hull {hull_max_mps} m/s"
+        );
+        let at_hull = ControlPointBaseSpeed::new(hull_max_mps, l).unwrap();
+        // Zero but for rounding where the curve touches the hull (its end points).
+        assert!(at_hull.dense_violation(&trajectory, 1000.0) < 1e-12);
+    }
+}
+
 /// The grasp-velocity band lies below S_g along n_g (rho is imposed at S_g and falls with the
 /// gripper's speed) and is symmetric across n_g: the base driving straight moves the TCP by the
 /// base's velocity, so its rows are known in closed form.

@@ -486,6 +486,36 @@ fn flat_stages_keep_the_base_non_holonomic_on_a_dense_grid() {
     }
 }
 
+/// The flat base's speed is held on its velocity control points in stage 5 and in the check
+/// (every instant), at the samples in stages 1-4; the paper's polynomials keep the samples
+/// throughout.
+#[test]
+fn flat_stage_five_bounds_the_base_speed_on_its_control_points() {
+    let paper = problem(case(1)).unwrap();
+    assert!(paper.groups.base_speed_hull.is_none());
+    let mut s = case(1);
+    s.parametrisation.kind = plan::scenario::ParametrisationKind::Flat;
+    let p = problem(s).unwrap();
+    let hull = p.groups.base_speed_hull.clone().expect("a flat hull group");
+    let holds = |stage: Stage, group: &std::sync::Arc<dyn plan::groups::ConstraintGroup>| {
+        p.groups
+            .stage(stage)
+            .iter()
+            .any(|g| std::sync::Arc::ptr_eq(g, group))
+    };
+    for stage in [Stage::BasePath, Stage::GraspPose, Stage::Uncertainty] {
+        assert!(holds(stage, &p.groups.base_speed) && !holds(stage, &hull));
+    }
+    assert!(holds(Stage::Collision, &hull) && !holds(Stage::Collision, &p.groups.base_speed));
+    let speed_groups = p
+        .groups
+        .all()
+        .iter()
+        .filter(|g| g.name() == "base_speed")
+        .count();
+    assert_eq!(speed_groups, 1);
+}
+
 /// Stage 1 of flat case 1 with acceleration limits: it converges, the 1 kHz check (which
 /// differentiates the trajectory's velocities itself) finds the accelerations within their
 /// limits, and the limits cost time: T is longer than stage 1's without them.

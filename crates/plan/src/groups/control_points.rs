@@ -1,4 +1,5 @@
-//! Joint limits of the flat parametrisation's arm on its control points.
+//! Limits of the flat parametrisation on its control points: the arm's joint limits and the
+//! base's speed limit, both held at every instant rather than at the samples.
 //!
 //! A clamped B-spline lies inside the convex hull of its control points at every instant (the
 //! basis functions are non-negative and sum to one), so arm control points within the limits
@@ -9,8 +10,8 @@
 //! The bound is conservative by the control polygon's distance from the curve, which shrinks
 //! with the square of the knot spacing.
 
-use super::{ConstraintGroup, JointLimits, SampledGroup};
-use crate::parametrisation::{DecisionLayout, ALL_INTERVALS};
+use super::{BaseSpeed, ConstraintGroup, JointLimits, SampledGroup};
+use crate::parametrisation::{DecisionLayout, Parametrisation, ALL_INTERVALS};
 use crate::trajectory::JointTrajectory;
 
 /// lower_k <= P_ki <= upper_k for every arm joint k and control point i >= 2 (P0 = P1 = the
@@ -76,6 +77,95 @@ impl ConstraintGroup for ControlPointLimits {
         self.check.dense_violation(trajectory, rate_hz)
     }
     /// 1 mrad, the sampled group's tolerance beyond its (here zero) margin.
+    fn check_tolerance(&self) -> f64 {
+        self.check.check_tolerance()
+    }
+}
+
+/// |V_i|^2 / T^2 <= v_max^2 for every velocity control point V_i (in tau) of the flat base: the
+/// base velocity in m/s is the B-spline on the points V_i / T, so it stays in their convex hull
+/// and the speed within v_max at every instant. The sampled speed rows let flat case 1 (learned
+/// P1 model, session 9) overshoot between samples: stage 5 converged and the 1 kHz check found
+/// v^2 0.1045 m^2/s^2 above v_max^2 = 4 (2.026 m/s), beyond its 2% tolerance. The bound is
+/// exact when the base cruises straight at the limit (every V_i on it) and conservative where
+/// the path turns. The dense check is the sampled speed group's, independent of the hull.
+pub struct ControlPointBaseSpeed {
+    limit_mps: f64,
+    offsets: [usize; 2],
+    duration_column: usize,
+    layout: DecisionLayout,
+    check: SampledGroup<BaseSpeed>,
+}
+
+impl ControlPointBaseSpeed {
+    /// `None` for the paper's polynomials, which have no control points.
+    pub fn new(limit_mps: f64, layout: DecisionLayout) -> Option<Self> {
+        let Parametrisation::Flat(_) = layout.parametrisation() else {
+            return None;
+        };
+        Some(Self {
+            limit_mps,
+            offsets: [layout.coefficients(0).start, layout.coefficients(1).start],
+            duration_column: layout.duration(),
+            layout,
+            check: SampledGroup::new(BaseSpeed { limit_mps }, &ALL_INTERVALS, 2, layout),
+        })
+    }
+
+    fn spline(&self) -> crate::flat::FlatSpline {
+        match self.layout.parametrisation() {
+            Parametrisation::Flat(f) => f,
+            Parametrisation::Paper => unreachable!("built for the flat parametrisation only"),
+        }
+    }
+}
+
+impl ConstraintGroup for ControlPointBaseSpeed {
+    fn name(&self) -> &str {
+        "base_speed"
+    }
+    fn num_rows(&self) -> usize {
+        self.spline().control_points - 2
+    }
+    fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
+        lower.fill(f64::NEG_INFINITY);
+        upper.fill(self.limit_mps * self.limit_mps);
+    }
+    fn sparsity(&self) -> Vec<Vec<usize>> {
+        let x = vec![1.0; self.layout.len()];
+        self.spline()
+            .base_velocity_control_points(&x, self.offsets)
+            .iter()
+            .map(|v| {
+                let mut cols: Vec<usize> = v.partials.iter().map(|(c, _)| *c).collect();
+                cols.push(self.duration_column);
+                cols
+            })
+            .collect()
+    }
+    fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>) {
+        let n = x.len();
+        let big_t = x[self.duration_column];
+        let points = self.spline().base_velocity_control_points(x, self.offsets);
+        let mut jacobian = jacobian;
+        if let Some(j) = jacobian.as_deref_mut() {
+            j.fill(0.0);
+        }
+        for (r, v) in points.iter().enumerate() {
+            let [vx, vy] = v.value_per_tau;
+            let squared = vx * vx + vy * vy;
+            values[r] = squared / (big_t * big_t);
+            if let Some(j) = jacobian.as_deref_mut() {
+                for (c, [dx, dy]) in &v.partials {
+                    j[r * n + c] += 2.0 * (vx * dx + vy * dy) / (big_t * big_t);
+                }
+                j[r * n + self.duration_column] = -2.0 * squared / big_t.powi(3);
+            }
+        }
+    }
+    fn dense_violation(&self, trajectory: &dyn JointTrajectory, rate_hz: f64) -> f64 {
+        self.check.dense_violation(trajectory, rate_hz)
+    }
     fn check_tolerance(&self) -> f64 {
         self.check.check_tolerance()
     }

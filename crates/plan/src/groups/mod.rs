@@ -16,7 +16,7 @@ mod point;
 mod posture;
 
 pub use acceleration::{AccelerationBounds, AccelerationLimits};
-pub use control_points::ControlPointLimits;
+pub use control_points::{ControlPointBaseSpeed, ControlPointLimits};
 pub use hold::{GraspHold, GraspWindow};
 pub(crate) use kinematic::soft_min;
 pub use kinematic::{
