@@ -76,7 +76,7 @@ pub struct GroupCatalogue {
     /// The flat base's speed on its velocity control points, which replaces `base_speed` in
     /// stage 5 (and so in the check, whose dense rows are the same). Stages 1-4 keep the
     /// sampled rows: the hull from stage 1 on changed their iterates and lost flat plans
-    /// (crate README, "The base speed on the control points").
+    /// (crate README, "Flat parametrisation", "Base speed on the control points").
     pub base_speed_hull: Option<Arc<dyn ConstraintGroup>>,
     pub grasp_area: Arc<dyn ConstraintGroup>,
     pub joint_limits: Arc<dyn ConstraintGroup>,
