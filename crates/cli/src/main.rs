@@ -15,6 +15,7 @@ mod planner_args;
 mod probability_cmd;
 mod reproduce_cmd;
 mod robot_cmd;
+mod run_queue;
 mod sampling_cmd;
 mod simulate_cmd;
 mod success_model;

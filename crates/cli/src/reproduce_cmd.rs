@@ -31,6 +31,7 @@ use crate::paper_tables::{table_iv, tables_i_to_iii, Ours, Table};
 use crate::pipeline::{
     binary_fingerprint, content_hash, plan_scenario, write_trajectory, Method, Planned, SeedTally,
 };
+use crate::run_queue::run_costliest_first;
 use crate::sampling_cmd::{sampling_report, SamplingArgs};
 use crate::success_model::LearnedSurface;
 use crate::topdown_plot::draw_topdown;
@@ -358,29 +359,24 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
     );
     bar.enable_steady_tick(std::time::Duration::from_millis(500));
     let workers = std::thread::available_parallelism().map_or(2, |n| n.get());
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(workers)
-        .build()
-        .context("starting the worker pool")?;
-    let results: Vec<RunResult> = pool.install(|| {
-        runs.par_iter()
-            .map(|spec| {
-                let key = run_key(
-                    spec,
-                    budgets.sg_max_mps,
-                    &model_of(part_of(spec.case)),
-                    &verify_settings,
-                )?;
-                let r = match cached_run(out, spec, &key) {
-                    Some(r) => Ok(r),
-                    None => run_in_worker(&args, spec, &key, out),
-                };
-                bar.inc(1);
-                bar.set_message(format!("(last: {})", spec.id()));
-                r
-            })
-            .collect::<Result<_>>()
-    })?;
+    let results: Vec<RunResult> =
+        run_costliest_first(&runs, workers, expected_cost, |spec| -> Result<RunResult> {
+            let key = run_key(
+                spec,
+                budgets.sg_max_mps,
+                &model_of(part_of(spec.case)),
+                &verify_settings,
+            )?;
+            let r = match cached_run(out, spec, &key) {
+                Some(r) => Ok(r),
+                None => run_in_worker(&args, spec, &key, out),
+            };
+            bar.inc(1);
+            bar.set_message(format!("(last: {})", spec.id()));
+            r
+        })
+        .into_iter()
+        .collect::<Result<_>>()?;
     bar.finish_and_clear();
     let by_id: BTreeMap<String, &RunResult> = results.iter().map(|r| (r.spec.id(), r)).collect();
     let ours = |spec: &RunSpec| -> Ours {
@@ -559,6 +555,17 @@ fn run_key(
         scenario,
         input_hash,
     })
+}
+
+/// What a run is expected to cost relative to the others, for the order the queue starts them
+/// in: the no-sequencing runs (149-211 s each in the full run of session 9) before the
+/// sequential ones (49-122 s), a high-sigma run that is infeasible from its surface last.
+fn expected_cost(spec: &RunSpec) -> f64 {
+    match (spec.no_sequencing_seeds, spec.sigma) {
+        (Some(seeds), _) => 1.0 + seeds as f64,
+        (None, SigmaLevel::High) => 0.0,
+        (None, _) => 1.0,
+    }
 }
 
 fn result_path(out: &Path, spec: &RunSpec) -> PathBuf {
