@@ -559,7 +559,8 @@ fn run_key(
 
 /// What a run is expected to cost relative to the others, for the order the queue starts them
 /// in: the no-sequencing runs (149-211 s each in the full run of session 9) before the
-/// sequential ones (49-122 s), a high-sigma run that is infeasible from its surface last.
+/// sequential ones (49-122 s), the high-sigma runs last (infeasible from their surfaces in
+/// 0.1 s in every full run so far; a feasible one would only end the queue later).
 fn expected_cost(spec: &RunSpec) -> f64 {
     match (spec.no_sequencing_seeds, spec.sigma) {
         (Some(seeds), _) => 1.0 + seeds as f64,
