@@ -219,17 +219,20 @@ impl SvmBoundary {
                 *entry += k * d[*i] * d[*j] * d[*l] * d[*n];
             }
         }
-        let frobenius = |entries: &[f64], weights: &mut dyn Iterator<Item = f64>| {
-            entries
-                .iter()
-                .zip(weights)
-                .map(|(v, n)| n * v * v)
-                .sum::<f64>()
-                .sqrt()
-        };
-        let c_norm = frobenius(&c, &mut ORDER3.iter().map(|(_, n)| *n));
-        let q_norm = frobenius(&q, &mut ORDER4.iter().map(|(_, n)| *n));
-        let m_norm = frobenius(m.as_flattened(), &mut std::iter::repeat(1.0));
+        // Frobenius norms: each unique entry counted as often as its index permutations.
+        let c_norm = c
+            .iter()
+            .zip(&ORDER3)
+            .map(|(v, (_, n))| n * v * v)
+            .sum::<f64>()
+            .sqrt();
+        let q_norm = q
+            .iter()
+            .zip(&ORDER4)
+            .map(|(v, (_, n))| n * v * v)
+            .sum::<f64>()
+            .sqrt();
+        let m_norm = m.as_flattened().iter().map(|v| v * v).sum::<f64>().sqrt();
         let (g2, g3) = (g * g, g * g * g);
         DerivativeBounds {
             third: 8.0 * g3 * c_norm + 12.0 * g2 * norm(&s),

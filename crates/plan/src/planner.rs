@@ -142,19 +142,9 @@ impl GroupCatalogue {
 
     /// Stage 5's groups but its collision rows (which the stage builds for its scope).
     fn collision_stage_base(&self) -> Vec<Arc<dyn ConstraintGroup>> {
-        let mut g = self.stage(Stage::Uncertainty);
-        if let Some(hull) = &self.base_speed_hull {
-            for group in g.iter_mut().filter(|x| Arc::ptr_eq(x, &self.base_speed)) {
-                *group = hull.clone();
-            }
-        }
-        if let Some(p) = self
-            .depart_posture
-            .as_ref()
-            .filter(|_| !self.depart_posture_stage5)
-        {
-            g.retain(|x| !Arc::ptr_eq(x, p));
-        }
+        let collision: Arc<dyn ConstraintGroup> = self.collision.clone();
+        let mut g = self.stage(Stage::Collision);
+        g.retain(|x| !Arc::ptr_eq(x, &collision));
         g
     }
 }

@@ -11,6 +11,7 @@
 //! with the square of the knot spacing.
 
 use super::{BaseSpeed, ConstraintGroup, JointLimits, SampledGroup};
+use crate::flat::FlatSpline;
 use crate::parametrisation::{DecisionLayout, Parametrisation, ALL_INTERVALS};
 use crate::trajectory::JointTrajectory;
 
@@ -93,30 +94,25 @@ pub struct ControlPointBaseSpeed {
     limit_mps: f64,
     offsets: [usize; 2],
     duration_column: usize,
-    layout: DecisionLayout,
+    decision_len: usize,
+    spline: FlatSpline,
     check: SampledGroup<BaseSpeed>,
 }
 
 impl ControlPointBaseSpeed {
     /// `None` for the paper's polynomials, which have no control points.
     pub fn new(limit_mps: f64, layout: DecisionLayout) -> Option<Self> {
-        let Parametrisation::Flat(_) = layout.parametrisation() else {
+        let Parametrisation::Flat(spline) = layout.parametrisation() else {
             return None;
         };
         Some(Self {
             limit_mps,
             offsets: [layout.coefficients(0).start, layout.coefficients(1).start],
             duration_column: layout.duration(),
-            layout,
+            decision_len: layout.len(),
+            spline,
             check: SampledGroup::new(BaseSpeed { limit_mps }, &ALL_INTERVALS, 2, layout),
         })
-    }
-
-    fn spline(&self) -> crate::flat::FlatSpline {
-        match self.layout.parametrisation() {
-            Parametrisation::Flat(f) => f,
-            Parametrisation::Paper => unreachable!("built for the flat parametrisation only"),
-        }
     }
 }
 
@@ -125,15 +121,15 @@ impl ConstraintGroup for ControlPointBaseSpeed {
         "base_speed"
     }
     fn num_rows(&self) -> usize {
-        self.spline().control_points - 2
+        self.spline.control_points - 2
     }
     fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
         lower.fill(f64::NEG_INFINITY);
         upper.fill(self.limit_mps * self.limit_mps);
     }
     fn sparsity(&self) -> Vec<Vec<usize>> {
-        let x = vec![1.0; self.layout.len()];
-        self.spline()
+        let x = vec![1.0; self.decision_len];
+        self.spline
             .base_velocity_control_points(&x, self.offsets)
             .iter()
             .map(|v| {
@@ -143,11 +139,10 @@ impl ConstraintGroup for ControlPointBaseSpeed {
             })
             .collect()
     }
-    fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>) {
+    fn evaluate(&self, x: &[f64], values: &mut [f64], mut jacobian: Option<&mut [f64]>) {
         let n = x.len();
         let big_t = x[self.duration_column];
-        let points = self.spline().base_velocity_control_points(x, self.offsets);
-        let mut jacobian = jacobian;
+        let points = self.spline.base_velocity_control_points(x, self.offsets);
         if let Some(j) = jacobian.as_deref_mut() {
             j.fill(0.0);
         }
