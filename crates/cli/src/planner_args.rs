@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use anyhow::{Context, Result};
 use plan::probability::{LogisticStandIn, SuccessProbability};
-use plan::scenario::{ArmCollisionScope, ParametrisationKind, SolverBackend};
+use plan::scenario::{ArmCollisionScope, FirstSequence, ParametrisationKind, SolverBackend};
 use plan::Scenario;
 
 use crate::success_model::LearnedSurface;
@@ -60,6 +60,10 @@ pub struct ScenarioArgs {
     /// refinement.depart_posture_stage5).
     #[arg(long, value_parser = ["on", "off"])]
     pub depart_posture_stage5: Option<String>,
+    /// Which sequence follows stage 1 first (overrides refinement.first_sequence): the
+    /// paper's, or the one with the arm re-seeded by IK after stage 1.
+    #[arg(long, value_parser = ["paper", "arm_reseeded"])]
+    pub first_sequence: Option<String>,
 }
 
 impl ScenarioArgs {
@@ -112,6 +116,13 @@ impl ScenarioArgs {
         }
         if let Some(v) = &self.depart_posture_stage5 {
             r.depart_posture_stage5 = v == "on";
+        }
+        if let Some(v) = &self.first_sequence {
+            r.first_sequence = if v == "paper" {
+                FirstSequence::Paper
+            } else {
+                FirstSequence::ArmReseeded
+            };
         }
         scenario
             .validate()

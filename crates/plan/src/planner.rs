@@ -29,7 +29,9 @@ use crate::error::PlanError;
 use crate::free_segments::{refine_free_segments, SegmentRecord};
 use crate::groups::*;
 use crate::kinematics::Kinematics;
-use crate::nlp::{IpoptSolver, NlpSolver, SlsqpSolver, SolveStatus, SolverSettings};
+use crate::nlp::{
+    IpoptSolver, NlpProblem, NlpSolver, SlsqpSolver, SolveStatus, SolverSettings, StallRule,
+};
 use crate::output::{base_motion_metrics, PlanMetrics};
 use crate::parametrisation::{
     DecisionLayout, Interval, Parametrisation, PolynomialTrajectory, SampleTime, Timing,
@@ -37,7 +39,9 @@ use crate::parametrisation::{
 };
 use crate::probability::SuccessProbability;
 use crate::program::{Objective, TrajectoryProgram, VariableBounds};
-use crate::scenario::{ArmCollisionScope, Limits, Scenario, SolverBackend, GRIPPER_FULL_OPENING_M};
+use crate::scenario::{
+    ArmCollisionScope, FirstSequence, Limits, Scenario, SolverBackend, GRIPPER_FULL_OPENING_M,
+};
 use crate::stomp::StompProblem;
 use crate::trajectory::{JointTrajectory, SplicedTrajectory};
 
@@ -200,8 +204,8 @@ pub struct PlanOutcome {
     pub solve_time_s: f64,
     /// Every stage converged and the independent check passed.
     pub succeeded: bool,
-    /// The stages of the first sequence when it failed and the retry with the arm re-seeded
-    /// after stage 1 produced this outcome (see [`PlanningProblem::solve_sequential`]).
+    /// The stages of the first sequence when it failed and the other one produced this
+    /// outcome (see [`PlanningProblem::solve_sequential`]).
     #[serde(default)]
     pub retried_stages: Vec<StageRecord>,
     /// What the check and the output judge: the polynomial with the STOMP-refined free
@@ -663,6 +667,10 @@ impl PlanningProblem {
             constraint_tolerance: s.constraint_tolerance,
             objective_tolerance: 1e-8,
             max_time_s: s.max_time_per_stage_s,
+            stall: (s.stall_iterations > 0).then_some(StallRule {
+                iterations: s.stall_iterations,
+                near_feasible: NEAR_FEASIBLE,
+            }),
         }
     }
 
@@ -706,7 +714,17 @@ impl PlanningProblem {
         let run = |backend: SolverBackend, start: &[f64], attempts: &mut Vec<Attempt>| {
             let solver = solver_for(backend);
             let sol = solver.solve(&program, start, &settings);
-            tracing::debug!(stage, backend = solver.name(), status = ?sol.status, t = sol.objective, "stage solve");
+            tracing::debug!(
+                stage,
+                backend = solver.name(),
+                status = ?sol.status,
+                t = sol.objective,
+                iterations = sol.iterations,
+                solve_time_s = sol.solve_time_s,
+                rows = program.num_constraints(),
+                variables = program.num_variables(),
+                "stage solve"
+            );
             attempts.push(Attempt {
                 backend: solver.name().to_string(),
                 status: sol.status.clone(),
@@ -751,14 +769,12 @@ impl PlanningProblem {
         (record, best)
     }
 
-    /// The paper's successive refinement from the IK-based first seed. Retry policy: when
-    /// that sequence ends without a plan, it is run once more with the arm re-seeded after
-    /// stage 1 (see [`PlanningProblem::solve_sequential_until_with`]); the outcome then carries
-    /// the first sequence's stages in `retried_stages` and its solve time includes both.
-    /// Neither variant plans every case (measured: the README).
-    ///
-    /// With `grasp_window_fallback` the grasp window runs in the retry only: in the twelve
-    /// measured runs it never rescued a first sequence (crate README, "Planning time").
+    /// The paper's successive refinement from the IK-based first seed, in two variants after
+    /// stage 1: every stage seeded by the previous one (the paper's), and the arm re-seeded
+    /// by IK after stage 1 (see [`PlanningProblem::solve_sequential_until_with`]).
+    /// `refinement.first_sequence` says which runs first; the other runs when it ends without
+    /// a plan, and the outcome then carries the first one's stages in `retried_stages` and
+    /// its solve time includes both. Neither variant plans every case (measured: the README).
     ///
     /// With `refinement.depart_posture` these sequences carry the depart posture's rows, and
     /// when they give no plan both run again without them (a problem built from the same
@@ -784,20 +800,32 @@ impl PlanningProblem {
         Ok(second)
     }
 
-    /// The plain sequence and, when it gives no plan, the arm re-seeded one (which tries the
-    /// grasp window with `grasp_window_fallback`, with the depart posture too: flat case 3
-    /// planned only there, crate README "The depart posture").
+    /// The two sequences in the order of `refinement.first_sequence`, the second only when the
+    /// first gives no plan. In the paper's order the plain sequence comes first and only the
+    /// arm re-seeded one tries the grasp window with `grasp_window_fallback` (with the depart
+    /// posture too: flat case 3 planned only there, crate README "The depart posture"); with
+    /// the re-seeded one first both may try it.
     ///
     /// Both sequences start with the same stage 1 from the same seed (the re-seed comes after
     /// it), so it is solved once and the second reuses its record and result.
     fn solve_sequential_once(&self) -> Result<PlanOutcome, PlanError> {
         let started = Instant::now();
         let stage1 = self.base_path_stage()?;
-        let first = self.sequence(Stage::Collision, false, false, stage1.clone(), started)?;
+        let (first_reseeds, first_window) = match self.scenario.refinement.first_sequence {
+            FirstSequence::Paper => (false, false),
+            FirstSequence::ArmReseeded => (true, true),
+        };
+        let first = self.sequence(
+            Stage::Collision,
+            first_reseeds,
+            first_window,
+            stage1.clone(),
+            started,
+        )?;
         if first.succeeded {
             return Ok(first);
         }
-        let mut second = self.sequence(Stage::Collision, true, true, stage1, started)?;
+        let mut second = self.sequence(Stage::Collision, !first_reseeds, true, stage1, started)?;
         second.retried_stages = first.stages;
         second.solve_time_s = started.elapsed().as_secs_f64();
         Ok(second)
@@ -868,13 +896,14 @@ impl PlanningProblem {
     }
 
     /// One sequence from stage 1's record and result (`stage1`, [`Self::base_path_stage`]);
-    /// `last_resort` says whether no retry follows it, which a `grasp_window_fallback` stage 5
-    /// needs before it tries the window. `started` times the whole solve.
+    /// `window_fallback` says whether a `grasp_window_fallback` stage 5 may try the window when
+    /// all intervals give no plan ([`Self::solve_sequential_once`] decides). `started` times
+    /// the whole solve.
     fn sequence(
         &self,
         last: Stage,
         reseed_arm: bool,
-        last_resort: bool,
+        window_fallback: bool,
         stage1: (StageRecord, Vec<f64>),
         started: Instant,
     ) -> Result<PlanOutcome, PlanError> {
@@ -926,7 +955,7 @@ impl PlanningProblem {
                 outcome.grasp_window = Some(*attempt);
                 Ok(outcome)
             }
-            ArmCollisionScope::GraspWindowFallback if window && last_resort => {
+            ArmCollisionScope::GraspWindowFallback if window && window_fallback => {
                 let outcome = self.all_intervals_stage(method, stages.clone(), &x, started);
                 if outcome.succeeded {
                     return Ok(outcome);

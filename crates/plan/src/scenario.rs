@@ -305,6 +305,11 @@ pub struct SolverSpec {
     /// budget takes: a solve stopped by it depends on the machine's load, and its record says
     /// `time_limit`.
     pub max_time_per_stage_s: f64,
+    /// Ipopt iterations without progress, near-feasible, after which a solve ends as stalled
+    /// and the fallback polishes its point with SLSQP (0: off, run to `max_iterations`).
+    /// Ipopt with L-BFGS often wanders near the optimum until its limit (crate README,
+    /// "Planning time").
+    pub stall_iterations: usize,
     /// Seed for every random choice (no-sequencing seeds, seed perturbations).
     pub seed: u64,
 }
@@ -317,6 +322,7 @@ impl Default for SolverSpec {
             max_iterations: 1000,
             constraint_tolerance: 1e-6,
             max_time_per_stage_s: 600.0,
+            stall_iterations: 50,
             seed: 0,
         }
     }
@@ -367,6 +373,23 @@ pub struct RefinementSpec {
     /// The depart posture's rows in stage 5 (and so in the independent check) too; without,
     /// they only shape stages 1-4, i.e. stage 5's seed.
     pub depart_posture_stage5: bool,
+    /// Which of the two sequences after stage 1 runs first; the other runs only when it gives
+    /// no plan.
+    pub first_sequence: FirstSequence,
+}
+
+/// The order of the two sequences that follow stage 1 ([`RefinementSpec::first_sequence`]).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum FirstSequence {
+    /// The paper's: every stage seeded by the previous stage's result; the arm re-seeded
+    /// by IK after stage 1 only when that gives no plan (and the grasp window only there).
+    Paper,
+    /// The arm re-seeded by IK at the grasp pose after stage 1 first, the paper's sequence
+    /// when that gives no plan, each with the grasp-window fallback. With the learned models
+    /// the paper's sequence gave no plan in 11 of 11 reproduction runs, and where it did plan
+    /// its T was 1.35-1.37 x the re-seeded one's (crate README, "Planning time").
+    ArmReseeded,
 }
 
 impl Default for RefinementSpec {
@@ -391,6 +414,7 @@ impl Default for RefinementSpec {
             },
             stage5_feasibility: false,
             feasibility_duration_factor: 1.5,
+            first_sequence: FirstSequence::ArmReseeded,
             // Opt-in (crate README, "The depart posture"): paper case 4 plans at T = 22.1 s
             // instead of 50.5 s with it, but wherever it gives no plan the fallback doubles the
             // planning time, and it was measured without the lead-in that is now on.
@@ -782,6 +806,13 @@ impl Scenario {
             0.01,
             3600.0,
         )?;
+        if s.stall_iterations > 100_000 {
+            return Err(invalid(
+                "solver.stall_iterations",
+                s.stall_iterations,
+                "0..=100000 (0: off)",
+            ));
+        }
         if self.parametrisation.kind == ParametrisationKind::Flat {
             let [lo, hi] = crate::flat::CONTROL_POINTS_RANGE;
             let n = self.parametrisation.control_points;

@@ -8,7 +8,7 @@ use std::time::Instant;
 
 use ipopt::{BasicProblem, ConstrainedProblem, Index, Ipopt, Number, SolveStatus as Ips};
 
-use super::{finish, NlpProblem, NlpSolution, NlpSolver, SolveStatus, SolverSettings};
+use super::{finish, NlpProblem, NlpSolution, NlpSolver, SolveStatus, SolverSettings, StallWatch};
 
 #[derive(Debug, Clone, Copy, Default)]
 pub struct IpoptSolver;
@@ -18,11 +18,23 @@ pub struct IpoptSolver;
 /// Every Ipopt solve in the process holds this lock.
 static IPOPT_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
+/// Programs with at least this many rows are factorised without MUMPS's maximum-weight
+/// matching (`mumps_permuting_scaling` 0 instead of Ipopt's automatic choice, which picks the
+/// matching with its scaling). On the planner's KKT systems (52 variables, 500-900 dense
+/// inequality rows) the factorisation cost grows about as the cube of the rows with the
+/// matching (13, 33 and 59 ms per iteration at 492, 620 and 801 rows); without it the
+/// 800-900-row programs (stage 5, the no-sequencing baseline) take about half the time. The
+/// smaller programs keep the matching: without it, stage 1 of case 3 (492 rows) failed from
+/// all four of its seeds where it converges with the matching in 105 iterations (plan crate
+/// README, "Planning time").
+const ROWS_WITHOUT_MATCHING: usize = 700;
+
 struct Adapter<'a> {
     problem: &'a dyn NlpProblem,
     x0: &'a [f64],
     structure: Vec<(usize, usize)>,
     iterations: Cell<usize>,
+    stall: Cell<Option<StallWatch>>,
 }
 
 impl BasicProblem for Adapter<'_> {
@@ -123,7 +135,9 @@ impl NlpSolver for IpoptSolver {
             x0,
             structure: problem.jacobian_structure(),
             iterations: Cell::new(0),
+            stall: Cell::new(settings.stall.map(StallWatch::new)),
         };
+        let large = problem.num_constraints() >= ROWS_WITHOUT_MATCHING;
         let mut ipopt = match Ipopt::new(adapter) {
             Ok(i) => i,
             Err(e) => {
@@ -169,9 +183,26 @@ impl NlpSolver for IpoptSolver {
                 );
             }
         }
+        if large && ipopt.set_option("mumps_permuting_scaling", 0).is_none() {
+            return finish(
+                problem,
+                x0.to_vec(),
+                SolveStatus::Failed("ipopt rejected option mumps_permuting_scaling".into()),
+                0,
+                settings,
+                started,
+                self.name(),
+            );
+        }
         ipopt.set_intermediate_callback(Some(|p: &mut Adapter, data| {
-            p.iterations.set(data.iter_count.max(0) as usize);
-            true
+            let iteration = data.iter_count.max(0) as usize;
+            p.iterations.set(iteration);
+            let Some(mut watch) = p.stall.get() else {
+                return true;
+            };
+            let stalled = watch.stalled(iteration, data.obj_value, data.inf_pr);
+            p.stall.set(Some(watch));
+            !stalled
         }));
         let result = ipopt.solve();
         let x = result.solver_data.solution.primal_variables.to_vec();
@@ -179,6 +210,8 @@ impl NlpSolver for IpoptSolver {
         let claimed = match result.status {
             Ips::SolveSucceeded | Ips::SolvedToAcceptableLevel => SolveStatus::Converged,
             Ips::MaximumIterationsExceeded => SolveStatus::IterationLimit,
+            // The only stop this adapter requests is the stall rule's.
+            Ips::UserRequestedStop => SolveStatus::Stalled,
             Ips::MaximumCpuTimeExceeded => SolveStatus::TimeLimit,
             Ips::InfeasibleProblemDetected => SolveStatus::Infeasible,
             other => SolveStatus::Failed(format!("ipopt: {other:?}")),

@@ -35,6 +35,10 @@ pub struct SolverSettings {
     /// Relative objective tolerance (Ipopt `tol`, SLSQP `ftol_rel`).
     pub objective_tolerance: f64,
     pub max_time_s: f64,
+    /// Ipopt only: end the solve as [`SolveStatus::Stalled`] once its iterates have stayed
+    /// near-feasible without lowering the objective for this many iterations (`None`: run to
+    /// the iteration limit).
+    pub stall: Option<StallRule>,
 }
 
 impl Default for SolverSettings {
@@ -44,7 +48,62 @@ impl Default for SolverSettings {
             constraint_tolerance: 1e-6,
             objective_tolerance: 1e-8,
             max_time_s: 30.0,
+            stall: None,
         }
+    }
+}
+
+/// When an interior-point solve has stopped making progress. With the L-BFGS Hessian Ipopt
+/// often reaches the optimum's neighbourhood within ~100 iterations and then wanders there
+/// (objective within 0.3%, primal infeasibility between 1e-7 and 1e-2) until its iteration
+/// limit, where SLSQP, started from that point, converges in 15-30 iterations (measured on
+/// the paper cases with the learned models: plan crate README, "Planning time").
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+pub struct StallRule {
+    /// Iterations without a new best objective among near-feasible iterates.
+    pub iterations: usize,
+    /// Largest primal infeasibility of an iterate that counts as near-feasible, and that the
+    /// stop happens at (the planner polishes from there with SLSQP).
+    pub near_feasible: f64,
+}
+
+impl StallRule {
+    /// Relative objective decrease that counts as progress.
+    const PROGRESS: f64 = 1e-6;
+}
+
+/// The progress record a solve keeps for its [`StallRule`].
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct StallWatch {
+    rule: StallRule,
+    best: f64,
+    best_iteration: Option<usize>,
+}
+
+impl StallWatch {
+    pub(crate) fn new(rule: StallRule) -> Self {
+        Self {
+            rule,
+            best: f64::INFINITY,
+            best_iteration: None,
+        }
+    }
+
+    /// Records one accepted iterate; true when the solve has stalled and should stop here.
+    pub(crate) fn stalled(&mut self, iteration: usize, objective: f64, infeasibility: f64) -> bool {
+        // A NaN infeasibility is not near-feasible.
+        let near = infeasibility <= self.rule.near_feasible;
+        if !near || !objective.is_finite() {
+            return false;
+        }
+        let margin = StallRule::PROGRESS * self.best.abs().max(1.0);
+        if self.best_iteration.is_none() || objective < self.best - margin {
+            self.best = objective;
+            self.best_iteration = Some(iteration);
+            return false;
+        }
+        self.best_iteration
+            .is_some_and(|b| iteration >= b + self.rule.iterations)
     }
 }
 
@@ -58,6 +117,8 @@ pub enum SolveStatus {
     /// The backend reported success but the re-check found a violation above tolerance.
     ConvergedInfeasible,
     IterationLimit,
+    /// Stopped by its [`StallRule`]: near-feasible, no progress in the objective.
+    Stalled,
     TimeLimit,
     /// The backend declared the problem locally infeasible.
     Infeasible,
@@ -360,6 +421,75 @@ mod tests {
                 variables: 2
             }
         );
+    }
+
+    /// The watch stops only after `iterations` near-feasible iterates without a new best,
+    /// counts progress only where the iterate is near-feasible, and restarts on progress.
+    #[test]
+    fn stall_watch_stops_only_after_stagnation_near_feasibility() {
+        let rule = StallRule {
+            iterations: 3,
+            near_feasible: 1e-3,
+        };
+        let mut w = StallWatch::new(rule);
+        // Far from feasible: never a stall, however flat the objective.
+        assert!((0..20).all(|k| !w.stalled(k, 10.0, 0.5)));
+        // Steady progress near feasibility: never a stall.
+        assert!((20..40).all(|k| !w.stalled(k, 100.0 - k as f64, 1e-4)));
+        // Flat from iteration 40 (best at 39 = 61): stops at 39 + 3.
+        assert!(!w.stalled(40, 61.0, 1e-4));
+        assert!(!w.stalled(41, 61.5, 1e-5));
+        // A lower objective at an infeasible iterate is not progress ...
+        assert!(!w.stalled(41, 50.0, 0.1));
+        assert!(w.stalled(42, 61.0, 1e-4));
+        // ... and a near-feasible one is.
+        let mut w = StallWatch::new(rule);
+        assert!(!w.stalled(0, 5.0, 0.0));
+        assert!(!w.stalled(2, 5.0, 0.0));
+        assert!(!w.stalled(2, 4.0, 0.0));
+        assert!(
+            !w.stalled(4, 4.0 - 1e-7, 0.0),
+            "below the progress margin, not progress"
+        );
+        assert!(w.stalled(5, 4.0, 0.0));
+        // A NaN infeasibility or objective neither counts nor stops.
+        let mut w = StallWatch::new(rule);
+        assert!((0..10).all(|k| !w.stalled(k, f64::NAN, 0.0) && !w.stalled(k, 1.0, f64::NAN)));
+    }
+
+    /// Through Ipopt: HS071's objective rises from 16 at the start to 17.014 at the optimum, so a
+    /// rule that counts every iterate as near-feasible stops it as stalled after its first
+    /// iterations; without the rule, or with one that counts only exactly feasible iterates
+    /// (the equality row sum x_i^2 = 40 is never met to the last bit), it converges.
+    #[test]
+    fn ipopt_reports_a_stall_as_stalled_and_only_then() {
+        let x0 = [1.0, 5.0, 5.0, 1.0];
+        let loose = SolverSettings {
+            stall: Some(StallRule {
+                iterations: 3,
+                near_feasible: 1e10,
+            }),
+            ..Default::default()
+        };
+        let sol = IpoptSolver.solve(&Hs071, &x0, &loose);
+        assert_eq!(sol.status, SolveStatus::Stalled);
+        assert!(
+            sol.iterations >= 3 && sol.iterations < 10,
+            "{}",
+            sol.iterations
+        );
+        let strict = SolverSettings {
+            stall: Some(StallRule {
+                iterations: 3,
+                near_feasible: 0.0,
+            }),
+            ..Default::default()
+        };
+        for settings in [strict, SolverSettings::default()] {
+            let sol = IpoptSolver.solve(&Hs071, &x0, &settings);
+            assert!(sol.converged(), "{:?}", sol.status);
+            assert!((sol.objective - 17.0140172891).abs() < 1e-6);
+        }
     }
 
     #[test]
