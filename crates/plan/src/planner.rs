@@ -23,7 +23,7 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use crate::base_clearance::BaseClearance;
-use crate::check::{check_trajectory, CheckReport};
+use crate::check::{check_trajectory, continuity_check, CheckReport};
 use crate::collision_runs::{collision_runs, CollisionRun};
 use crate::error::PlanError;
 use crate::free_segments::{refine_free_segments, SegmentRecord};
@@ -1474,13 +1474,23 @@ impl PlanningProblem {
         }
     }
 
-    /// The independent dense check of every group.
+    /// The independent dense check of every group, and of the positions' continuity
+    /// ([`continuity_check`]) with the allowance the rate rows have between samples.
     pub fn check(&self, trajectory: &dyn JointTrajectory) -> CheckReport {
-        check_trajectory(
-            &self.groups.all(),
+        let rate_hz = self.scenario.discretisation.check_rate_hz;
+        let limits = &self.scenario.limits;
+        let allowance = 0.01
+            + self
+                .layout
+                .rate_sampling_margin_radps(limits.joint_rate_radps)
+                / limits.joint_rate_radps;
+        check_trajectory(&self.groups.all(), trajectory, rate_hz).with(continuity_check(
             trajectory,
-            self.scenario.discretisation.check_rate_hz,
-        )
+            rate_hz,
+            limits.base_speed_mps,
+            limits.joint_rate_radps,
+            allowance,
+        ))
     }
 
     pub fn metrics(&self, trajectory: &dyn JointTrajectory) -> PlanMetrics {
