@@ -388,7 +388,7 @@ pub enum FirstSequence {
     /// The arm re-seeded by IK at the grasp pose after stage 1 first, the paper's sequence
     /// when that gives no plan, each with the grasp-window fallback. With the learned models
     /// the paper's sequence gave no plan in 11 of 11 reproduction runs, and where it did plan
-    /// its T was 1.35-1.37 x the re-seeded one's (crate README, "Planning time").
+    /// its T was 1.26 and 1.48 x the re-seeded one's (crate README, "Planning time").
     ArmReseeded,
 }
 
