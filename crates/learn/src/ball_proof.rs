@@ -220,18 +220,7 @@ impl SvmBoundary {
             }
         }
         // Frobenius norms: each unique entry counted as often as its index permutations.
-        let c_norm = c
-            .iter()
-            .zip(&ORDER3)
-            .map(|(v, (_, n))| n * v * v)
-            .sum::<f64>()
-            .sqrt();
-        let q_norm = q
-            .iter()
-            .zip(&ORDER4)
-            .map(|(v, (_, n))| n * v * v)
-            .sum::<f64>()
-            .sqrt();
+        let (c_norm, q_norm) = (frobenius(&c, &ORDER3), frobenius(&q, &ORDER4));
         let m_norm = m.as_flattened().iter().map(|v| v * v).sum::<f64>().sqrt();
         let (g2, g3) = (g * g, g * g * g);
         DerivativeBounds {
@@ -239,6 +228,17 @@ impl SvmBoundary {
             fourth: 16.0 * g3 * g * q_norm + 48.0 * g3 * m_norm + 12.0 * g2 * a.abs(),
         }
     }
+}
+
+/// Frobenius norm of a symmetric tensor from its unique entries, each counted as often as
+/// its index permutations (`table`: index tuple and multiplicity per entry).
+fn frobenius<I>(unique: &[f64], table: &[(I, f64)]) -> f64 {
+    unique
+        .iter()
+        .zip(table)
+        .map(|(v, (_, n))| n * v * v)
+        .sum::<f64>()
+        .sqrt()
 }
 
 #[cfg(test)]

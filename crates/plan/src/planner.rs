@@ -811,14 +811,12 @@ impl PlanningProblem {
     fn solve_sequential_once(&self) -> Result<PlanOutcome, PlanError> {
         let started = Instant::now();
         let stage1 = self.base_path_stage()?;
-        let (first_reseeds, first_window) = match self.scenario.refinement.first_sequence {
-            FirstSequence::Paper => (false, false),
-            FirstSequence::ArmReseeded => (true, true),
-        };
+        // The re-seeded sequence may try the window wherever it runs; the paper's only last.
+        let first_reseeds = self.scenario.refinement.first_sequence == FirstSequence::ArmReseeded;
         let first = self.sequence(
             Stage::Collision,
             first_reseeds,
-            first_window,
+            first_reseeds,
             stage1.clone(),
             started,
         )?;
@@ -1479,11 +1477,13 @@ impl PlanningProblem {
     pub fn check(&self, trajectory: &dyn JointTrajectory) -> CheckReport {
         let rate_hz = self.scenario.discretisation.check_rate_hz;
         let limits = &self.scenario.limits;
-        let allowance = 0.01
-            + self
+        let rates = JointRates {
+            limit_radps: limits.joint_rate_radps,
+            sampling_margin_radps: self
                 .layout
-                .rate_sampling_margin_radps(limits.joint_rate_radps)
-                / limits.joint_rate_radps;
+                .rate_sampling_margin_radps(limits.joint_rate_radps),
+        };
+        let allowance = rates.check_tolerance() / limits.joint_rate_radps;
         check_trajectory(&self.groups.all(), trajectory, rate_hz).with(continuity_check(
             trajectory,
             rate_hz,
