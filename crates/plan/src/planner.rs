@@ -82,6 +82,8 @@ pub struct GroupCatalogue {
     /// sampled rows: the hull from stage 1 on changed their iterates and lost flat plans
     /// (crate README, "Flat parametrisation", "Base speed on the control points").
     pub base_speed_hull: Option<Arc<dyn ConstraintGroup>>,
+    /// The flat base never reverses (every stage: a stage that may reverse hands its cusp on).
+    pub forward_motion: Option<Arc<dyn ConstraintGroup>>,
     pub grasp_area: Arc<dyn ConstraintGroup>,
     pub joint_limits: Arc<dyn ConstraintGroup>,
     pub joint_rates: Arc<dyn ConstraintGroup>,
@@ -119,6 +121,7 @@ impl GroupCatalogue {
             self.joint_limits.clone(),
             self.joint_rates.clone(),
         ];
+        g.extend(self.forward_motion.clone());
         g.extend(self.acceleration.clone());
         if n <= 4 || self.depart_posture_stage5 {
             g.extend(self.depart_posture.clone());
@@ -506,6 +509,8 @@ impl PlanningProblem {
             )),
             base_speed_hull: ControlPointBaseSpeed::new(limits.base_speed_mps, layout)
                 .map(|hull| Arc::new(hull) as Arc<dyn ConstraintGroup>),
+            forward_motion: ForwardMotion::new(layout)
+                .map(|group| Arc::new(group) as Arc<dyn ConstraintGroup>),
             grasp_area: Arc::new(SampledGroup::new(
                 GraspAreaMembership {
                     region: grasp_area.clone(),

@@ -747,3 +747,64 @@ fn depart_posture_check_measures_the_final_state() {
     group.evaluate(&x, &mut values, None);
     assert!((values[0] + 0.4).abs() < 1e-12 && (values[1] - 1.6 / big_t).abs() < 1e-12);
 }
+
+/// The flat base's no-reversing rows: exact Jacobian; a base driving forwards past the table
+/// meets them and the dense grid sees no reversal; one that drives 4 m out along its start
+/// ray and comes back to 2 m breaks a row and the dense grid sees the reversal (-cos = 1);
+/// wherever the rows hold, on randomly bent forward paths, the dense grid agrees (the convex
+/// hull argument); the paper's polynomials get no such group.
+#[test]
+fn forward_motion_rows_exclude_reversal_everywhere() {
+    use plan::parametrisation::PolynomialTrajectory;
+    assert!(ForwardMotion::new(DecisionLayout::default()).is_none());
+    let l = flat_layout(12);
+    let group = ForwardMotion::new(l).unwrap();
+    // Pairs of the 10 velocity control points no more than 3 apart: 7 x 3 + 2 + 1.
+    assert_eq!(group.num_rows(), 24);
+    assert_flat_jacobian(&group, &l, 64, 1e-8);
+    let (mut lower, mut upper) = (vec![0.0; 24], vec![0.0; 24]);
+    group.bounds(&mut lower, &mut upper);
+    let rows = |x: &[f64]| {
+        let mut v = vec![0.0; 24];
+        group.evaluate(x, &mut v, None);
+        v
+    };
+    let holds = |v: &[f64]| v.iter().zip(&lower).all(|(v, lo)| v >= lo);
+
+    let mut rng = ChaCha8Rng::seed_from_u64(65);
+    let forward = random_flat_decision(&mut rng, &l);
+    assert!(holds(&rows(&forward)));
+    let trajectory = PolynomialTrajectory::from_decision(&l, &forward);
+    assert!(group.dense_violation(&trajectory, 1000.0) <= group.check_tolerance());
+
+    let mut back = forward.clone();
+    let (xb, yb) = (l.coefficients(0).start, l.coefficients(1).start);
+    let (s, c) = std::f64::consts::FRAC_PI_6.sin_cos();
+    back[xb] = 0.5;
+    back[xb + 1] = 1.0;
+    let along = [1.8, 2.8, 3.6, 4.0, 3.6, 2.8, 2.2, 2.0];
+    for (i, d) in along.iter().enumerate() {
+        back[xb + 2 + i] = d * c;
+        back[yb + i] = d * s;
+    }
+    assert!(!holds(&rows(&back)));
+    let reversing = PolynomialTrajectory::from_decision(&l, &back);
+    assert!(group.dense_violation(&reversing, 1000.0) > 0.99);
+
+    let mut agreed = 0;
+    for _ in 0..40 {
+        let mut x = random_flat_decision(&mut rng, &l);
+        for k in xb + 2..xb + 10 {
+            x[k] += rng.gen_range(-0.3..0.3);
+        }
+        for k in yb..yb + 8 {
+            x[k] += rng.gen_range(-0.3..0.3);
+        }
+        if holds(&rows(&x)) {
+            agreed += 1;
+            let trajectory = PolynomialTrajectory::from_decision(&l, &x);
+            assert!(group.dense_violation(&trajectory, 1000.0) <= group.check_tolerance());
+        }
+    }
+    assert!(agreed >= 10, "only {agreed} of 40 bent paths met the rows");
+}

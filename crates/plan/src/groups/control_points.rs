@@ -11,7 +11,7 @@
 //! with the square of the knot spacing.
 
 use super::{BaseSpeed, ConstraintGroup, JointLimits, SampledGroup};
-use crate::flat::FlatSpline;
+use crate::flat::{FlatSpline, DEGREE};
 use crate::parametrisation::{DecisionLayout, Parametrisation, ALL_INTERVALS};
 use crate::trajectory::JointTrajectory;
 
@@ -163,5 +163,138 @@ impl ConstraintGroup for ControlPointBaseSpeed {
     }
     fn check_tolerance(&self) -> f64 {
         self.check.check_tolerance()
+    }
+}
+
+/// Smallest dot product of two velocity control points of one span, as a speed (m/s): the
+/// floor of [`ForwardMotion`]'s rows, v_floor^2. It keeps them away from zero (a point at
+/// zero would let the curve pass through rest) while still letting the base slow to a crawl.
+pub const FORWARD_SPEED_FLOOR_MPS: f64 = 0.05;
+
+/// The flat base never reverses: V_a . V_b / T^2 >= v_floor^2 for every two velocity control
+/// points that shape one span of the velocity curve (|a - b| <= p - 1). Pairwise acute, the p
+/// points of a span lie in an open half-plane, so their convex hull, and with it the velocity
+/// on the span, excludes zero: no instant after the start is at rest, the direction of travel
+/// turns continuously and the heading derived from it (always forwards) cannot flip by pi.
+/// Without it, flat case 6 with the learned model (session 10) stopped and reversed on a
+/// straight line 3 ms after T2, where the heading flipped by pi while its rate formula read 0
+/// on both sides, and verified 0 of 1000; flat case 3 slowed to near rest and its heading rate
+/// reached 3280 rad/s between samples. The start (V_0 = 0, at rest) takes no row: on the
+/// first span the velocity is a positive combination of V_1..V_3 for tau > 0.
+///
+/// The dense check is independent of the hull: on the grid, the largest -cos of the angle
+/// between each velocity and the last one of non-zero speed before it (1 for a reversal,
+/// at most 0 for any path that turns by less than pi/2 in one step).
+pub struct ForwardMotion {
+    pairs: Vec<(usize, usize)>,
+    offsets: [usize; 2],
+    duration_column: usize,
+    decision_len: usize,
+    spline: FlatSpline,
+}
+
+/// Speed below which a grid velocity has no direction (the start at rest).
+const DIRECTIONLESS_MPS: f64 = 1e-9;
+
+impl ForwardMotion {
+    /// `None` for the paper's polynomials, whose heading is a DOF of its own.
+    pub fn new(layout: DecisionLayout) -> Option<Self> {
+        let Parametrisation::Flat(spline) = layout.parametrisation() else {
+            return None;
+        };
+        // Velocity control points V_1..V_{n-2} are entries 0..n-3 of the list.
+        let count = spline.control_points - 2;
+        let pairs = (0..count)
+            .flat_map(|a| (a + 1..count.min(a + DEGREE)).map(move |b| (a, b)))
+            .collect();
+        Some(Self {
+            pairs,
+            offsets: [layout.coefficients(0).start, layout.coefficients(1).start],
+            duration_column: layout.duration(),
+            decision_len: layout.len(),
+            spline,
+        })
+    }
+}
+
+impl ConstraintGroup for ForwardMotion {
+    fn name(&self) -> &str {
+        "forward_motion"
+    }
+    fn num_rows(&self) -> usize {
+        self.pairs.len()
+    }
+    fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
+        lower.fill(FORWARD_SPEED_FLOOR_MPS * FORWARD_SPEED_FLOOR_MPS);
+        upper.fill(f64::INFINITY);
+    }
+    fn sparsity(&self) -> Vec<Vec<usize>> {
+        let x = vec![1.0; self.decision_len];
+        let points = self.spline.base_velocity_control_points(&x, self.offsets);
+        self.pairs
+            .iter()
+            .map(|&(a, b)| {
+                let mut cols: Vec<usize> = points[a]
+                    .partials
+                    .iter()
+                    .chain(&points[b].partials)
+                    .map(|(c, _)| *c)
+                    .collect();
+                cols.push(self.duration_column);
+                cols.sort_unstable();
+                cols.dedup();
+                cols
+            })
+            .collect()
+    }
+    fn evaluate(&self, x: &[f64], values: &mut [f64], mut jacobian: Option<&mut [f64]>) {
+        let n = x.len();
+        let big_t = x[self.duration_column];
+        let points = self.spline.base_velocity_control_points(x, self.offsets);
+        if let Some(j) = jacobian.as_deref_mut() {
+            j.fill(0.0);
+        }
+        for (r, &(a, b)) in self.pairs.iter().enumerate() {
+            let [ax, ay] = points[a].value_per_tau;
+            let [bx, by] = points[b].value_per_tau;
+            let dot = ax * bx + ay * by;
+            values[r] = dot / (big_t * big_t);
+            if let Some(j) = jacobian.as_deref_mut() {
+                for (c, [dx, dy]) in &points[a].partials {
+                    j[r * n + c] += (dx * bx + dy * by) / (big_t * big_t);
+                }
+                for (c, [dx, dy]) in &points[b].partials {
+                    j[r * n + c] += (ax * dx + ay * dy) / (big_t * big_t);
+                }
+                j[r * n + self.duration_column] = -2.0 * dot / big_t.powi(3);
+            }
+        }
+    }
+    fn dense_violation(&self, trajectory: &dyn JointTrajectory, rate_hz: f64) -> f64 {
+        let duration = trajectory.duration_s();
+        let steps = (duration * rate_hz).ceil().max(1.0) as usize;
+        let mut worst = 0.0f64;
+        let mut last: Option<[f64; 2]> = None;
+        for k in 0..=steps {
+            let (_, qd) = trajectory.state(duration * k as f64 / steps as f64);
+            let v = [qd[0], qd[1]];
+            let speed = v[0].hypot(v[1]);
+            if !speed.is_finite() {
+                return f64::INFINITY;
+            }
+            if speed < DIRECTIONLESS_MPS {
+                continue;
+            }
+            if let Some(u) = last {
+                let cos = (u[0] * v[0] + u[1] * v[1]) / (u[0].hypot(u[1]) * speed);
+                worst = worst.max(-cos);
+            }
+            last = Some(v);
+        }
+        worst
+    }
+    /// Any turn of the direction of travel by pi/2 or more within one grid step fails.
+    fn check_tolerance(&self) -> f64 {
+        0.0
     }
 }

@@ -16,7 +16,9 @@ mod point;
 mod posture;
 
 pub use acceleration::{AccelerationBounds, AccelerationLimits};
-pub use control_points::{ControlPointBaseSpeed, ControlPointLimits};
+pub use control_points::{
+    ControlPointBaseSpeed, ControlPointLimits, ForwardMotion, FORWARD_SPEED_FLOOR_MPS,
+};
 pub use hold::{GraspHold, GraspWindow};
 pub(crate) use kinematic::soft_min;
 pub use kinematic::{
