@@ -188,7 +188,12 @@ pub struct Limits {
     pub joint_acceleration_radps2: Option<f64>,
     /// t_hold: how long after T2 the gripper keeps the grasp twist (S_g n_g, 0) within the
     /// grasp-velocity bands, the simulator's hold period (`lift_duration_s`) that the learned
-    /// success model assumes ([`DEFAULT_HOLD_S`]). Absent or 0: off. With it on, the planner
+    /// success model assumes ([`DEFAULT_HOLD_S`]). 0: off. Absent: [`DEFAULT_HOLD_S`] with the
+    /// flat parametrisation, off with the paper's (whose results it would change; its plans,
+    /// slow after T2, verify without it). With the flat base fast after T2 the model's
+    /// assumption fails without it: flat cases 3 and 5 (learned P3 model, session 11)
+    /// verified 0.867 and 0.770 against rho 0.991, the gripper drifting sideways at 4 cm/s and
+    /// turning at 0.09 rad/s before the narrow part was held; with it 0.992 and 0.993. With it on, the planner
     /// also bounds S_g by gamma from stage 1 and, for the flat parametrisation, puts the joint
     /// limits on the arm's control points (the formulation measured together; crate README).
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -555,7 +560,12 @@ impl Scenario {
 
     /// t_hold in seconds (0: no hold rows); see [`Limits::hold_s`].
     pub fn hold_s(&self) -> f64 {
-        self.limits.hold_s.unwrap_or(0.0)
+        self.limits
+            .hold_s
+            .unwrap_or(match self.parametrisation.kind {
+                ParametrisationKind::Flat => DEFAULT_HOLD_S,
+                ParametrisationKind::Paper => 0.0,
+            })
     }
 
     /// t_lead in seconds (0: no lead-in rows); see [`Limits::lead_s`].

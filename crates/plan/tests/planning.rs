@@ -83,15 +83,16 @@ fn every_case_file_parses_and_bad_fields_are_named() {
             other => panic!("{line}: expected an invalid-field error, got {other:?}"),
         }
     }
-    // Absent: no acceleration rows and no hold, with either parametrisation.
+    // Absent: no acceleration rows with either parametrisation; the simulator's hold with the
+    // flat one only, and 0 turns it off.
     let s = case(1);
     assert!(!s.acceleration_bounds().any());
     assert_eq!(s.hold_s(), 0.0);
     let mut flat = s.clone();
     flat.parametrisation.kind = plan::scenario::ParametrisationKind::Flat;
+    assert_eq!(flat.hold_s(), plan::scenario::DEFAULT_HOLD_S);
+    flat.limits.hold_s = Some(0.0);
     assert_eq!(flat.hold_s(), 0.0);
-    flat.limits.hold_s = Some(plan::scenario::DEFAULT_HOLD_S);
-    assert_eq!(flat.hold_s(), 0.15);
     let with = text.replace(
         "[limits]",
         "[limits]\njoint_acceleration_radps2 = 4.0\nhold_s = 0.2",
