@@ -794,11 +794,10 @@ fn forward_motion_rows_exclude_reversal_everywhere() {
     let mut agreed = 0;
     for _ in 0..40 {
         let mut x = random_flat_decision(&mut rng, &l);
-        for k in xb + 2..xb + 10 {
-            x[k] += rng.gen_range(-0.3..0.3);
-        }
-        for k in yb..yb + 8 {
-            x[k] += rng.gen_range(-0.3..0.3);
+        // The free x control points (x_4..x_11) and then every y one (y_4..y_11): adjacent.
+        assert_eq!(yb, xb + 10);
+        for v in &mut x[xb + 2..yb + 8] {
+            *v += rng.gen_range(-0.3..0.3);
         }
         if holds(&rows(&x)) {
             agreed += 1;
