@@ -11,7 +11,7 @@
 //! with the square of the knot spacing.
 
 use super::{BaseSpeed, ConstraintGroup, JointLimits, SampledGroup};
-use crate::flat::{FlatSpline, DEGREE};
+use crate::flat::{FlatSpline, VelocityControlPoint, DEGREE};
 use crate::parametrisation::{DecisionLayout, Parametrisation, ALL_INTERVALS};
 use crate::trajectory::JointTrajectory;
 
@@ -92,25 +92,57 @@ impl ConstraintGroup for ControlPointLimits {
 /// the path turns. The dense check is the sampled speed group's, independent of the hull.
 pub struct ControlPointBaseSpeed {
     limit_mps: f64,
+    velocity: BaseVelocityPoints,
+    check: SampledGroup<BaseSpeed>,
+}
+
+/// The flat base's velocity control points V_i (in tau) as functions of the decision vector,
+/// for the groups that bound them: where the base blocks and T sit.
+struct BaseVelocityPoints {
     offsets: [usize; 2],
     duration_column: usize,
     decision_len: usize,
     spline: FlatSpline,
-    check: SampledGroup<BaseSpeed>,
+}
+
+impl BaseVelocityPoints {
+    /// `None` for the paper's polynomials, which have no control points.
+    fn new(layout: DecisionLayout) -> Option<Self> {
+        let Parametrisation::Flat(spline) = layout.parametrisation() else {
+            return None;
+        };
+        Some(Self {
+            offsets: [layout.coefficients(0).start, layout.coefficients(1).start],
+            duration_column: layout.duration(),
+            decision_len: layout.len(),
+            spline,
+        })
+    }
+
+    /// V_1..V_{n-2} (V_0 = 0: the start at rest).
+    fn count(&self) -> usize {
+        self.spline.control_points - 2
+    }
+
+    fn at(&self, x: &[f64]) -> Vec<VelocityControlPoint> {
+        self.spline.base_velocity_control_points(x, self.offsets)
+    }
+
+    /// The structural columns of each point (in its partials' order).
+    fn point_columns(&self) -> Vec<Vec<usize>> {
+        self.at(&vec![1.0; self.decision_len])
+            .iter()
+            .map(|v| v.partials.iter().map(|(c, _)| *c).collect())
+            .collect()
+    }
 }
 
 impl ControlPointBaseSpeed {
     /// `None` for the paper's polynomials, which have no control points.
     pub fn new(limit_mps: f64, layout: DecisionLayout) -> Option<Self> {
-        let Parametrisation::Flat(spline) = layout.parametrisation() else {
-            return None;
-        };
         Some(Self {
             limit_mps,
-            offsets: [layout.coefficients(0).start, layout.coefficients(1).start],
-            duration_column: layout.duration(),
-            decision_len: layout.len(),
-            spline,
+            velocity: BaseVelocityPoints::new(layout)?,
             check: SampledGroup::new(BaseSpeed { limit_mps }, &ALL_INTERVALS, 2, layout),
         })
     }
@@ -121,28 +153,24 @@ impl ConstraintGroup for ControlPointBaseSpeed {
         "base_speed"
     }
     fn num_rows(&self) -> usize {
-        self.spline.control_points - 2
+        self.velocity.count()
     }
     fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
         lower.fill(f64::NEG_INFINITY);
         upper.fill(self.limit_mps * self.limit_mps);
     }
     fn sparsity(&self) -> Vec<Vec<usize>> {
-        let x = vec![1.0; self.decision_len];
-        self.spline
-            .base_velocity_control_points(&x, self.offsets)
-            .iter()
-            .map(|v| {
-                let mut cols: Vec<usize> = v.partials.iter().map(|(c, _)| *c).collect();
-                cols.push(self.duration_column);
-                cols
-            })
-            .collect()
+        let mut rows = self.velocity.point_columns();
+        for cols in &mut rows {
+            cols.push(self.velocity.duration_column);
+        }
+        rows
     }
     fn evaluate(&self, x: &[f64], values: &mut [f64], mut jacobian: Option<&mut [f64]>) {
         let n = x.len();
-        let big_t = x[self.duration_column];
-        let points = self.spline.base_velocity_control_points(x, self.offsets);
+        let t_column = self.velocity.duration_column;
+        let big_t = x[t_column];
+        let points = self.velocity.at(x);
         if let Some(j) = jacobian.as_deref_mut() {
             j.fill(0.0);
         }
@@ -154,7 +182,7 @@ impl ConstraintGroup for ControlPointBaseSpeed {
                 for (c, [dx, dy]) in &v.partials {
                     j[r * n + c] += 2.0 * (vx * dx + vy * dy) / (big_t * big_t);
                 }
-                j[r * n + self.duration_column] = -2.0 * squared / big_t.powi(3);
+                j[r * n + t_column] = -2.0 * squared / big_t.powi(3);
             }
         }
     }
@@ -187,10 +215,7 @@ pub const FORWARD_SPEED_FLOOR_MPS: f64 = 0.05;
 /// at most 0 for any path that turns by less than pi/2 in one step).
 pub struct ForwardMotion {
     pairs: Vec<(usize, usize)>,
-    offsets: [usize; 2],
-    duration_column: usize,
-    decision_len: usize,
-    spline: FlatSpline,
+    velocity: BaseVelocityPoints,
 }
 
 /// Speed below which a grid velocity has no direction (the start at rest).
@@ -199,21 +224,13 @@ const DIRECTIONLESS_MPS: f64 = 1e-9;
 impl ForwardMotion {
     /// `None` for the paper's polynomials, whose heading is a DOF of its own.
     pub fn new(layout: DecisionLayout) -> Option<Self> {
-        let Parametrisation::Flat(spline) = layout.parametrisation() else {
-            return None;
-        };
+        let velocity = BaseVelocityPoints::new(layout)?;
         // Velocity control points V_1..V_{n-2} are entries 0..n-3 of the list.
-        let count = spline.control_points - 2;
+        let count = velocity.count();
         let pairs = (0..count)
             .flat_map(|a| (a + 1..count.min(a + DEGREE)).map(move |b| (a, b)))
             .collect();
-        Some(Self {
-            pairs,
-            offsets: [layout.coefficients(0).start, layout.coefficients(1).start],
-            duration_column: layout.duration(),
-            decision_len: layout.len(),
-            spline,
-        })
+        Some(Self { pairs, velocity })
     }
 }
 
@@ -229,18 +246,12 @@ impl ConstraintGroup for ForwardMotion {
         upper.fill(f64::INFINITY);
     }
     fn sparsity(&self) -> Vec<Vec<usize>> {
-        let x = vec![1.0; self.decision_len];
-        let points = self.spline.base_velocity_control_points(&x, self.offsets);
+        let points = self.velocity.point_columns();
         self.pairs
             .iter()
             .map(|&(a, b)| {
-                let mut cols: Vec<usize> = points[a]
-                    .partials
-                    .iter()
-                    .chain(&points[b].partials)
-                    .map(|(c, _)| *c)
-                    .collect();
-                cols.push(self.duration_column);
+                let mut cols = [points[a].as_slice(), &points[b]].concat();
+                cols.push(self.velocity.duration_column);
                 cols.sort_unstable();
                 cols.dedup();
                 cols
@@ -249,8 +260,9 @@ impl ConstraintGroup for ForwardMotion {
     }
     fn evaluate(&self, x: &[f64], values: &mut [f64], mut jacobian: Option<&mut [f64]>) {
         let n = x.len();
-        let big_t = x[self.duration_column];
-        let points = self.spline.base_velocity_control_points(x, self.offsets);
+        let t_column = self.velocity.duration_column;
+        let big_t = x[t_column];
+        let points = self.velocity.at(x);
         if let Some(j) = jacobian.as_deref_mut() {
             j.fill(0.0);
         }
@@ -266,7 +278,7 @@ impl ConstraintGroup for ForwardMotion {
                 for (c, [dx, dy]) in &points[b].partials {
                     j[r * n + c] += (ax * dx + ay * dy) / (big_t * big_t);
                 }
-                j[r * n + self.duration_column] = -2.0 * dot / big_t.powi(3);
+                j[r * n + t_column] = -2.0 * dot / big_t.powi(3);
             }
         }
     }
