@@ -193,9 +193,10 @@ pub struct Limits {
     /// slow after T2, verify without it). With the flat base fast after T2 the model's
     /// assumption fails without it: flat cases 3 and 5 (learned P3 model, session 11)
     /// verified 0.867 and 0.770 against rho 0.991, the gripper drifting sideways at 4 cm/s and
-    /// turning at 0.09 rad/s before the narrow part was held; with it 0.992 and 0.993. With it on, the planner
-    /// also bounds S_g by gamma from stage 1 and, for the flat parametrisation, puts the joint
-    /// limits on the arm's control points (the formulation measured together; crate README).
+    /// turning at 0.09 rad/s before the narrow part was held; with it 0.992 and 0.993. With it
+    /// on, the planner also bounds S_g by gamma from stage 1 and, for the flat
+    /// parametrisation, puts the joint limits on the arm's control points (the formulation
+    /// measured together; crate README).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub hold_s: Option<f64>,
     /// t_lead: how long before T1 the gripper already moves with the grasp twist, so that it
