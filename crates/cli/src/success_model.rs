@@ -4,9 +4,9 @@
 use std::path::Path;
 
 use anyhow::{bail, Context, Result};
-use learn::{RhoSettings, Sigma, SuccessModel, SuccessSurface};
+use learn::{PhysicsLabeller, RhoSettings, Sigma, SuccessModel, SuccessSurface};
 use plan::output::write_atomically;
-use plan::probability::{SuccessProbability, TrustedRanges};
+use plan::probability::{HoldSpeed, SuccessProbability, TrustedRanges};
 use plan::scenario::PartKind;
 
 use crate::probability_cmd::fit_surface;
@@ -16,6 +16,8 @@ pub struct LearnedSurface {
     surface: SuccessSurface,
     /// Slowest learned gripper speed: below it rho is held at its value there.
     sg_min_mps: f64,
+    /// The model's gripper after T2, from the strategy its rollouts recorded.
+    hold_speed: HoldSpeed,
     description: String,
 }
 
@@ -53,6 +55,13 @@ impl LearnedSurface {
                 model.pairs.len()
             );
         }
+        let strategy = PhysicsLabeller::recorded_strategy(&model.labeller)
+            .map_err(anyhow::Error::msg)
+            .with_context(|| format!("reading the grasp strategy of {}", path.display()))?;
+        let hold_speed = match strategy.and_then(|s| s.hold_advance_m) {
+            Some(advance_m) => HoldSpeed::StopWithin { advance_m },
+            None => HoldSpeed::KeepSg,
+        };
         let sigma = Sigma::new(sigma_r_m, sigma_phi_rad)?;
         let cached = cache
             .and_then(|c| std::fs::read_to_string(c).ok())
@@ -82,6 +91,7 @@ impl LearnedSurface {
         Ok(Self {
             surface,
             sg_min_mps,
+            hold_speed,
             description,
         })
     }
@@ -105,6 +115,10 @@ impl SuccessProbability for LearnedSurface {
 
     /// Every S_g up to the grid's fastest (below its slowest, `evaluate` holds rho, which is
     /// conservative) and the grid's S_c range: beyond them the surface would extrapolate.
+    fn hold_speed(&self) -> HoldSpeed {
+        self.hold_speed
+    }
+
     fn trusted_ranges_mps(&self) -> Option<TrustedRanges> {
         let (sg, sc) = self.surface.domain();
         Some(TrustedRanges {

@@ -68,6 +68,17 @@ impl PhysicsLabeller {
     pub fn simulator(&self) -> &GraspSimulator {
         &self.simulator
     }
+
+    /// The grasp strategy a model's rollouts used, as its metadata recorded it (not rebuilt from
+    /// the part: a built-in strategy may have changed since). `None` for another labeller.
+    pub fn recorded_strategy(info: &LabellerInfo) -> Result<Option<GraspStrategy>, String> {
+        if info.kind != "physics" {
+            return Ok(None);
+        }
+        let p: PhysicsParameters = serde_json::from_value(info.parameters.clone())
+            .map_err(|e| format!("physics labeller parameters: {e}"))?;
+        Ok(Some(p.strategy))
+    }
 }
 
 impl Labeller for PhysicsLabeller {

@@ -459,7 +459,8 @@ impl PlanningProblem {
         };
         let closing = scenario.closing_distance_m();
         let g = &scenario.goal;
-        // The grasp twist rows of [T1, T2]; the hold after T2 imposes the same rows.
+        // The grasp twist rows of [T1, T2]; the hold after T2 imposes the same rows with the
+        // speed along n_g the success model's gripper has there.
         let grasp_twist = GraspVelocity::new(
             scenario.approach_vector(),
             tol.grasp_linear_band_mps,
@@ -470,13 +471,10 @@ impl PlanningProblem {
         // The grasp twist extended over a window beside [T1, T2]; none for a zero window.
         let grasp_window = |window: GraspWindow, window_s: f64| {
             (window_s > 0.0).then(|| {
-                Arc::new(GraspHold::new(
-                    grasp_twist.clone(),
-                    window,
-                    window_s,
-                    m,
-                    layout,
-                )) as Arc<dyn ConstraintGroup>
+                Arc::new(
+                    GraspHold::new(grasp_twist.clone(), window, window_s, m, layout)
+                        .with_speed(probability.hold_speed()),
+                ) as Arc<dyn ConstraintGroup>
             })
         };
         let groups = GroupCatalogue {

@@ -35,6 +35,43 @@ pub trait SuccessProbability: Send + Sync {
     fn trusted_ranges_mps(&self) -> Option<TrustedRanges> {
         None
     }
+
+    /// How the gripper moves along n_g after T2 in the rollouts rho was learned from: rho holds
+    /// for a plan that moves the same way through its hold. Default: it keeps S_g.
+    fn hold_speed(&self) -> HoldSpeed {
+        HoldSpeed::KeepSg
+    }
+}
+
+/// The gripper's speed along n_g after T2 that a success model assumes.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum HoldSpeed {
+    /// S_g throughout (the side grasps of P1 and P2: nothing stands ahead of the fingers).
+    #[default]
+    KeepSg,
+    /// A uniform deceleration from S_g to rest over `advance_m`, then at rest (P3: its fixture
+    /// stands 24 mm ahead of the lower finger, and the simulator stops within 4 mm).
+    StopWithin { advance_m: f64 },
+}
+
+impl HoldSpeed {
+    /// The speed along n_g `after_s` after T2 and its derivative with respect to S_g, as the
+    /// simulator's palm moves: v = S_g - S_g^2 t / (2 d) until it reaches rest at t = 2 d / S_g.
+    pub fn target_mps(self, sg_mps: f64, after_s: f64) -> (f64, f64) {
+        match self {
+            HoldSpeed::KeepSg => (sg_mps, 1.0),
+            HoldSpeed::StopWithin { advance_m } => {
+                if sg_mps > 0.0 && sg_mps * after_s < 2.0 * advance_m {
+                    (
+                        sg_mps - sg_mps * sg_mps * after_s / (2.0 * advance_m),
+                        1.0 - sg_mps * after_s / advance_m,
+                    )
+                } else {
+                    (0.0, 0.0)
+                }
+            }
+        }
+    }
 }
 
 /// Where a [`SuccessProbability`] may be used: S_g in `sg_mps`, S_c in `sc_mps` (m/s).
@@ -109,6 +146,28 @@ mod tests {
             sigma_phi_rad: 10f64.to_radians(),
             gamma: 0.96,
         })
+    }
+
+    /// The stopping hold runs as the simulator's palm: S_g at T2, rest after 2 d / S_g, d
+    /// travelled in all, and the S_g derivative the rows use matches differences.
+    #[test]
+    fn stopping_hold_travels_its_advance_and_rests() {
+        let speed = HoldSpeed::StopWithin { advance_m: 0.004 };
+        for sg in [0.05, 0.19, 0.8] {
+            assert_eq!(speed.target_mps(sg, 0.0).0, sg);
+            let stop_s = 2.0 * 0.004 / sg;
+            assert_eq!(speed.target_mps(sg, stop_s * 1.001), (0.0, 0.0));
+            let n = 100_000;
+            let dt = 2.0 * stop_s / n as f64;
+            let travelled: f64 = (0..n)
+                .map(|k| speed.target_mps(sg, (k as f64 + 0.5) * dt).0 * dt)
+                .sum();
+            assert!((travelled - 0.004).abs() < 1e-9, "S_g {sg}: {travelled} m");
+            let (t, h) = (0.4 * stop_s, 1e-7);
+            let fd = (speed.target_mps(sg + h, t).0 - speed.target_mps(sg - h, t).0) / (2.0 * h);
+            assert!((speed.target_mps(sg, t).1 - fd).abs() < 1e-6, "S_g {sg}");
+        }
+        assert_eq!(HoldSpeed::KeepSg.target_mps(0.3, 0.1), (0.3, 1.0));
     }
 
     #[test]

@@ -9,7 +9,7 @@ use plan::kinematics::Kinematics;
 use plan::parametrisation::{
     DecisionLayout, FlatSpline, Interval, Parametrisation, ALL_INTERVALS, DOF,
 };
-use plan::probability::LogisticStandIn;
+use plan::probability::{HoldSpeed, LogisticStandIn};
 use plan::scenario::UncertaintySpec;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -402,6 +402,20 @@ fn acceleration_and_hold_groups_match_finite_differences() {
         53,
         1e-6,
     );
+    // A stop over 20 mm: at the tests' S_g (0.1-0.5 m/s) the hold's samples fall on both
+    // sides of the stop.
+    let stop = HoldSpeed::StopWithin { advance_m: 0.02 };
+    assert_jacobian(
+        &GraspHold::new(twist(), GraspWindow::AfterT2, 0.15, 4, paper).with_speed(stop),
+        56,
+        1e-6,
+    );
+    assert_flat_jacobian(
+        &GraspHold::new(twist(), GraspWindow::AfterT2, 0.15, 4, l).with_speed(stop),
+        &l,
+        57,
+        1e-6,
+    );
     assert_jacobian(
         &GraspHold::new(twist(), GraspWindow::BeforeT1, 0.3, 4, paper),
         54,
@@ -553,6 +567,55 @@ fn hold_check_sees_the_motion_after_t2() {
     let mut short = still.clone();
     short.timing = timing(big_t - 0.1);
     assert_eq!(hold.dense_violation(&short, 1000.0), f64::INFINITY);
+}
+
+/// A hold whose model stops the gripper (P3's 4 mm) fails a gripper that keeps S_g through it,
+/// which the hold of a model keeping S_g passes; the stopping hold's sampled rows see it too.
+#[test]
+fn stopping_hold_fails_a_gripper_that_keeps_sg() {
+    use plan::parametrisation::Timing;
+    let (big_t, sg) = (10.0, 0.1);
+    let hold = |speed: HoldSpeed| {
+        GraspHold::new(
+            GraspVelocity::new(
+                Vector3::new(1.0, 0.0, 0.0),
+                0.01,
+                0.02,
+                1.5,
+                Kinematics::builtin(),
+            ),
+            GraspWindow::AfterT2,
+            0.15,
+            5,
+            DecisionLayout::default(),
+        )
+        .with_speed(speed)
+    };
+    // The base driving along x at S_g, the arm at rest: the TCP moves at S_g along n_g = x.
+    let mut cruising = resting_arm(Timing {
+        duration_s: big_t,
+        t1_s: 4.0,
+        t2_s: 5.0,
+        sg_mps: sg,
+    });
+    cruising.coefficients[0][1] = sg * big_t;
+    let keep = hold(HoldSpeed::KeepSg);
+    let stop = hold(HoldSpeed::StopWithin { advance_m: 0.004 });
+    assert!(keep.dense_violation(&cruising, 1000.0) < 1e-9);
+    // At rest after 80 ms, the band allows 0 m/s along n_g: 0.1 m/s is 0.1 beyond it.
+    let v = stop.dense_violation(&cruising, 1000.0);
+    assert!((v - sg).abs() < 1e-6, "{v}");
+    let layout = DecisionLayout::default();
+    let x = cruising.to_decision(&layout);
+    let rows = |g: &GraspHold| {
+        let n = g.num_rows();
+        let (mut lo, mut hi, mut val) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        g.bounds(&mut lo, &mut hi);
+        g.evaluate(&x, &mut val, None);
+        bound_violation(&val, &lo, &hi)
+    };
+    assert!(rows(&keep) < 1e-9);
+    assert!((rows(&stop) - sg).abs() < 1e-6);
 }
 
 /// The flat arm's joint limits on its control points: limits set to the control points' own

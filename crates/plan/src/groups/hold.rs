@@ -1,5 +1,6 @@
 //! The grasp twist (S_g n_g, 0), within the bands of the grasp-velocity rows, extended beyond
-//! [T1, T2]: a lead-in over [T1 - t_lead, T1] and a hold over [T2, T2 + t_hold].
+//! [T1, T2]: a lead-in over [T1 - t_lead, T1] and a hold over [T2, T2 + t_hold], in which the
+//! speed along n_g follows the success model's [`HoldSpeed`].
 //!
 //! Why: the learned success model labels a grasp by a simulation in which the gripper arrives
 //! on a straight line along n_g at S_g and, once closed, keeps moving so for the simulator's
@@ -9,12 +10,16 @@
 //! within the hold, 55 of 1000 physics rollouts dropped the part). Without the lead-in the
 //! gripper may sweep in sideways and from above until T1 (measured on the demo's case 1 plan:
 //! 2 cm/s across n_g, 2-10 cm/s downwards and 0.1-0.3 rad/s of roll in the second before T1),
-//! and the fingers knock parts the straight approach of the model would have grasped.
+//! and the fingers knock parts the straight approach of the model would have grasped. With S_g
+//! kept through the hold where the model's gripper stops (P3, 4 mm ahead of a fixture), flat
+//! case 5 verified 0.928 against rho 0.991 at S_g 0.19 m/s: the simulator alone, the palm kept
+//! at S_g, gives 0.901 there against 0.999 with the stop (1000 offsets at medium sigma).
 
 use super::{
     bound_violation, ConstraintGroup, GraspVelocity, PointConstraint, PointRows, SampledGroup,
 };
 use crate::parametrisation::{DecisionLayout, SampleTime, Timing};
+use crate::probability::HoldSpeed;
 use crate::trajectory::JointTrajectory;
 
 /// Which side of the grasp interval the window lies on.
@@ -33,6 +38,9 @@ pub struct GraspHold {
     twist: SampledGroup<GraspVelocity>,
     window: GraspWindow,
     window_s: f64,
+    /// The samples' times after T2 (the hold) or before T1 (the lead-in), s.
+    offsets_s: Vec<f64>,
+    speed: HoldSpeed,
     layout: DecisionLayout,
 }
 
@@ -45,21 +53,38 @@ impl GraspHold {
         layout: DecisionLayout,
     ) -> Self {
         let m = m.max(1);
-        let samples = (1..=m)
-            .map(|k| {
-                let offset_s = window_s * k as f64 / m as f64;
-                match window {
-                    GraspWindow::AfterT2 => SampleTime::after_t2(offset_s),
-                    GraspWindow::BeforeT1 => SampleTime::before_t1(offset_s),
-                }
+        let offsets_s: Vec<f64> = (1..=m).map(|k| window_s * k as f64 / m as f64).collect();
+        let samples = offsets_s
+            .iter()
+            .map(|&offset_s| match window {
+                GraspWindow::AfterT2 => SampleTime::after_t2(offset_s),
+                GraspWindow::BeforeT1 => SampleTime::before_t1(offset_s),
             })
             .collect();
         Self {
             twist: SampledGroup::at_samples(twist, samples, layout),
             window,
             window_s,
+            offsets_s,
+            speed: HoldSpeed::KeepSg,
             layout,
         }
+    }
+
+    /// The hold with the speed along n_g of `speed` instead of S_g. The lead-in keeps S_g: the
+    /// simulator's gripper arrives at it.
+    pub fn with_speed(mut self, speed: HoldSpeed) -> Self {
+        if self.window == GraspWindow::AfterT2 {
+            self.speed = speed;
+        }
+        self
+    }
+
+    /// S_g minus the target speed along n_g `after_s` into the window, which turns the twist
+    /// rows' first row (v . n_g - S_g) into v . n_g - target, and its derivative in S_g.
+    fn target_shift(&self, sg_mps: f64, after_s: f64) -> (f64, f64) {
+        let (target, d_target) = self.speed.target_mps(sg_mps, after_s);
+        (sg_mps - target, 1.0 - d_target)
     }
 
     /// The window's start and end on a trajectory with this timing.
@@ -108,17 +133,34 @@ impl ConstraintGroup for GraspHold {
         let n = self.layout.len();
         let inside = self.inside_row();
         values[last] = inside.iter().map(|&(c, w)| w * x[c]).sum();
+        let sg = x[self.layout.sg()];
+        let r = self.twist.constraint.rows();
+        let keep_sg = self.speed == HoldSpeed::KeepSg;
         match jacobian {
             Some(j) => {
                 let (twist_rows, inside_row) = j.split_at_mut(last * n);
                 self.twist
                     .evaluate(x, &mut values[..last], Some(twist_rows));
+                if !keep_sg {
+                    for (k, &after_s) in self.offsets_s.iter().enumerate() {
+                        let (shift, d_shift) = self.target_shift(sg, after_s);
+                        values[k * r] += shift;
+                        twist_rows[k * r * n + self.layout.sg()] += d_shift;
+                    }
+                }
                 inside_row.fill(0.0);
                 for (c, w) in inside {
                     inside_row[c] = w;
                 }
             }
-            None => self.twist.evaluate(x, &mut values[..last], None),
+            None => {
+                self.twist.evaluate(x, &mut values[..last], None);
+                if !keep_sg {
+                    for (k, &after_s) in self.offsets_s.iter().enumerate() {
+                        values[k * r] += self.target_shift(sg, after_s).0;
+                    }
+                }
+            }
         }
     }
     /// The twist rows on the dense grid over the window; a window that leaves [0, T] (by more
@@ -141,6 +183,9 @@ impl ConstraintGroup for GraspHold {
             let t = start + (end - start) * k as f64 / steps as f64;
             let (q, qd) = trajectory.state(t);
             twist.evaluate_values(&q, &qd, timing.sg_mps, &mut rows);
+            if self.window == GraspWindow::AfterT2 {
+                rows.values[0] += self.target_shift(timing.sg_mps, t - timing.t2_s).0;
+            }
             worst = worst.max(bound_violation(&rows.values, &lo, &hi));
         }
         worst
