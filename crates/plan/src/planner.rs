@@ -37,7 +37,7 @@ use crate::parametrisation::{
     DecisionLayout, Interval, Parametrisation, PolynomialTrajectory, SampleTime, Timing,
     ALL_INTERVALS, DEGREES, DOF,
 };
-use crate::probability::SuccessProbability;
+use crate::probability::{HoldSpeed, SuccessProbability};
 use crate::program::{Objective, TrajectoryProgram, VariableBounds};
 use crate::scenario::{
     ArmCollisionScope, FirstSequence, Limits, Scenario, SolverBackend, GRIPPER_FULL_OPENING_M,
@@ -1751,7 +1751,8 @@ impl PlanningProblem {
         let closing = sc.closing_distance_m();
         let sg = self
             .seed_gripper_speed(closing / grasp_duration)
-            .min(sg_cap_mps.unwrap_or(f64::INFINITY));
+            .min(sg_cap_mps.unwrap_or(f64::INFINITY))
+            .min(self.hold_stop_sg_mps().unwrap_or(f64::INFINITY));
 
         // Arm: the joint rates at the grasp that give the TCP twist (S_g n_g, 0).
         let state_at = |big_t: f64| {
@@ -1948,6 +1949,30 @@ impl PlanningProblem {
             }
         }
         a
+    }
+
+    /// With the hold on and a success model whose gripper stops after T2
+    /// ([`HoldSpeed::StopWithin`]): the fastest S_g whose stop over the hold the twist band
+    /// along n_g (2 x `grasp_linear_band_mps` wide) absorbs, so that a gripper at one speed
+    /// meets the hold rows. A seed that fast or slower: the splines cannot stop the gripper
+    /// within the hold (P3, 4 mm: 0.08 s at 0.1 m/s), and from the gamma seed (0.61 m/s for P3)
+    /// flat case 3's stage 5 ended at its iteration limit (10 control points).
+    fn hold_stop_sg_mps(&self) -> Option<f64> {
+        let hold_s = self.scenario.hold_s();
+        let HoldSpeed::StopWithin { advance_m } = self.probability.hold_speed() else {
+            return None;
+        };
+        if hold_s <= 0.0 {
+            return None;
+        }
+        let drop_mps = 2.0 * self.scenario.tolerances.grasp_linear_band_mps;
+        // Still decelerating at the hold's end: S_g - target = S_g^2 t_hold / (2 d).
+        let sg = (2.0 * advance_m * drop_mps / hold_s).sqrt();
+        Some(if sg * hold_s < 2.0 * advance_m {
+            sg
+        } else {
+            drop_mps
+        })
     }
 
     /// A random seed for the no-sequencing baseline: start coefficients from the start state

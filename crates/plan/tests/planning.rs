@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use plan::check::check_trajectory;
 use plan::kinematics::Kinematics;
-use plan::probability::{LogisticStandIn, SuccessProbability, TrustedRanges};
+use plan::probability::{HoldSpeed, LogisticStandIn, SuccessProbability, TrustedRanges};
 use plan::scenario::ArmCollisionScope;
 use plan::trajectory::JointTrajectory;
 use plan::{PlanError, PlanningProblem, Scenario, Stage};
@@ -161,6 +161,48 @@ impl SuccessProbability for Gridded {
     fn trusted_ranges_mps(&self) -> Option<TrustedRanges> {
         Some(self.trusted)
     }
+}
+
+/// The stand-in with a gripper that stops after T2, as the learned P3 model's does.
+struct Stopping(LogisticStandIn);
+
+impl SuccessProbability for Stopping {
+    fn evaluate(&self, sg_mps: f64, sc_mps: f64) -> (f64, [f64; 2]) {
+        self.0.evaluate(sg_mps, sc_mps)
+    }
+    fn describe(&self) -> String {
+        "stand-in stopping within 4 mm".into()
+    }
+    fn hold_speed(&self) -> HoldSpeed {
+        HoldSpeed::StopWithin { advance_m: 0.004 }
+    }
+}
+
+/// With a model whose gripper stops within 4 mm after T2 and the hold on (flat, 0.15 s), the
+/// seed's S_g is the speed whose stop over the hold the band absorbs: S_g^2 0.15 s / 8 mm =
+/// 0.02 m/s; the same model keeping S_g, or the hold off, seed the gamma speed, faster.
+#[test]
+fn a_model_that_stops_after_t2_seeds_a_slow_gripper() {
+    let mut s = case(3);
+    s.parametrisation.kind = plan::scenario::ParametrisationKind::Flat;
+    let seed_sg = |s: &Scenario, stopping: bool| {
+        let kinematics = Kinematics::for_scenario(&s.robot).expect("robot files load");
+        let inner = LogisticStandIn::for_uncertainty(&s.uncertainty);
+        let model: Arc<dyn SuccessProbability> = if stopping {
+            Arc::new(Stopping(inner))
+        } else {
+            Arc::new(inner)
+        };
+        let p = PlanningProblem::new(s.clone(), kinematics, model).expect("case 3 builds");
+        p.initial_seed().expect("case 3 seeds")[p.layout().sg()]
+    };
+    let expected = (2.0 * 0.004 * 0.02 / 0.15f64).sqrt();
+    let slow = seed_sg(&s, true);
+    assert!((slow - expected).abs() < 1e-12, "{slow} vs {expected}");
+    let keep = seed_sg(&s, false);
+    assert!(keep > 3.0 * slow, "{keep}");
+    s.limits.hold_s = Some(0.0);
+    assert_eq!(seed_sg(&s, true), keep);
 }
 
 /// S_g and S_c stay where the model has data: the variable bound, the closing-time range and
