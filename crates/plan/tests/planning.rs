@@ -451,7 +451,7 @@ fn parametrisation_fields_are_validated_and_named() {
     let text = case(1).to_toml_string();
     let flat = |extra: &str| {
         format!("{text}\n[parametrisation]\nkind = \"flat\"\n{extra}").replace(
-            "[parametrisation]\nkind = \"paper\"\ncontrol_points = 10\n",
+            "[parametrisation]\nkind = \"paper\"\ncontrol_points = 14\n",
             "",
         )
     };
