@@ -502,6 +502,17 @@ fn acceleration_check_measures_known_accelerations() {
     }
 }
 
+/// The grasp twist rows along n_g = x with the scenarios' default bands.
+fn twist_along_x() -> GraspVelocity {
+    GraspVelocity::new(
+        Vector3::new(1.0, 0.0, 0.0),
+        0.01,
+        0.02,
+        1.5,
+        Kinematics::builtin(),
+    )
+}
+
 /// The base at the origin and the arm at rest in a home posture, the paper's polynomials.
 fn resting_arm(
     timing: plan::parametrisation::Timing,
@@ -526,9 +537,8 @@ fn resting_arm(
 #[test]
 fn hold_check_sees_the_motion_after_t2() {
     use plan::parametrisation::Timing;
-    let kin = Kinematics::builtin();
     let hold = GraspHold::new(
-        GraspVelocity::new(Vector3::new(1.0, 0.0, 0.0), 0.01, 0.02, 1.5, kin),
+        twist_along_x(),
         GraspWindow::AfterT2,
         0.15,
         5,
@@ -551,13 +561,7 @@ fn hold_check_sees_the_motion_after_t2() {
     swinging.timing = timing(0.0);
     swinging.timing.t1_s = 0.0;
     let grasp = SampledGroup::new(
-        GraspVelocity::new(
-            Vector3::new(1.0, 0.0, 0.0),
-            0.01,
-            0.02,
-            1.5,
-            Kinematics::builtin(),
-        ),
+        twist_along_x(),
         &[Interval::Grasp],
         5,
         DecisionLayout::default(),
@@ -577,13 +581,7 @@ fn stopping_hold_fails_a_gripper_that_keeps_sg() {
     let (big_t, sg) = (10.0, 0.1);
     let hold = |speed: HoldSpeed| {
         GraspHold::new(
-            GraspVelocity::new(
-                Vector3::new(1.0, 0.0, 0.0),
-                0.01,
-                0.02,
-                1.5,
-                Kinematics::builtin(),
-            ),
+            twist_along_x(),
             GraspWindow::AfterT2,
             0.15,
             5,
@@ -729,15 +727,7 @@ fn grasp_velocity_band_never_lets_the_gripper_approach_faster_than_sg() {
 #[test]
 fn lead_in_check_sees_the_motion_before_t1() {
     use plan::parametrisation::Timing;
-    let twist = || {
-        GraspVelocity::new(
-            Vector3::new(1.0, 0.0, 0.0),
-            0.01,
-            0.02,
-            1.5,
-            Kinematics::builtin(),
-        )
-    };
+    let twist = || twist_along_x();
     let lead_in = GraspHold::new(
         twist(),
         GraspWindow::BeforeT1,
