@@ -58,10 +58,9 @@ impl LearnedSurface {
         let strategy = PhysicsLabeller::recorded_strategy(&model.labeller)
             .map_err(anyhow::Error::msg)
             .with_context(|| format!("reading the grasp strategy of {}", path.display()))?;
-        let hold_speed = match strategy.and_then(|s| s.hold_advance_m) {
-            Some(advance_m) => HoldSpeed::StopWithin { advance_m },
-            None => HoldSpeed::KeepSg,
-        };
+        let hold_speed = strategy
+            .as_ref()
+            .map_or(HoldSpeed::KeepSg, verify::hold_speed);
         let sigma = Sigma::new(sigma_r_m, sigma_phi_rad)?;
         let cached = cache
             .and_then(|c| std::fs::read_to_string(c).ok())

@@ -25,11 +25,12 @@ use std::path::Path;
 use std::time::Instant;
 
 use plan::output::TrajectoryFile;
+use plan::probability::HoldSpeed;
 use plan::scenario::PartKind;
 use rayon::prelude::*;
 use robot::RobotModel;
 use serde::{Deserialize, Serialize};
-use sim::{BuiltinPart, GraspSimulator, PartOffset, SimParams, MAX_OFFSET_M};
+use sim::{BuiltinPart, GraspSimulator, GraspStrategy, PartOffset, SimParams, MAX_OFFSET_M};
 
 pub use error::VerifyError;
 pub use input::{load_trajectory_file, PlannedGrasp};
@@ -73,6 +74,15 @@ pub fn builtin_part(kind: PartKind) -> BuiltinPart {
         PartKind::P1 => BuiltinPart::P1,
         PartKind::P2 => BuiltinPart::P2,
         PartKind::P3 => BuiltinPart::P3,
+    }
+}
+
+/// The planner's hold speed for a grasp strategy: the hold rows then move the gripper along n_g
+/// after T2 as the simulator's palm moves (test `the_planners_hold_follows_the_simulated_palm`).
+pub fn hold_speed(strategy: &GraspStrategy) -> HoldSpeed {
+    match strategy.hold_advance_m {
+        Some(advance_m) => HoldSpeed::StopWithin { advance_m },
+        None => HoldSpeed::KeepSg,
     }
 }
 

@@ -9,8 +9,11 @@ use nalgebra::Vector3;
 use plan::output::TrajectorySample;
 use plan::Scenario;
 use robot::{IkSettings, RobotModel};
-use sim::{GraspSimulator, GraspStrategy, OutcomeKind, PartOffset, SimParams};
-use verify::{build_replay, builtin_part, PlannedGrasp, ReplaySettings};
+use sim::math::{Pose, Vector};
+use sim::{
+    BuiltinPart, GraspSimulator, GraspStrategy, OutcomeKind, PalmMotion, PartOffset, SimParams,
+};
+use verify::{build_replay, builtin_part, hold_speed, PlannedGrasp, ReplaySettings};
 
 const T2_S: f64 = 3.0;
 const T_S: f64 = 4.0;
@@ -173,5 +176,43 @@ fn replayed_straight_drive_gives_the_constant_approach_labels() {
             differ <= ALLOWED_DIFFERENCES,
             "{file} at {sg}/{sc}: {differ} of 45 labels differ"
         );
+    }
+}
+
+/// The hold rows' target speed along n_g (`plan::probability::HoldSpeed`, from the strategy by
+/// `verify::hold_speed` as the CLI takes it) integrates to the simulator's palm path after T2
+/// for every built-in strategy: S_g for P1 and P2, P3's stop within 4 mm.
+#[test]
+fn the_planners_hold_follows_the_simulated_palm() {
+    for part in [BuiltinPart::P1, BuiltinPart::P2, BuiltinPart::P3] {
+        let strategy = GraspStrategy::builtin(part);
+        let speed = hold_speed(&strategy);
+        assert_eq!(
+            matches!(speed, plan::probability::HoldSpeed::StopWithin { .. }),
+            part == BuiltinPart::P3
+        );
+        for sg in [0.02, 0.19, 0.6] {
+            let palm = PalmMotion::ConstantApproach {
+                grasp_pose: Pose::IDENTITY,
+                approach: Vector::X,
+                speed_mps: sg as f32,
+                hold_advance_m: strategy.hold_advance_m.map(|d| d as f32),
+                lift_speed_mps: 0.0,
+                lift_duration_s: 0.15,
+            };
+            let dt = 1e-5;
+            let mut planned_m = 0.0;
+            for k in 1..=15_000 {
+                planned_m += speed.target_mps(sg, (k as f64 - 0.5) * dt).0 * dt;
+                if k % 1000 == 0 {
+                    let t = k as f64 * dt;
+                    let simulated_m = f64::from(palm.tcp_pose(t).translation.x);
+                    assert!(
+                        (planned_m - simulated_m).abs() < 1e-6,
+                        "{part:?} at S_g {sg}, {t} s after T2: planned {planned_m} m, simulated {simulated_m} m"
+                    );
+                }
+            }
+        }
     }
 }
