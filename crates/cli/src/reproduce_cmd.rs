@@ -71,29 +71,37 @@ pub struct ReproduceArgs {
 }
 
 impl ReproduceArgs {
+    /// Every option but `--out` as given, for the worker processes and the report.
+    fn options(&self) -> Vec<String> {
+        let cases: Vec<String> = self.cases.iter().map(u8::to_string).collect();
+        let mut v = vec![
+            "--cases".to_string(),
+            cases.join(","),
+            "--parametrisation".to_string(),
+            self.parametrisation.clone(),
+        ];
+        if self.quick {
+            v.push("--quick".into());
+        }
+        if let Some(n) = self.seeds {
+            v.extend(["--seeds".to_string(), n.to_string()]);
+        }
+        if let Some(n) = self.rollouts {
+            v.extend(["--rollouts".to_string(), n.to_string()]);
+        }
+        v
+    }
+
     /// This binary with these arguments, for the one run `id`.
     fn worker_command(&self, id: &str) -> Result<std::process::Command> {
         let exe = std::env::current_exe().context("locating the movegrasp binary")?;
         let mut cmd = std::process::Command::new(exe);
-        let cases: Vec<String> = self.cases.iter().map(u8::to_string).collect();
         cmd.arg("reproduce")
             .arg("--out")
             .arg(&self.out)
-            .arg("--cases")
-            .arg(cases.join(","))
-            .arg("--parametrisation")
-            .arg(&self.parametrisation)
+            .args(self.options())
             .arg("--worker-run")
             .arg(id);
-        if self.quick {
-            cmd.arg("--quick");
-        }
-        if let Some(n) = self.seeds {
-            cmd.arg("--seeds").arg(n.to_string());
-        }
-        if let Some(n) = self.rollouts {
-            cmd.arg("--rollouts").arg(n.to_string());
-        }
         Ok(cmd)
     }
 
@@ -494,9 +502,7 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
 
     // 6. Report.
     let elapsed_s = started.elapsed().as_secs_f64();
-    let report = report_markdown(
-        &args, &cases, &models, &tables, &results, &figures, elapsed_s,
-    );
+    let report = report_markdown(&args, &models, &tables, &results, &figures, elapsed_s);
     write_atomically(&out.join("report.md"), report.as_bytes())?;
     let summary = serde_json::json!({
         "quick": args.quick,
@@ -831,7 +837,6 @@ fn fig3(out: &Path, model: &Path, b: &Budgets) -> Result<Vec<(String, String)>> 
 
 fn report_markdown(
     args: &ReproduceArgs,
-    cases: &[u8],
     models: &BTreeMap<String, PathBuf>,
     tables: &[Table],
     results: &[RunResult],
@@ -841,10 +846,9 @@ fn report_markdown(
     let mut md = String::from("# Reproduction of Thakar et al. (ICRA 2019), Sec. VI\n\n");
     let _ = writeln!(
         md,
-        "Command: `movegrasp reproduce --out {}{} --cases {}`; {} runs, {} planned; this invocation took {:.0} s (runs reused from an earlier invocation keep their own times in `runs/`).\n",
+        "Command: `movegrasp reproduce --out {} {}`; {} runs, {} planned; this invocation took {:.0} s (runs reused from an earlier invocation keep their own times in `runs/`).\n",
         args.out.display(),
-        if args.quick { " --quick" } else { "" },
-        cases.iter().map(|c| c.to_string()).collect::<Vec<_>>().join(","),
+        args.options().join(" "),
         results.len(),
         results.iter().filter(|r| r.planned).count(),
         elapsed_s
