@@ -112,12 +112,12 @@ impl SuccessProbability for LearnedSurface {
         self.description.clone()
     }
 
-    /// Every S_g up to the grid's fastest (below its slowest, `evaluate` holds rho, which is
-    /// conservative) and the grid's S_c range: beyond them the surface would extrapolate.
     fn hold_speed(&self) -> HoldSpeed {
         self.hold_speed
     }
 
+    /// Every S_g up to the grid's fastest (below its slowest, `evaluate` holds rho, which is
+    /// conservative) and the grid's S_c range: beyond them the surface would extrapolate.
     fn trusted_ranges_mps(&self) -> Option<TrustedRanges> {
         let (sg, sc) = self.surface.domain();
         Some(TrustedRanges {

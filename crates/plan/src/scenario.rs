@@ -73,8 +73,8 @@ impl Default for ParametrisationSpec {
         Self {
             kind: ParametrisationKind::Paper,
             // With the learned models (session 12, hold on): 14 puts every case at 0.24-0.51 x
-            // the paper's T in 133-330 CPU-s, each plan verified consistent with its rho; 10
-            // gave 0.37-0.81 x (case 3's stage 3 stretched T to 20.8 s) in 45-150 CPU-s, 12
+            // the paper's T in 146-462 s of planning, each plan verified consistent with its
+            // rho; 10 gave 0.37-0.81 x (case 3's stage 3 stretched T to 20.8 s) in 45-170 s, 12
             // failed case 5 (session 11). With 16 cases 1 and 4 hit the 900 s time-out before
             // stage 5 finished (session 8).
             control_points: 14,
