@@ -54,14 +54,12 @@ impl PhysicsLabeller {
 
     /// Rebuilds the labeller a model was built with, from the model's metadata.
     pub fn from_info(info: &LabellerInfo) -> Result<Self, String> {
-        if info.kind != "physics" {
-            return Err(format!(
+        let p = recorded_parameters(info)?.ok_or_else(|| {
+            format!(
                 "the model was labelled by `{}`, not the physics simulator",
                 info.kind
-            ));
-        }
-        let p: PhysicsParameters = serde_json::from_value(info.parameters.clone())
-            .map_err(|e| format!("physics labeller parameters: {e}"))?;
+            )
+        })?;
         Self::new(p.source, p.sim_params).map_err(|e| e.to_string())
     }
 
@@ -72,13 +70,18 @@ impl PhysicsLabeller {
     /// The grasp strategy a model's rollouts used, as its metadata recorded it (not rebuilt from
     /// the part: a built-in strategy may have changed since). `None` for another labeller.
     pub fn recorded_strategy(info: &LabellerInfo) -> Result<Option<GraspStrategy>, String> {
-        if info.kind != "physics" {
-            return Ok(None);
-        }
-        let p: PhysicsParameters = serde_json::from_value(info.parameters.clone())
-            .map_err(|e| format!("physics labeller parameters: {e}"))?;
-        Ok(Some(p.strategy))
+        Ok(recorded_parameters(info)?.map(|p| p.strategy))
     }
+}
+
+/// A model's physics-labeller parameters; `None` when another labeller made it.
+fn recorded_parameters(info: &LabellerInfo) -> Result<Option<PhysicsParameters>, String> {
+    if info.kind != "physics" {
+        return Ok(None);
+    }
+    serde_json::from_value(info.parameters.clone())
+        .map(Some)
+        .map_err(|e| format!("physics labeller parameters: {e}"))
 }
 
 impl Labeller for PhysicsLabeller {

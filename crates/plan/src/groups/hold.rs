@@ -87,6 +87,23 @@ impl GraspHold {
         (sg_mps - target, 1.0 - d_target)
     }
 
+    /// The twist rows' first row of each sample from v . n_g - S_g to v . n_g - target, and
+    /// its S_g partial; nothing to do when the target is S_g (the values stay bit for bit).
+    fn shift_to_target(&self, sg_mps: f64, values: &mut [f64], mut jacobian: Option<&mut [f64]>) {
+        if self.speed == HoldSpeed::KeepSg {
+            return;
+        }
+        let r = self.twist.constraint.rows();
+        let n = self.layout.len();
+        for (k, &after_s) in self.offsets_s.iter().enumerate() {
+            let (shift, d_shift) = self.target_shift(sg_mps, after_s);
+            values[k * r] += shift;
+            if let Some(j) = jacobian.as_deref_mut() {
+                j[k * r * n + self.layout.sg()] += d_shift;
+            }
+        }
+    }
+
     /// The window's start and end on a trajectory with this timing.
     fn span(&self, timing: &Timing) -> (f64, f64) {
         match self.window {
@@ -134,20 +151,12 @@ impl ConstraintGroup for GraspHold {
         let inside = self.inside_row();
         values[last] = inside.iter().map(|&(c, w)| w * x[c]).sum();
         let sg = x[self.layout.sg()];
-        let r = self.twist.constraint.rows();
-        let keep_sg = self.speed == HoldSpeed::KeepSg;
         match jacobian {
             Some(j) => {
                 let (twist_rows, inside_row) = j.split_at_mut(last * n);
                 self.twist
-                    .evaluate(x, &mut values[..last], Some(twist_rows));
-                if !keep_sg {
-                    for (k, &after_s) in self.offsets_s.iter().enumerate() {
-                        let (shift, d_shift) = self.target_shift(sg, after_s);
-                        values[k * r] += shift;
-                        twist_rows[k * r * n + self.layout.sg()] += d_shift;
-                    }
-                }
+                    .evaluate(x, &mut values[..last], Some(&mut *twist_rows));
+                self.shift_to_target(sg, &mut values[..last], Some(twist_rows));
                 inside_row.fill(0.0);
                 for (c, w) in inside {
                     inside_row[c] = w;
@@ -155,11 +164,7 @@ impl ConstraintGroup for GraspHold {
             }
             None => {
                 self.twist.evaluate(x, &mut values[..last], None);
-                if !keep_sg {
-                    for (k, &after_s) in self.offsets_s.iter().enumerate() {
-                        values[k * r] += self.target_shift(sg, after_s).0;
-                    }
-                }
+                self.shift_to_target(sg, &mut values[..last], None);
             }
         }
     }
