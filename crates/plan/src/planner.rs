@@ -11,8 +11,9 @@
 //! A stage that does not converge with the scenario's backend is retried with the other backend
 //! when `solver.fallback` is set: from the failed attempt's point when that is nearly feasible
 //! (violation <= 1e-3, a polish), else from the stage's seed; an Ipopt attempt that ends nearly
-//! feasible without passing its optimality test is then polished by SLSQP. Every attempt is
-//! recorded in the stage record and counted in the benchmark figures.
+//! feasible without passing its optimality test is then polished by SLSQP. The stages of
+//! `Scenario::slsqp_first_stages` (flat stage 4 by default) start with SLSQP and fall back to
+//! Ipopt. Every attempt is recorded in the stage record and counted in the benchmark figures.
 
 use std::sync::Arc;
 use std::time::Instant;
@@ -685,7 +686,17 @@ impl PlanningProblem {
         groups: Vec<Arc<dyn ConstraintGroup>>,
         x0: &[f64],
     ) -> (StageRecord, Vec<f64>) {
-        self.solve_groups_with(self.scenario.solver.backend, stage, name, groups, x0)
+        self.solve_groups_with(self.primary_backend(stage), stage, name, groups, x0)
+    }
+
+    /// The backend a stage's first solve uses: SLSQP for the stages of
+    /// [`Scenario::slsqp_first_stages`], else the scenario's.
+    fn primary_backend(&self, stage: usize) -> SolverBackend {
+        if self.scenario.slsqp_first_stages().contains(&stage) {
+            SolverBackend::Slsqp
+        } else {
+            self.scenario.solver.backend
+        }
     }
 
     fn solve_groups_with(
@@ -1118,7 +1129,7 @@ impl PlanningProblem {
             (groups, arm, base)
         };
         let (groups, mut arm, mut base) = groups_for(&arm_extra, &base_extra);
-        let primary = primary.unwrap_or(self.scenario.solver.backend);
+        let primary = primary.unwrap_or(self.primary_backend(stage.number()));
         let feasibility = self
             .scenario
             .refinement

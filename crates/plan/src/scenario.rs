@@ -319,6 +319,9 @@ pub struct SolverSpec {
     /// Ipopt with L-BFGS often wanders near the optimum until its limit (crate README,
     /// "Planning time").
     pub stall_iterations: usize,
+    /// Stages (1-5) whose first solve is SLSQP's whatever `backend` says (`backend` is then the
+    /// fallback). Absent: the parametrisation's default, [`Scenario::slsqp_first_stages`].
+    pub slsqp_first_stages: Option<Vec<usize>>,
     /// Seed for every random choice (no-sequencing seeds, seed perturbations).
     pub seed: u64,
 }
@@ -332,6 +335,7 @@ impl Default for SolverSpec {
             constraint_tolerance: 1e-6,
             max_time_per_stage_s: 600.0,
             stall_iterations: 50,
+            slsqp_first_stages: None,
             seed: 0,
         }
     }
@@ -522,6 +526,21 @@ impl Scenario {
 
     pub fn to_toml_string(&self) -> String {
         toml::to_string_pretty(self).expect("a scenario always serialises")
+    }
+
+    /// The stages whose first solve is SLSQP's: `solver.slsqp_first_stages`, else stage 4 with
+    /// the flat parametrisation and none with the paper's. Flat stage 4 adds one row to stage
+    /// 3's converged point, which an active-set method keeps, where Ipopt's barrier first moves
+    /// the iterate off its active bounds: on all six cases it stalled (50-399 iterations) and
+    /// SLSQP needed 3-201 more to come back, against 3-30 from stage 3's point; with the
+    /// paper's polynomials Ipopt converged there on four of six cases and SLSQP first ended
+    /// paper case 4 at a longer T (crate README, "Planning time").
+    pub fn slsqp_first_stages(&self) -> &[usize] {
+        match (&self.solver.slsqp_first_stages, self.parametrisation.kind) {
+            (Some(stages), _) => stages,
+            (None, ParametrisationKind::Flat) => &[4],
+            (None, ParametrisationKind::Paper) => &[],
+        }
     }
 
     /// World pose of the part frame P.
@@ -825,6 +844,17 @@ impl Scenario {
                 "solver.stall_iterations",
                 s.stall_iterations,
                 "0..=100000 (0: off)",
+            ));
+        }
+        if let Some(&k) = self
+            .slsqp_first_stages()
+            .iter()
+            .find(|k| !(1..=5).contains(*k))
+        {
+            return Err(invalid(
+                "solver.slsqp_first_stages",
+                k,
+                "stage numbers 1..=5",
             ));
         }
         if self.parametrisation.kind == ParametrisationKind::Flat {

@@ -52,6 +52,21 @@ fn every_case_file_parses_and_bad_fields_are_named() {
     assert!(
         matches!(Scenario::from_toml_str(&bad), Err(PlanError::InvalidField { field, value, .. }) if field == "discretisation.collision_samples_per_interval" && value == "1")
     );
+    // SLSQP first on flat stage 4 unless the scenario says otherwise.
+    let mut s = case(1);
+    assert!(s.slsqp_first_stages().is_empty());
+    s.parametrisation.kind = plan::scenario::ParametrisationKind::Flat;
+    assert_eq!(s.slsqp_first_stages(), &[4]);
+    s.solver.slsqp_first_stages = Some(vec![]);
+    assert!(s.slsqp_first_stages().is_empty());
+    for (stages, value) in [(vec![4, 6], "6"), (vec![0], "0")] {
+        let mut bad = case(1);
+        bad.solver.slsqp_first_stages = Some(stages);
+        assert!(
+            matches!(bad.validate(), Err(PlanError::InvalidField { field, value: v, .. }) if field == "solver.slsqp_first_stages" && v == value),
+            "{value}"
+        );
+    }
     for (line, field, value) in [
         (
             "base_acceleration_mps2 = -1.0",
@@ -263,12 +278,21 @@ fn a_part_out_of_reach_is_infeasible() {
 fn stages_run_in_order_and_each_satisfies_its_groups() {
     // The paper's stages: with the depart posture (the default) case 1's first sequence
     // fails at stage 2 (measured, crate README "The depart posture").
+    // Stage 4 starts with SLSQP from stage 3's point (`solver.slsqp_first_stages`, the flat
+    // default), the others with the scenario's backend.
     let mut s = case(1);
     s.refinement.depart_posture = false;
+    s.solver.slsqp_first_stages = Some(vec![4]);
     let p = problem(s).unwrap();
     let outcome = p.solve_sequential_until(Stage::Uncertainty).unwrap();
     let order: Vec<usize> = outcome.stages.iter().map(|s| s.stage).collect();
     assert_eq!(order, vec![1, 2, 3, 4]);
+    let first: Vec<&str> = outcome
+        .stages
+        .iter()
+        .map(|s| s.attempts[0].backend.as_str())
+        .collect();
+    assert_eq!(first, vec!["ipopt", "ipopt", "ipopt", "slsqp"]);
     let tolerance = p.scenario.solver.constraint_tolerance;
     for (record, stage) in outcome.stages.iter().zip(Stage::SEQUENCE) {
         assert!(

@@ -197,6 +197,14 @@ impl NlpSolver for IpoptSolver {
         ipopt.set_intermediate_callback(Some(|p: &mut Adapter, data| {
             let iteration = data.iter_count.max(0) as usize;
             p.iterations.set(iteration);
+            tracing::trace!(
+                iteration,
+                objective = data.obj_value,
+                inf_pr = data.inf_pr,
+                inf_du = data.inf_du,
+                mu = data.mu,
+                "ipopt iterate"
+            );
             let Some(mut watch) = p.stall.get() else {
                 return true;
             };
