@@ -19,6 +19,15 @@
 
 use std::ops::Range;
 
+/// The most samples the flat parametrisation gives the grasp windows by default. These windows
+/// (0.1-0.5 s) span at most about one knot interval at 14 control points, and their rows depend on every control point
+/// (a sample at a fraction of [T1, T2] may fall in any span as T1 and T2 move), so they make
+/// up the dense part of the factorisation: 20 instead of 28 samples at 14 control points took
+/// the median flat planning time from 230 to 82 s with every plan verified (crate README,
+/// "Planning time"); 10 left case 3's twist free enough between samples to verify 0.79
+/// against rho 0.99.
+pub const FLAT_GRASP_SAMPLES: usize = 20;
+
 pub use crate::flat::FlatSpline;
 
 /// Degrees of freedom: x, y, phi, theta_1..theta_6.
@@ -165,6 +174,15 @@ impl DecisionLayout {
         match &self.parametrisation {
             Parametrisation::Paper => m,
             Parametrisation::Flat(f) => m.max(2 * f.control_points),
+        }
+    }
+    /// Samples of the grasp twist rows on [T1, T2] and of the lead-in and hold windows given
+    /// the scenario's `m`: as every interval's for the paper; for B-splines two per control
+    /// point up to [`FLAT_GRASP_SAMPLES`], and never fewer than `m`.
+    pub fn grasp_samples(&self, m: usize) -> usize {
+        match &self.parametrisation {
+            Parametrisation::Paper => m,
+            Parametrisation::Flat(f) => m.max((2 * f.control_points).min(FLAT_GRASP_SAMPLES)),
         }
     }
     /// How far inside the rate limit the rate rows sit at the samples: 0 for the paper; 8% of

@@ -445,6 +445,10 @@ impl PlanningProblem {
         }
         let layout = DecisionLayout::new(scenario.parametrisation());
         let m = layout.samples_per_interval(scenario.discretisation.samples_per_interval);
+        let grasp_m = scenario
+            .discretisation
+            .grasp_samples
+            .unwrap_or_else(|| layout.grasp_samples(scenario.discretisation.samples_per_interval));
         let tol = &scenario.tolerances;
         let grasp_pose_world = scenario.grasp_pose_world();
         let grasp_area = match robot::GraspingArea::compute(
@@ -473,7 +477,7 @@ impl PlanningProblem {
         let grasp_window = |window: GraspWindow, window_s: f64| {
             (window_s > 0.0).then(|| {
                 Arc::new(
-                    GraspHold::new(grasp_twist.clone(), window, window_s, m, layout)
+                    GraspHold::new(grasp_twist.clone(), window, window_s, grasp_m, layout)
                         .with_speed(probability.hold_speed()),
                 ) as Arc<dyn ConstraintGroup>
             })
@@ -549,7 +553,7 @@ impl PlanningProblem {
             grasp_velocity: Arc::new(SampledGroup::new(
                 grasp_twist.clone(),
                 &[Interval::Grasp],
-                m,
+                grasp_m,
                 layout,
             )),
             uncertainty: Arc::new(UncertaintyThreshold::new(

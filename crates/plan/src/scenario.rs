@@ -248,6 +248,12 @@ pub struct Discretisation {
     /// table), and with m = 10 a stage-5 solution of case 1 that met every sample still
     /// penetrated by 0.13 m between samples on the dense check (measured; see the README).
     pub collision_samples_per_interval: usize,
+    /// Samples of the grasp twist rows on [T1, T2] and of the lead-in and hold windows beside
+    /// it. Absent: `samples_per_interval` for the paper, two per control point up to 20 (and
+    /// at least `samples_per_interval`) for the flat parametrisation
+    /// ([`crate::parametrisation::DecisionLayout::grasp_samples`]). Fewer make flat planning
+    /// faster but leave the twist freer between samples.
+    pub grasp_samples: Option<usize>,
     /// Rate of the independent dense check (>= 1000 Hz).
     pub check_rate_hz: f64,
     /// Rate of the emitted trajectory.
@@ -259,6 +265,7 @@ impl Default for Discretisation {
         Self {
             samples_per_interval: 10,
             collision_samples_per_interval: 30,
+            grasp_samples: None,
             check_rate_hz: 1000.0,
             control_rate_hz: 100.0,
         }
@@ -726,6 +733,9 @@ impl Scenario {
                 d.collision_samples_per_interval,
                 "3..=200",
             ));
+        }
+        if let Some(n) = d.grasp_samples.filter(|n| !(3..=100).contains(n)) {
+            return Err(invalid("discretisation.grasp_samples", n, "3..=100"));
         }
         in_range(
             "discretisation.check_rate_hz",

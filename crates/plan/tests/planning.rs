@@ -59,6 +59,11 @@ fn every_case_file_parses_and_bad_fields_are_named() {
     assert_eq!(s.slsqp_first_stages(), &[4]);
     s.solver.slsqp_first_stages = Some(vec![]);
     assert!(s.slsqp_first_stages().is_empty());
+    let mut bad = case(1);
+    bad.discretisation.grasp_samples = Some(2);
+    assert!(
+        matches!(bad.validate(), Err(PlanError::InvalidField { field, value, .. }) if field == "discretisation.grasp_samples" && value == "2")
+    );
     for (stages, value) in [(vec![4, 6], "6"), (vec![0], "0")] {
         let mut bad = case(1);
         bad.solver.slsqp_first_stages = Some(stages);
@@ -551,6 +556,37 @@ fn flat_stages_keep_the_base_non_holonomic_on_a_dense_grid() {
             "{report:?}"
         );
     }
+}
+
+/// `discretisation.grasp_samples` sets the samples of the grasp twist, lead-in and hold rows
+/// (six rows each, plus the window's row for the lead-in and hold); absent, the flat
+/// parametrisation gives them two per control point up to 20 and every other interval two per
+/// control point.
+#[test]
+fn grasp_samples_set_the_grasp_windows_rows() {
+    let mut s = case(1);
+    s.parametrisation.kind = plan::scenario::ParametrisationKind::Flat;
+    let rows = |s: &Scenario| {
+        let p = problem(s.clone()).unwrap();
+        let g = &p.groups;
+        [
+            g.grasp_velocity.num_rows(),
+            g.lead_in.as_ref().unwrap().num_rows(),
+            g.hold.as_ref().unwrap().num_rows(),
+            g.joint_rates.num_rows(),
+        ]
+    };
+    assert_eq!(s.parametrisation.control_points, 14);
+    let every = rows(&s);
+    let m = plan::parametrisation::FLAT_GRASP_SAMPLES;
+    assert_eq!(every[..3], [6 * m, 6 * m + 1, 6 * m + 1]);
+    s.parametrisation.control_points = 8;
+    assert_eq!(rows(&s)[..3], [6 * 16, 6 * 16 + 1, 6 * 16 + 1]);
+    s.parametrisation.control_points = 14;
+    s.discretisation.grasp_samples = Some(12);
+    let fewer = rows(&s);
+    assert_eq!(fewer[..3], [6 * 12, 6 * 12 + 1, 6 * 12 + 1]);
+    assert_eq!(fewer[3], every[3], "the other intervals keep their samples");
 }
 
 /// The flat base's speed is held on its velocity control points in stage 5 and in the check
