@@ -559,12 +559,17 @@ fn flat_stages_keep_the_base_non_holonomic_on_a_dense_grid() {
 }
 
 /// `discretisation.grasp_samples` sets the samples of the grasp twist, lead-in and hold rows
-/// (six rows each, plus the window's row for the lead-in and hold); absent, the flat
-/// parametrisation gives them two per control point up to 20 and every other interval two per
-/// control point.
+/// (six rows each, plus the window's row for the lead-in and hold); absent, the paper's
+/// parametrisation gives them `samples_per_interval` and the flat one two per control point up
+/// to 20, while its other intervals keep two per control point.
 #[test]
 fn grasp_samples_set_the_grasp_windows_rows() {
     let mut s = case(1);
+    let paper = problem(s.clone()).unwrap();
+    assert_eq!(
+        paper.groups.grasp_velocity.num_rows(),
+        6 * s.discretisation.samples_per_interval
+    );
     s.parametrisation.kind = plan::scenario::ParametrisationKind::Flat;
     let rows = |s: &Scenario| {
         let p = problem(s.clone()).unwrap();
