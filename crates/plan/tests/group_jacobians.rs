@@ -727,9 +727,8 @@ fn grasp_velocity_band_never_lets_the_gripper_approach_faster_than_sg() {
 #[test]
 fn lead_in_check_sees_the_motion_before_t1() {
     use plan::parametrisation::Timing;
-    let twist = || twist_along_x();
     let lead_in = GraspHold::new(
-        twist(),
+        twist_along_x(),
         GraspWindow::BeforeT1,
         0.15,
         5,
@@ -749,7 +748,12 @@ fn lead_in_check_sees_the_motion_before_t1() {
     let mut swinging = still.clone();
     swinging.coefficients[3][1] = -100.0;
     swinging.coefficients[3][2] = 100.0;
-    let grasp = SampledGroup::new(twist(), &[Interval::Grasp], 5, DecisionLayout::default());
+    let grasp = SampledGroup::new(
+        twist_along_x(),
+        &[Interval::Grasp],
+        5,
+        DecisionLayout::default(),
+    );
     assert!(grasp.dense_violation(&swinging, 1000.0) < 1e-12);
     assert!(lead_in.dense_violation(&swinging, 1000.0) > lead_in.check_tolerance());
     let mut early = still.clone();
