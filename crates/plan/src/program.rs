@@ -5,7 +5,7 @@ use std::sync::{Arc, Mutex};
 
 use crate::groups::ConstraintGroup;
 use crate::nlp::NlpProblem;
-use crate::parametrisation::DecisionLayout;
+use crate::parametrisation::{DecisionLayout, Parametrisation, DOF};
 
 /// Box bounds of the decision vector.
 #[derive(Debug, Clone, PartialEq)]
@@ -219,5 +219,17 @@ impl NlpProblem for TrajectoryProgram {
         }
         cache.values = Some(rows);
         cache.jacobian = Some(values.to_vec());
+    }
+
+    /// The control points of each DOF with B-splines; none for the paper's polynomials, whose
+    /// every coefficient acts at every instant.
+    fn column_blocks(&self) -> Vec<std::ops::Range<usize>> {
+        match self.layout.parametrisation() {
+            Parametrisation::Paper => Vec::new(),
+            Parametrisation::Flat(_) => (0..DOF)
+                .map(|d| self.layout.coefficients(d))
+                .filter(|r| !r.is_empty())
+                .collect(),
+        }
     }
 }

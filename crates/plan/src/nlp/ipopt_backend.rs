@@ -3,11 +3,12 @@
 //! worth its cost, see the shared solver notes). `ipopt` 0.6 prints two `dbg!` lines to stderr
 //! per solve; they come from the crate, not from us.
 
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 use std::time::Instant;
 
 use ipopt::{BasicProblem, ConstrainedProblem, Index, Ipopt, Number, SolveStatus as Ips};
 
+use super::focus::{Focus, FOCUS_MARGIN};
 use super::{finish, NlpProblem, NlpSolution, NlpSolver, SolveStatus, SolverSettings, StallWatch};
 
 #[derive(Debug, Clone, Copy, Default)]
@@ -29,10 +30,22 @@ static IPOPT_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
 /// README, "Planning time").
 const ROWS_WITHOUT_MATCHING: usize = 700;
 
+/// Times a solve may end because its iterate left the focused structure and start again with
+/// one focused at its last iterate; after that it runs on the full structure.
+const MAX_REFOCUS: usize = 4;
+
 struct Adapter<'a> {
     problem: &'a dyn NlpProblem,
     x0: &'a [f64],
+    /// The structure Ipopt sees: the full one, or its focus near `x0`.
     structure: Vec<(usize, usize)>,
+    focus: Option<Focus>,
+    /// Scratch for the full Jacobian when a focus gathers from it.
+    full_values: RefCell<Vec<f64>>,
+    /// A Jacobian evaluation found a non-zero outside the focus.
+    left_focus: Cell<bool>,
+    /// Iterations of the earlier runs of this solve (the stall rule counts across runs).
+    iteration_offset: usize,
     iterations: Cell<usize>,
     stall: Cell<Option<StallWatch>>,
 }
@@ -86,7 +99,16 @@ impl ConstrainedProblem for Adapter<'_> {
         true
     }
     fn constraint_jacobian_values(&self, x: &[Number], _new_x: bool, vals: &mut [Number]) -> bool {
-        self.problem.jacobian_values(x, vals);
+        match &self.focus {
+            None => self.problem.jacobian_values(x, vals),
+            Some(focus) => {
+                let mut full = self.full_values.borrow_mut();
+                self.problem.jacobian_values(x, &mut full);
+                if focus.gather(&full, vals) {
+                    self.left_focus.set(true);
+                }
+            }
+        }
         vals.iter().all(|v| v.is_finite())
     }
     // L-BFGS is selected below; Ipopt never calls these, the trait still requires them.
@@ -130,108 +152,200 @@ impl NlpSolver for IpoptSolver {
             .lock()
             .unwrap_or_else(|poisoned| poisoned.into_inner());
         let started = Instant::now();
-        let adapter = Adapter {
-            problem,
-            x0,
-            structure: problem.jacobian_structure(),
-            iterations: Cell::new(0),
-            stall: Cell::new(settings.stall.map(StallWatch::new)),
-        };
-        let large = problem.num_constraints() >= ROWS_WITHOUT_MATCHING;
-        let mut ipopt = match Ipopt::new(adapter) {
-            Ok(i) => i,
-            Err(e) => {
-                return finish(
-                    problem,
-                    x0.to_vec(),
-                    SolveStatus::Failed(format!("ipopt create: {e:?}")),
-                    0,
-                    settings,
-                    started,
-                    self.name(),
-                )
-            }
-        };
-        let options: [(&str, ipopt::IpoptOption); 10] = [
-            ("print_level", 0.into()),
-            ("sb", "yes".into()),
-            ("hessian_approximation", "limited-memory".into()),
-            ("max_iter", (settings.max_iterations as i32).into()),
-            ("tol", settings.objective_tolerance.into()),
-            (
-                "constr_viol_tol",
-                (0.5 * settings.constraint_tolerance).into(),
-            ),
-            (
-                "acceptable_constr_viol_tol",
-                (0.5 * settings.constraint_tolerance).into(),
-            ),
-            ("max_cpu_time", settings.max_time_s.into()),
-            ("mu_strategy", "adaptive".into()),
-            ("bound_push", 1e-6.into()),
-        ];
-        for (name, value) in options {
-            if ipopt.set_option(name, value).is_none() {
-                return finish(
-                    problem,
-                    x0.to_vec(),
-                    SolveStatus::Failed(format!("ipopt rejected option {name}")),
-                    0,
-                    settings,
-                    started,
-                    self.name(),
-                );
-            }
-        }
-        if large && ipopt.set_option("mumps_permuting_scaling", 0).is_none() {
+        let full = problem.jacobian_structure();
+        let mut x_start = x0.to_vec();
+        let mut iterations = 0;
+        let mut stall = settings.stall.map(StallWatch::new);
+        let mut refocus = 0;
+        loop {
+            let focus = (refocus <= MAX_REFOCUS)
+                .then(|| Focus::near(problem, &full, &x_start, FOCUS_MARGIN))
+                .flatten();
+            let budget = Budget {
+                iterations: settings.max_iterations.saturating_sub(iterations),
+                time_s: settings.max_time_s - started.elapsed().as_secs_f64(),
+            };
+            let start = RunStart {
+                x0: &x_start,
+                focus,
+                iteration_offset: iterations,
+                stall,
+                budget,
+            };
+            let run = match run_once(problem, &full, start, settings) {
+                Ok(run) => run,
+                Err(why) => {
+                    return finish(
+                        problem,
+                        x_start,
+                        SolveStatus::Failed(why),
+                        iterations,
+                        settings,
+                        started,
+                        self.name(),
+                    )
+                }
+            };
+            iterations += run.iterations;
+            stall = run.stall;
+            let claimed = if run.left_focus {
+                let out_of_time = started.elapsed().as_secs_f64() >= settings.max_time_s;
+                if iterations < settings.max_iterations && !out_of_time {
+                    tracing::debug!(
+                        iterations,
+                        refocus,
+                        "ipopt iterate left the focused Jacobian structure; refocusing"
+                    );
+                    refocus += 1;
+                    x_start = run.x;
+                    continue;
+                }
+                if out_of_time {
+                    SolveStatus::TimeLimit
+                } else {
+                    SolveStatus::IterationLimit
+                }
+            } else {
+                run.status
+            };
             return finish(
                 problem,
-                x0.to_vec(),
-                SolveStatus::Failed("ipopt rejected option mumps_permuting_scaling".into()),
-                0,
+                run.x,
+                claimed,
+                iterations,
                 settings,
                 started,
                 self.name(),
             );
         }
-        ipopt.set_intermediate_callback(Some(|p: &mut Adapter, data| {
-            let iteration = data.iter_count.max(0) as usize;
-            p.iterations.set(iteration);
-            tracing::trace!(
-                iteration,
-                objective = data.obj_value,
-                inf_pr = data.inf_pr,
-                inf_du = data.inf_du,
-                mu = data.mu,
-                "ipopt iterate"
-            );
-            let Some(mut watch) = p.stall.get() else {
-                return true;
-            };
-            let stalled = watch.stalled(iteration, data.obj_value, data.inf_pr);
-            p.stall.set(Some(watch));
-            !stalled
-        }));
-        let result = ipopt.solve();
-        let x = result.solver_data.solution.primal_variables.to_vec();
-        let iterations = result.solver_data.problem.iterations.get();
-        let claimed = match result.status {
-            Ips::SolveSucceeded | Ips::SolvedToAcceptableLevel => SolveStatus::Converged,
-            Ips::MaximumIterationsExceeded => SolveStatus::IterationLimit,
-            // The only stop this adapter requests is the stall rule's.
-            Ips::UserRequestedStop => SolveStatus::Stalled,
-            Ips::MaximumCpuTimeExceeded => SolveStatus::TimeLimit,
-            Ips::InfeasibleProblemDetected => SolveStatus::Infeasible,
-            other => SolveStatus::Failed(format!("ipopt: {other:?}")),
-        };
-        finish(
-            problem,
-            x,
-            claimed,
-            iterations,
-            settings,
-            started,
-            self.name(),
-        )
     }
+}
+
+/// What is left of a solve's iteration and time limits for its next run.
+struct Budget {
+    iterations: usize,
+    time_s: f64,
+}
+
+/// Where one Ipopt run of a solve starts.
+struct RunStart<'a> {
+    x0: &'a [f64],
+    focus: Option<Focus>,
+    /// Iterations of the solve's earlier runs.
+    iteration_offset: usize,
+    stall: Option<StallWatch>,
+    budget: Budget,
+}
+
+struct Run {
+    x: Vec<f64>,
+    status: SolveStatus,
+    iterations: usize,
+    stall: Option<StallWatch>,
+    /// Ended (or would have been wrong to trust) because the iterate left the focus.
+    left_focus: bool,
+}
+
+/// One Ipopt run from `start.x0` on `full` or its focus.
+fn run_once(
+    problem: &dyn NlpProblem,
+    full: &[(usize, usize)],
+    start: RunStart,
+    settings: &SolverSettings,
+) -> Result<Run, String> {
+    let RunStart {
+        x0,
+        focus,
+        iteration_offset,
+        stall,
+        budget,
+    } = start;
+    let structure = match &focus {
+        Some(f) => f.structure(full),
+        None => full.to_vec(),
+    };
+    tracing::debug!(
+        non_zeros = structure.len(),
+        structural = full.len(),
+        "ipopt run"
+    );
+    let adapter = Adapter {
+        problem,
+        x0,
+        structure,
+        focus,
+        full_values: RefCell::new(vec![0.0; full.len()]),
+        left_focus: Cell::new(false),
+        iteration_offset,
+        iterations: Cell::new(0),
+        stall: Cell::new(stall),
+    };
+    let large = problem.num_constraints() >= ROWS_WITHOUT_MATCHING;
+    let mut ipopt = Ipopt::new(adapter).map_err(|e| format!("ipopt create: {e:?}"))?;
+    let options: [(&str, ipopt::IpoptOption); 10] = [
+        ("print_level", 0.into()),
+        ("sb", "yes".into()),
+        ("hessian_approximation", "limited-memory".into()),
+        ("max_iter", (budget.iterations as i32).into()),
+        ("tol", settings.objective_tolerance.into()),
+        (
+            "constr_viol_tol",
+            (0.5 * settings.constraint_tolerance).into(),
+        ),
+        (
+            "acceptable_constr_viol_tol",
+            (0.5 * settings.constraint_tolerance).into(),
+        ),
+        ("max_cpu_time", budget.time_s.max(1e-3).into()),
+        ("mu_strategy", "adaptive".into()),
+        ("bound_push", 1e-6.into()),
+    ];
+    for (name, value) in options {
+        if ipopt.set_option(name, value).is_none() {
+            return Err(format!("ipopt rejected option {name}"));
+        }
+    }
+    if large && ipopt.set_option("mumps_permuting_scaling", 0).is_none() {
+        return Err("ipopt rejected option mumps_permuting_scaling".into());
+    }
+    ipopt.set_intermediate_callback(Some(|p: &mut Adapter, data| {
+        let iteration = p.iteration_offset + data.iter_count.max(0) as usize;
+        p.iterations.set(data.iter_count.max(0) as usize);
+        tracing::trace!(
+            iteration,
+            objective = data.obj_value,
+            inf_pr = data.inf_pr,
+            inf_du = data.inf_du,
+            mu = data.mu,
+            "ipopt iterate"
+        );
+        if p.left_focus.get() {
+            return false;
+        }
+        let Some(mut watch) = p.stall.get() else {
+            return true;
+        };
+        let stalled = watch.stalled(iteration, data.obj_value, data.inf_pr);
+        p.stall.set(Some(watch));
+        !stalled
+    }));
+    let result = ipopt.solve();
+    let x = result.solver_data.solution.primal_variables.to_vec();
+    let adapter = &result.solver_data.problem;
+    let status = match result.status {
+        Ips::SolveSucceeded | Ips::SolvedToAcceptableLevel => SolveStatus::Converged,
+        Ips::MaximumIterationsExceeded => SolveStatus::IterationLimit,
+        // The adapter stops a solve for the stall rule or for leaving the focus (below).
+        Ips::UserRequestedStop => SolveStatus::Stalled,
+        Ips::MaximumCpuTimeExceeded => SolveStatus::TimeLimit,
+        Ips::InfeasibleProblemDetected => SolveStatus::Infeasible,
+        other => SolveStatus::Failed(format!("ipopt: {other:?}")),
+    };
+    Ok(Run {
+        x,
+        status,
+        iterations: adapter.iterations.get(),
+        stall: adapter.stall.get(),
+        left_focus: adapter.left_focus.get(),
+    })
 }

@@ -3,6 +3,7 @@
 //! Jacobian (structure once, values per call). Backends translate that to their own interface;
 //! every result is re-checked here so a status never claims more than the numbers show.
 
+mod focus;
 mod ipopt_backend;
 mod slsqp_backend;
 
@@ -25,6 +26,13 @@ pub trait NlpProblem: Sync {
     /// `jacobian_values` fills them.
     fn jacobian_structure(&self) -> Vec<(usize, usize)>;
     fn jacobian_values(&self, x: &[f64], values: &mut [f64]);
+    /// Ranges of columns ordered along the trajectory (the B-spline control points of one
+    /// DOF), along which a row's dependence moves as the timing changes; a backend may narrow
+    /// the structure to a neighbourhood of each row's current columns in them (`focus`).
+    /// Empty (the default): the full structure always.
+    fn column_blocks(&self) -> Vec<std::ops::Range<usize>> {
+        Vec::new()
+    }
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
