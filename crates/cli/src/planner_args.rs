@@ -2,7 +2,7 @@
 //! probability model and the planner overrides, applied and validated in one place so both
 //! commands plan a scenario the same way.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use anyhow::{Context, Result};
@@ -10,6 +10,7 @@ use plan::probability::{LogisticStandIn, SuccessProbability};
 use plan::scenario::{ArmCollisionScope, FirstSequence, ParametrisationKind, SolverBackend};
 use plan::Scenario;
 
+use crate::pipeline::{binary_fingerprint, content_hash};
 use crate::success_model::LearnedSurface;
 
 #[derive(clap::Args)]
@@ -21,6 +22,11 @@ pub struct ScenarioArgs {
     /// planner uses an analytic stand-in for rho_sigma, named as such in every summary.
     #[arg(long)]
     pub model: Option<PathBuf>,
+    /// Directory that keeps the rho_sigma surface fitted from `--model` (10-45 CPU-s per
+    /// model and sigma), reused by later runs with the same model content, sigma and binary:
+    /// the reused surface is the fitted one byte for byte. Created if missing.
+    #[arg(long, requires = "model")]
+    pub surface_cache: Option<PathBuf>,
     /// Override the scenario's solver backend.
     #[arg(long, value_parser = ["ipopt", "slsqp"])]
     pub backend: Option<String>,
@@ -130,16 +136,45 @@ impl ScenarioArgs {
         Ok(scenario)
     }
 
-    /// rho_sigma at the scenario's sigma: the learned surface of `--model`, else the stand-in.
+    /// rho_sigma at the scenario's sigma: the learned surface of `--model` (from
+    /// `--surface-cache` when it holds it), else the stand-in.
     pub fn probability(&self, scenario: &Scenario) -> Result<Arc<dyn SuccessProbability>> {
-        Ok(match &self.model {
-            Some(path) => Arc::new(LearnedSurface::load(
-                path,
-                scenario.part.kind,
-                scenario.uncertainty.sigma_r_m,
-                scenario.uncertainty.sigma_phi_rad,
-            )?),
-            None => Arc::new(LogisticStandIn::for_uncertainty(&scenario.uncertainty)),
-        })
+        let u = &scenario.uncertainty;
+        let Some(path) = &self.model else {
+            return Ok(Arc::new(LogisticStandIn::for_uncertainty(u)));
+        };
+        let cache = match &self.surface_cache {
+            Some(dir) => Some(surface_cache_file(dir, path, u.sigma_r_m, u.sigma_phi_rad)?),
+            None => None,
+        };
+        Ok(Arc::new(LearnedSurface::load_cached(
+            path,
+            scenario.part.kind,
+            u.sigma_r_m,
+            u.sigma_phi_rad,
+            cache.as_deref(),
+        )?))
     }
+}
+
+/// `dir/<model stem>-<hash>.json`, the hash over the model file's bytes, sigma and the running
+/// binary: a relearned model under the same name, another sigma or a rebuilt fitter each get
+/// a file of their own.
+fn surface_cache_file(
+    dir: &Path,
+    model: &Path,
+    sigma_r_m: f64,
+    sigma_phi_rad: f64,
+) -> Result<PathBuf> {
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("creating the surface cache {}", dir.display()))?;
+    let mut key = std::fs::read(model)
+        .with_context(|| format!("reading the probability model {}", model.display()))?;
+    key.extend_from_slice(
+        format!("|{sigma_r_m:e}|{sigma_phi_rad:e}|{}", binary_fingerprint()).as_bytes(),
+    );
+    let stem = model
+        .file_stem()
+        .map_or(String::new(), |n| n.to_string_lossy().into_owned());
+    Ok(dir.join(format!("{stem}-{}.json", content_hash(key))))
 }

@@ -116,6 +116,79 @@ fn plan_refuses_a_model_learned_for_another_part() {
     );
 }
 
+/// `--surface-cache` keeps the surface fitted from `--model`: the first run writes one file,
+/// a rerun reads it (same best rho, file unchanged; a surface lowered in the file lowers it),
+/// and a corrupt file is refitted and rewritten to the same bytes. The sweep's gammas are above what one learned pair reaches, so
+/// no plan is solved (two pairs: one S_c would leave no closing-speed range to plan in).
+#[test]
+fn surface_cache_is_written_once_and_reused() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = dir.path().join("p1.json");
+    let model = model.to_str().unwrap();
+    let out = movegrasp(&[
+        "learn",
+        "--part",
+        "P1",
+        "--sg",
+        "0.1",
+        "--sc",
+        "0.12:0.15:0.03",
+        "--out",
+        model,
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let cache = dir.path().join("surfaces");
+    let sweep = dir.path().join("sweep");
+    let mut args = tradeoff_args("0.995:0.999:0.004", sweep.to_str().unwrap());
+    args.extend(["--model", model, "--surface-cache", cache.to_str().unwrap()]);
+    // Non-zero exits (nothing planned), with the report on stdout.
+    let best = |run: &Output| {
+        let report: serde_json::Value = serde_json::from_slice(&run.stdout).expect("valid JSON");
+        report["best_probability"].as_f64().unwrap()
+    };
+    let first = movegrasp(&args);
+    let files: Vec<_> = std::fs::read_dir(&cache)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    assert_eq!(files.len(), 1, "{files:?}");
+    let fitted = std::fs::read(&files[0]).unwrap();
+    let rho = best(&first);
+    assert!(rho > 0.5 && rho < 0.995, "best rho {rho}");
+    std::fs::remove_dir_all(&sweep).unwrap();
+    assert_eq!(best(&movegrasp(&args)), rho);
+    assert_eq!(std::fs::read(&files[0]).unwrap(), fitted);
+    // The rerun reads the file: a valid surface lowered in it lowers the best rho.
+    let mut lowered: serde_json::Value = serde_json::from_slice(&fitted).unwrap();
+    for c in lowered["coefficients"].as_array_mut().unwrap() {
+        *c = (c.as_f64().unwrap() - 1.0).into();
+    }
+    std::fs::write(&files[0], serde_json::to_vec(&lowered).unwrap()).unwrap();
+    std::fs::remove_dir_all(&sweep).unwrap();
+    assert!(best(&movegrasp(&args)) < rho - 0.01);
+    std::fs::write(&files[0], b"{ not a surface").unwrap();
+    std::fs::remove_dir_all(&sweep).unwrap();
+    assert_eq!(best(&movegrasp(&args)), rho);
+    assert_eq!(std::fs::read(&files[0]).unwrap(), fitted);
+    assert_fails_with(
+        &[
+            "plan",
+            "--scenario",
+            concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/../../assets/scenarios/case1.toml"
+            ),
+            "--surface-cache",
+            cache.to_str().unwrap(),
+        ],
+        "--model",
+    );
+}
+
 #[test]
 fn verify_rejects_bad_input_clearly() {
     let dir = tempfile::tempdir().unwrap();
