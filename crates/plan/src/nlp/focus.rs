@@ -7,8 +7,8 @@
 //! 70k Jacobian non-zeros; 95% of Ipopt's time on flat case 2 in the search direction: plan
 //! README, "Planning time"). The focus keeps, per row and column block, the columns within a
 //! margin of those non-zero at the point. Every Jacobian evaluation checks the entries left
-//! out; a non-zero one means the iterate has moved out of the focus, and the backend ends that
-//! solve and starts again from its last iterate with a structure focused there.
+//! out; a non-negligible one means the iterate has moved out of the focus, and the backend ends
+//! that run and starts again from its last iterate with a structure focused there.
 
 use std::collections::HashMap;
 
@@ -51,7 +51,7 @@ impl Focus {
         }
         let mut values = vec![0.0; full.len()];
         problem.jacobian_values(x, &mut values);
-        // Per (row, block): the first and last column with a non-zero partial at x.
+        // Per (row, block): the first and last column with a non-negligible partial at x.
         let mut span: HashMap<(usize, usize), (usize, usize)> = HashMap::new();
         for (&(r, c), &v) in full.iter().zip(&values) {
             if let (Some(b), true) = (block_of[c], v.abs() > NEGLIGIBLE) {

@@ -42,7 +42,7 @@ struct Adapter<'a> {
     focus: Option<Focus>,
     /// Scratch for the full Jacobian when a focus gathers from it.
     full_values: RefCell<Vec<f64>>,
-    /// A Jacobian evaluation found a non-zero outside the focus.
+    /// A Jacobian evaluation found a non-negligible partial outside the focus.
     left_focus: Cell<bool>,
     /// Iterations of the earlier runs of this solve (the stall rule counts across runs).
     iteration_offset: usize,
