@@ -88,9 +88,12 @@ impl Focus {
         for (out, &k) in focused.iter_mut().zip(&self.kept) {
             *out = full_values[k];
         }
-        self.left_out
-            .iter()
-            .any(|&k| full_values[k].abs() > NEGLIGIBLE)
+        // A non-finite partial is no rounding either: the run stops, and once the refocusing
+        // is used up the full structure shows it to Ipopt, which rejects the point.
+        self.left_out.iter().any(|&k| {
+            let v = full_values[k];
+            !v.is_finite() || v.abs() > NEGLIGIBLE
+        })
     }
 }
 
@@ -168,6 +171,8 @@ mod tests {
         full_values[2 * 7 + 5] = 1e-17;
         assert!(!focus.gather(&full_values, &mut focused));
         full_values[2 * 7 + 5] = 1e-6;
+        assert!(focus.gather(&full_values, &mut focused));
+        full_values[2 * 7 + 5] = f64::NAN;
         assert!(focus.gather(&full_values, &mut focused));
         // A margin as wide as the block keeps everything: no focus.
         assert!(Focus::near(&Banded, &full, &x, 6).is_none());
