@@ -2,7 +2,7 @@
 //! probability model and the planner overrides, applied and validated in one place so both
 //! commands plan a scenario the same way.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
 
 use anyhow::{Context, Result};
@@ -10,8 +10,7 @@ use plan::probability::{LogisticStandIn, SuccessProbability};
 use plan::scenario::{ArmCollisionScope, FirstSequence, ParametrisationKind, SolverBackend};
 use plan::Scenario;
 
-use crate::pipeline::{binary_fingerprint, content_hash};
-use crate::success_model::LearnedSurface;
+use crate::success_model::{surface_cache_file, LearnedSurface};
 
 #[derive(clap::Args)]
 pub struct ScenarioArgs {
@@ -155,26 +154,4 @@ impl ScenarioArgs {
             cache.as_deref(),
         )?))
     }
-}
-
-/// `dir/<model stem>-<hash>.json`, the hash over the model file's bytes, sigma and the running
-/// binary: a relearned model under the same name, another sigma or a rebuilt fitter each get
-/// a file of their own.
-fn surface_cache_file(
-    dir: &Path,
-    model: &Path,
-    sigma_r_m: f64,
-    sigma_phi_rad: f64,
-) -> Result<PathBuf> {
-    std::fs::create_dir_all(dir)
-        .with_context(|| format!("creating the surface cache {}", dir.display()))?;
-    let mut key = std::fs::read(model)
-        .with_context(|| format!("reading the probability model {}", model.display()))?;
-    key.extend_from_slice(
-        format!("|{sigma_r_m:e}|{sigma_phi_rad:e}|{}", binary_fingerprint()).as_bytes(),
-    );
-    let stem = model
-        .file_stem()
-        .map_or(String::new(), |n| n.to_string_lossy().into_owned());
-    Ok(dir.join(format!("{stem}-{}.json", content_hash(key))))
 }

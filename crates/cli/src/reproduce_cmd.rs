@@ -33,7 +33,7 @@ use crate::pipeline::{
 };
 use crate::run_queue::run_costliest_first;
 use crate::sampling_cmd::{sampling_report, SamplingArgs};
-use crate::success_model::LearnedSurface;
+use crate::success_model::{surface_cache_file, LearnedSurface};
 use crate::topdown_plot::draw_topdown;
 
 /// The six scenario files of the paper's cases, shipped with the repository.
@@ -713,17 +713,8 @@ fn cached_surface(
     part: PartKind,
     level: SigmaLevel,
 ) -> Result<LearnedSurface> {
-    let stem = model
-        .file_stem()
-        .map_or(String::new(), |n| n.to_string_lossy().into_owned());
-    let dir = out.join("surfaces");
-    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
-    let file = dir.join(format!(
-        "{stem}-{}-{}.json",
-        level.name(),
-        content_hash(binary_fingerprint())
-    ));
     let (r, phi) = level.values();
+    let file = surface_cache_file(&out.join("surfaces"), model, r, phi)?;
     LearnedSurface::load_cached(model, part, r, phi, Some(&file))
 }
 

@@ -1,7 +1,7 @@
 //! The learned meta-model (crate `learn`) behind the planner's `SuccessProbability` trait: the
 //! planner never imports `learn`, the CLI joins them here.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
 use learn::{PhysicsLabeller, RhoSettings, Sigma, SuccessModel, SuccessSurface};
@@ -9,6 +9,7 @@ use plan::output::write_atomically;
 use plan::probability::{HoldSpeed, SuccessProbability, TrustedRanges};
 use plan::scenario::PartKind;
 
+use crate::pipeline::{binary_fingerprint, content_hash};
 use crate::probability_cmd::fit_surface;
 
 /// rho_sigma(S_g, S_c) of a learned model file, fitted for one sigma.
@@ -94,6 +95,29 @@ impl LearnedSurface {
             description,
         })
     }
+}
+
+/// Where a surface cache in `dir` keeps the surface of `model` at (sigma_r, sigma_phi):
+/// `dir/<model stem>-<hash>.json`, the hash over the model file's bytes, sigma and the running
+/// binary, so a relearned model under the same name, another sigma or a rebuilt fitter each
+/// get a file of their own. Creates `dir`.
+pub fn surface_cache_file(
+    dir: &Path,
+    model: &Path,
+    sigma_r_m: f64,
+    sigma_phi_rad: f64,
+) -> Result<PathBuf> {
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("creating the surface cache {}", dir.display()))?;
+    let mut key = std::fs::read(model)
+        .with_context(|| format!("reading the probability model {}", model.display()))?;
+    key.extend_from_slice(
+        format!("|{sigma_r_m:e}|{sigma_phi_rad:e}|{}", binary_fingerprint()).as_bytes(),
+    );
+    let stem = model
+        .file_stem()
+        .map_or(String::new(), |n| n.to_string_lossy().into_owned());
+    Ok(dir.join(format!("{stem}-{}.json", content_hash(key))))
 }
 
 impl SuccessProbability for LearnedSurface {
