@@ -22,7 +22,8 @@ use std::ops::Range;
 /// The most samples the flat parametrisation gives the grasp windows by default. These windows
 /// (0.1-0.5 s) span at most about one knot interval at 14 control points, and their rows
 /// depend on every control point (a sample at a fraction of [T1, T2] may fall in any span as
-/// T1 and T2 move), so they make up the dense part of the factorisation: 20 instead of 28
+/// T1 and T2 move; Ipopt sees them narrowed since `nlp::focus`), so they made up the dense
+/// part of the factorisation: 20 instead of 28
 /// samples at 14 control points took the median flat planning time from 230 to 82 s with
 /// every plan verified (crate README, "Planning time"); 10 left case 3's twist free enough
 /// between samples to verify 0.79 against rho 0.99.
