@@ -247,7 +247,10 @@ pub fn run(args: StompBenchArgs) -> Result<()> {
                 &src.polynomial,
                 &stomp,
                 &src.scenario.refinement,
-                src.scenario.lead_s(),
+                src.scenario
+                    .lead_window()
+                    .length_s(src.polynomial.timing.sg_mps)
+                    .0,
                 problem.depart_after_t2_s(&src.polynomial.timing),
                 None,
             )

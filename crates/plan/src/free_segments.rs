@@ -41,9 +41,10 @@ pub struct SegmentRecord {
 const MIN_SEGMENT_S: f64 = 0.05;
 
 /// STOMP on both free segments of `polynomial`; the spliced trajectory and the per-segment
-/// records. The approach ends `lead_s` before T1 and the depart starts `depart_after_t2_s`
-/// after T2: the lead-in rows fix the gripper's twist before T1, and after T2 the hold rows
-/// and the fingers still closing need the polynomial's grasp motion. With `depart_end` the
+/// records. The approach ends `lead_s` before T1 (the lead-in's length at the plan's S_g)
+/// and the depart starts `depart_after_t2_s` after T2: the lead-in rows fix the gripper's
+/// twist before T1, and after T2 the hold rows and the fingers still closing need the
+/// polynomial's grasp motion. With `depart_end` the
 /// depart segment ends at rest in that arm posture instead of the polynomial's state at T:
 /// stages 1-4 leave the arm after T2 to its limits and rates only, and a polynomial folded
 /// into the base at T gives STOMP fixed end timesteps it cannot clear. Deterministic: the

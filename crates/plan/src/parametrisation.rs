@@ -240,12 +240,51 @@ pub enum Interval {
 pub const ALL_INTERVALS: [Interval; 3] = [Interval::Approach, Interval::Grasp, Interval::Depart];
 
 /// A sample time as a fixed linear combination t = w1 T1 + w2 T2 + w3 T + offset of the time
-/// variables (the offset places the hold samples a fixed time after T2).
+/// variables (the offset places the hold samples a fixed time after T2), moved back for the
+/// lead-in's samples by a share of a window whose length depends on S_g.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SampleTime {
     pub weights: [f64; 3],
     /// Seconds added to the combination: 0 for the samples of the three intervals.
     pub offset_s: f64,
+    /// The lead-in's samples only (weights (1, 0, 0)): t = T1 - (k / m) x the window's length.
+    pub lead: Option<LeadStep>,
+}
+
+/// The lead-in's length max(`min_s`, `distance_m` / S_g): the learned model's gripper comes
+/// from afar on its straight line, and what the fingers need of that line before T1 is a
+/// distance, so a slow grasp needs a longer window than a fast one.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LeadWindow {
+    pub min_s: f64,
+    pub distance_m: f64,
+}
+
+impl LeadWindow {
+    /// No lead-in rows at all (the paper's formulation).
+    pub fn is_off(&self) -> bool {
+        self.min_s <= 0.0 && self.distance_m <= 0.0
+    }
+
+    /// The length (s) at `sg_mps` and its partial in S_g: 0 where the time floor governs, so
+    /// that above S_g = distance / min_s the window is the fixed time it was before the
+    /// distance existed, partials included.
+    pub fn length_s(&self, sg_mps: f64) -> (f64, f64) {
+        let by_distance = self.distance_m / sg_mps;
+        if by_distance > self.min_s {
+            (by_distance, -by_distance / sg_mps)
+        } else {
+            (self.min_s, 0.0)
+        }
+    }
+}
+
+/// Sample k of m of a lead-in window (k = 1..=m, m at the window's start).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LeadStep {
+    pub k: f64,
+    pub m: f64,
+    pub window: LeadWindow,
 }
 
 impl SampleTime {
@@ -269,6 +308,7 @@ impl SampleTime {
         Self {
             weights,
             offset_s: 0.0,
+            lead: None,
         }
     }
 
@@ -281,14 +321,20 @@ impl SampleTime {
         Self {
             weights: [0.0, 1.0, 0.0],
             offset_s,
+            lead: None,
         }
     }
 
-    /// The instant `offset_s` seconds before T1 (the lead-in's samples).
-    pub fn before_t1(offset_s: f64) -> Self {
+    /// Sample `k` of `m` of the lead-in `window` before T1: T1 - (k / m) x its length.
+    pub fn lead_in(k: usize, m: usize, window: LeadWindow) -> Self {
         Self {
             weights: [1.0, 0.0, 0.0],
-            offset_s: -offset_s,
+            offset_s: 0.0,
+            lead: Some(LeadStep {
+                k: k as f64,
+                m: m as f64,
+                window,
+            }),
         }
     }
 
@@ -296,14 +342,32 @@ impl SampleTime {
         Self {
             weights: [0.0, 0.0, 1.0],
             offset_s: 0.0,
+            lead: None,
         }
     }
 
+    /// The instant for (T1, T2, T) = `times` and S_g, and its partial in S_g (non-zero only
+    /// for a lead-in sample whose window is set by its distance).
+    pub fn instant(&self, times: [f64; 3], sg_mps: f64) -> (f64, f64) {
+        let t = (0..3).map(|k| self.weights[k] * times[k]).sum::<f64>() + self.offset_s;
+        match &self.lead {
+            None => (t, 0.0),
+            Some(step) => {
+                let (length_s, d_length) = step.window.length_s(sg_mps);
+                (t - length_s * step.k / step.m, -d_length * step.k / step.m)
+            }
+        }
+    }
+
+    /// Whether the instant depends on S_g (a lead-in whose window has a distance), so that
+    /// the rows at it need the S_g column in their structure.
+    pub fn moves_with_sg(&self) -> bool {
+        self.lead.is_some_and(|step| step.window.distance_m > 0.0)
+    }
+
     pub fn time(&self, timing: &Timing) -> f64 {
-        self.weights[0] * timing.t1_s
-            + self.weights[1] * timing.t2_s
-            + self.weights[2] * timing.duration_s
-            + self.offset_s
+        let times = [timing.t1_s, timing.t2_s, timing.duration_s];
+        self.instant(times, timing.sg_mps).0
     }
 }
 
@@ -425,6 +489,9 @@ pub struct SampleState {
     /// dq_i / d(T1, T2, T)
     pub dq_dtime: [[f64; 3]; DOF],
     pub dqd_dtime: [[f64; 3]; DOF],
+    /// dt / dS_g of the sample's instant: non-zero only on a lead-in window set by its
+    /// distance, whose samples have weight 1 on T1, so that d/dS_g = (d/dT1) x dt/dS_g.
+    pub dt_dsg: f64,
     duration_s: f64,
     /// B-splines: per DOF the (column, dq/dcolumn, dqd/dcolumn) terms; None for the paper,
     /// whose partials are the powers of tau computed in `accumulate`.
@@ -435,7 +502,7 @@ impl SampleState {
     pub fn evaluate(layout: &DecisionLayout, x: &[f64], sample: &SampleTime) -> Self {
         let big_t = x[layout.duration()];
         let times = [x[layout.t1()], x[layout.t2()], big_t];
-        let t: f64 = (0..3).map(|k| sample.weights[k] * times[k]).sum::<f64>() + sample.offset_s;
+        let (t, dt_dsg) = sample.instant(times, x[layout.sg()]);
         let tau = t / big_t;
         // d tau / d(T1, T2, T)
         let dtau = [
@@ -451,6 +518,7 @@ impl SampleState {
                 qd: s.qd,
                 dq_dtime: s.dq_dtime,
                 dqd_dtime: s.dqd_dtime,
+                dt_dsg,
                 duration_s: big_t,
                 terms: Some(s.terms),
             };
@@ -475,6 +543,7 @@ impl SampleState {
             qd,
             dq_dtime,
             dqd_dtime,
+            dt_dsg,
             duration_s: big_t,
             terms: None,
         }
@@ -502,6 +571,7 @@ impl SampleState {
                 for k in 0..3 {
                     row[time_cols[k]] += a * self.dq_dtime[i][k] + b * self.dqd_dtime[i][k];
                 }
+                self.accumulate_sg_shift(layout, i, a, b, row);
             }
             return;
         }
@@ -521,6 +591,24 @@ impl SampleState {
             for k in 0..3 {
                 row[time_cols[k]] += a * self.dq_dtime[i][k] + b * self.dqd_dtime[i][k];
             }
+            self.accumulate_sg_shift(layout, i, a, b, row);
+        }
+    }
+
+    /// The S_g partial through the instant of a lead-in sample set by its distance: the T1
+    /// partial (the sample's weight on T1 is 1) times dt / dS_g. Nothing for other samples, so
+    /// their rows stay the arithmetic they were.
+    fn accumulate_sg_shift(
+        &self,
+        layout: &DecisionLayout,
+        dof: usize,
+        a: f64,
+        b: f64,
+        row: &mut [f64],
+    ) {
+        if self.dt_dsg != 0.0 {
+            row[layout.sg()] +=
+                (a * self.dq_dtime[dof][0] + b * self.dqd_dtime[dof][0]) * self.dt_dsg;
         }
     }
 }
@@ -555,9 +643,13 @@ impl SampleAcceleration {
     /// k (k-1) tau^(k-2) / T^2; for the flat parametrisation [`FlatSpline`]'s second
     /// derivatives (the heading's at tau = 0 is its limit there, the base being at rest).
     pub fn evaluate(layout: &DecisionLayout, x: &[f64], sample: &SampleTime) -> Self {
+        debug_assert!(
+            sample.lead.is_none(),
+            "the acceleration rows have no S_g partial through a lead-in sample's instant"
+        );
         let big_t = x[layout.duration()];
         let times = [x[layout.t1()], x[layout.t2()], big_t];
-        let t: f64 = (0..3).map(|k| sample.weights[k] * times[k]).sum::<f64>() + sample.offset_s;
+        let (t, _) = sample.instant(times, x[layout.sg()]);
         let tau = t / big_t;
         let dtau = [
             sample.weights[0] / big_t,
@@ -720,7 +812,9 @@ mod tests {
                 (analytic - fd).abs() < 1e-6 * (1.0 + fd.abs()),
                 "{what} col {col}: {analytic} vs {fd}"
             );
-            let structural = cols.contains(&col) || layout.time_columns().contains(&col);
+            let structural = cols.contains(&col)
+                || layout.time_columns().contains(&col)
+                || (sample.moves_with_sg() && col == layout.sg());
             assert!(
                 structural || fd.abs() < 1e-9,
                 "{what} col {col} missing from the structure"
@@ -918,6 +1012,48 @@ mod tests {
                 assert_acceleration_partials(&layout, &x, sample, &format!("flat n {n}"));
             }
         }
+    }
+
+    /// A lead-in sample sits k / m of max(min_s, distance / S_g) before T1: at slow S_g its
+    /// window covers the distance, at fast S_g it is the time floor with no S_g partial; its
+    /// state's partials, the S_g column included, match central differences on both sides.
+    #[test]
+    fn lead_in_samples_cover_the_distance_at_slow_grasps() {
+        let window = LeadWindow {
+            min_s: 0.5,
+            distance_m: 0.04,
+        };
+        let sample = SampleTime::lead_in(2, 4, window);
+        let mut rng = ChaCha8Rng::seed_from_u64(9);
+        for layout in [DecisionLayout::default(), flat_layout(10)] {
+            let mut x = match layout.parametrisation {
+                Parametrisation::Paper => random_decision(&mut rng, &layout),
+                Parametrisation::Flat(_) => random_flat_decision(&mut rng, &layout),
+            };
+            for (sg, back_s) in [(0.02, 1.0), (0.05, 0.4), (0.1, 0.25), (0.4, 0.25)] {
+                x[layout.sg()] = sg;
+                let traj = PolynomialTrajectory::from_decision(&layout, &x);
+                let t = sample.time(&traj.timing);
+                assert!(
+                    (traj.timing.t1_s - t - back_s).abs() < 1e-12,
+                    "S_g {sg}: {t}"
+                );
+                let s = SampleState::evaluate(&layout, &x, &sample);
+                let expected = if sg < 0.08 { back_s / sg } else { 0.0 };
+                assert!((s.dt_dsg - expected).abs() < 1e-9, "S_g {sg}: {}", s.dt_dsg);
+                assert_eq!(s.q, traj.state(t).0);
+                assert_sample_partials(&layout, &x, &sample, &format!("lead-in at S_g {sg}"));
+            }
+        }
+        assert!(!SampleTime::lead_in(
+            1,
+            4,
+            LeadWindow {
+                distance_m: 0.0,
+                ..window
+            }
+        )
+        .moves_with_sg());
     }
 
     #[test]

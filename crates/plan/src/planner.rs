@@ -473,15 +473,23 @@ impl PlanningProblem {
             tol.check_slack,
             kinematics.clone(),
         );
-        // The grasp twist extended over a window beside [T1, T2]; none for a zero window.
-        let grasp_window = |window: GraspWindow, window_s: f64| {
-            (window_s > 0.0).then(|| {
-                Arc::new(
-                    GraspHold::new(grasp_twist.clone(), window, window_s, grasp_m, layout)
-                        .with_speed(probability.hold_speed()),
-                ) as Arc<dyn ConstraintGroup>
-            })
-        };
+        // The grasp twist extended over the windows beside [T1, T2]; none for a zero window.
+        let hold_s = scenario.hold_s();
+        let hold = (hold_s > 0.0).then(|| {
+            Arc::new(
+                GraspHold::hold(grasp_twist.clone(), hold_s, grasp_m, layout)
+                    .with_speed(probability.hold_speed()),
+            ) as Arc<dyn ConstraintGroup>
+        });
+        let lead = scenario.lead_window();
+        let lead_in = (!lead.is_off()).then(|| {
+            Arc::new(GraspHold::lead_in(
+                grasp_twist.clone(),
+                lead,
+                grasp_m,
+                layout,
+            )) as Arc<dyn ConstraintGroup>
+        });
         let groups = GroupCatalogue {
             timing: Arc::new(TimingOrder::new(scenario.grasp_duration_range_s(), layout)),
             start: Arc::new(StartState::new(start, layout)),
@@ -590,8 +598,8 @@ impl PlanningProblem {
                     layout,
                 )) as Arc<dyn ConstraintGroup>
             }),
-            hold: grasp_window(GraspWindow::AfterT2, scenario.hold_s()),
-            lead_in: grasp_window(GraspWindow::BeforeT1, scenario.lead_s()),
+            hold,
+            lead_in,
             depart_posture: scenario.refinement.depart_posture.then(|| {
                 let r = &scenario.refinement;
                 Arc::new(DepartPosture::new(
@@ -1340,7 +1348,10 @@ impl PlanningProblem {
                 polynomial,
                 &problem,
                 &spec,
-                self.scenario.lead_s(),
+                self.scenario
+                    .lead_window()
+                    .length_s(polynomial.timing.sg_mps)
+                    .0,
                 self.depart_after_t2_s(&polynomial.timing),
                 depart_end,
             ) {

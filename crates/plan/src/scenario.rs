@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
 use crate::error::PlanError;
+use crate::parametrisation::LeadWindow;
 
 /// The only scenario file version this crate reads.
 pub const SCENARIO_VERSION: u32 = 1;
@@ -204,10 +205,14 @@ pub struct Limits {
     pub hold_s: Option<f64>,
     /// t_lead: how long before T1 the gripper already moves with the grasp twist, so that it
     /// arrives on the straight line along n_g at S_g that the learned success model assumes
-    /// (the simulator's gripper comes from afar on that line). Absent: [`DEFAULT_LEAD_S`];
-    /// 0: off (the paper's formulation).
+    /// (the simulator's gripper comes from afar on that line). Absent: [`DEFAULT_LEAD_S`].
+    /// The lead-in lasts max(`lead_s`, `lead_m` / S_g); both 0: off (the paper's formulation).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub lead_s: Option<f64>,
+    /// d_lead: the least distance the gripper covers on that line before T1, which sets the
+    /// lead-in at slow grasps (below S_g = `lead_m` / `lead_s`). Absent: [`DEFAULT_LEAD_M`].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lead_m: Option<f64>,
 }
 
 /// The simulator's default hold period after T2 (`sim::SimParams::lift_duration_s`), the t_hold
@@ -219,6 +224,16 @@ pub const DEFAULT_HOLD_S: f64 = 0.15;
 /// against rho 0.960, 55 parts knocked; with 0.5 s 0.964 (0.951-0.974) against 0.960, 33
 /// knocked, and T 36.88 s instead of 43.54; with 1 s 0.975 against 0.966, T 50.79 s.
 pub const DEFAULT_LEAD_S: f64 = 0.5;
+
+/// The lead-in's least distance when a scenario leaves `limits.lead_m` out. Why a distance:
+/// at S_g = 0.026 m/s a 0.5 s lead-in is 13 mm of straight approach, and a flat case-6 plan
+/// with it verified 0.827 against rho 0.969 (1000 rollouts at medium sigma, every failure a
+/// knocked part; the same plan replayed from T1 - 0.5 s only: 0.996), while lead-ins of 29
+/// mm and more verified consistent with rho (P1, P3). Why 40 mm: P1's pads (22 mm long,
+/// centred on the TCP) reach the part's near face when the TCP is 31 mm before its centre,
+/// and the part may sit 21 mm (3 sigma_r at medium sigma) nearer; the grasp segment
+/// S_g (T2 - T1) adds its own straight travel to the 40 mm.
+pub const DEFAULT_LEAD_M: f64 = 0.04;
 
 impl Default for Limits {
     fn default() -> Self {
@@ -234,6 +249,7 @@ impl Default for Limits {
             joint_acceleration_radps2: None,
             hold_s: None,
             lead_s: None,
+            lead_m: None,
         }
     }
 }
@@ -598,9 +614,12 @@ impl Scenario {
             })
     }
 
-    /// t_lead in seconds (0: no lead-in rows); see [`Limits::lead_s`].
-    pub fn lead_s(&self) -> f64 {
-        self.limits.lead_s.unwrap_or(DEFAULT_LEAD_S)
+    /// The lead-in before T1: max(t_lead, d_lead / S_g); see [`Limits::lead_s`].
+    pub fn lead_window(&self) -> LeadWindow {
+        LeadWindow {
+            min_s: self.limits.lead_s.unwrap_or(DEFAULT_LEAD_S),
+            distance_m: self.limits.lead_m.unwrap_or(DEFAULT_LEAD_M),
+        }
     }
 
     /// The acceleration limits the scenario asks for.
@@ -701,6 +720,7 @@ impl Scenario {
             ),
             ("limits.hold_s", l.hold_s, 0.0, 5.0),
             ("limits.lead_s", l.lead_s, 0.0, 5.0),
+            ("limits.lead_m", l.lead_m, 0.0, 0.5),
         ];
         for (field, value, lo, hi) in optional {
             if let Some(v) = value {

@@ -7,7 +7,7 @@ use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use plan::groups::*;
 use plan::kinematics::Kinematics;
 use plan::parametrisation::{
-    DecisionLayout, FlatSpline, Interval, Parametrisation, ALL_INTERVALS, DOF,
+    DecisionLayout, FlatSpline, Interval, LeadWindow, Parametrisation, ALL_INTERVALS, DOF,
 };
 use plan::probability::{HoldSpeed, LogisticStandIn};
 use plan::scenario::UncertaintySpec;
@@ -389,44 +389,35 @@ fn acceleration_and_hold_groups_match_finite_differences() {
     let twist = || GraspVelocity::new(Vector3::new(0.6, 0.8, 0.0), 0.01, 0.02, 1.5, kin.clone());
     let paper = DecisionLayout::default();
     assert_jacobian(&AccelerationLimits::new(bounds, 5, 0.0, paper), 50, 1e-6);
-    assert_jacobian(
-        &GraspHold::new(twist(), GraspWindow::AfterT2, 0.15, 4, paper),
-        51,
-        1e-6,
-    );
+    assert_jacobian(&GraspHold::hold(twist(), 0.15, 4, paper), 51, 1e-6);
     let l = flat_layout(12);
     assert_flat_jacobian(&AccelerationLimits::new(bounds, 5, 0.08, l), &l, 52, 1e-6);
-    assert_flat_jacobian(
-        &GraspHold::new(twist(), GraspWindow::AfterT2, 0.15, 4, l),
-        &l,
-        53,
-        1e-6,
-    );
+    assert_flat_jacobian(&GraspHold::hold(twist(), 0.15, 4, l), &l, 53, 1e-6);
     // A stop over 20 mm: at the tests' S_g (0.1-0.5 m/s) the hold's samples fall on both
     // sides of the stop.
     let stop = HoldSpeed::StopWithin { advance_m: 0.02 };
     assert_jacobian(
-        &GraspHold::new(twist(), GraspWindow::AfterT2, 0.15, 4, paper).with_speed(stop),
+        &GraspHold::hold(twist(), 0.15, 4, paper).with_speed(stop),
         56,
         1e-6,
     );
     assert_flat_jacobian(
-        &GraspHold::new(twist(), GraspWindow::AfterT2, 0.15, 4, l).with_speed(stop),
+        &GraspHold::hold(twist(), 0.15, 4, l).with_speed(stop),
         &l,
         57,
         1e-6,
     );
-    assert_jacobian(
-        &GraspHold::new(twist(), GraspWindow::BeforeT1, 0.3, 4, paper),
-        54,
-        1e-6,
-    );
-    assert_flat_jacobian(
-        &GraspHold::new(twist(), GraspWindow::BeforeT1, 0.3, 4, l),
-        &l,
-        55,
-        1e-6,
-    );
+    // The lead-in as a time (no distance), then set by its distance at every S_g the tests
+    // draw (0.1 / 0.05 = 2 m/s is above them): the samples' instants then move with S_g.
+    for (window, seed) in [(lead(0.3, 0.0), 54), (lead(0.05, 0.1), 58)] {
+        assert_jacobian(&GraspHold::lead_in(twist(), window, 4, paper), seed, 1e-6);
+        assert_flat_jacobian(
+            &GraspHold::lead_in(twist(), window, 4, l),
+            &l,
+            seed + 10,
+            1e-6,
+        );
+    }
     // One limit alone gives its rows only: 6 joint rows at 3 x 5 samples.
     let joints = AccelerationBounds {
         joint_radps2: Some(3.0),
@@ -502,6 +493,11 @@ fn acceleration_check_measures_known_accelerations() {
     }
 }
 
+/// A lead-in of at least `min_s` and at least `distance_m` of travel at S_g.
+fn lead(min_s: f64, distance_m: f64) -> LeadWindow {
+    LeadWindow { min_s, distance_m }
+}
+
 /// The grasp twist rows along n_g = x with the scenarios' default bands.
 fn twist_along_x() -> GraspVelocity {
     GraspVelocity::new(
@@ -537,13 +533,7 @@ fn resting_arm(
 #[test]
 fn hold_check_sees_the_motion_after_t2() {
     use plan::parametrisation::Timing;
-    let hold = GraspHold::new(
-        twist_along_x(),
-        GraspWindow::AfterT2,
-        0.15,
-        5,
-        DecisionLayout::default(),
-    );
+    let hold = GraspHold::hold(twist_along_x(), 0.15, 5, DecisionLayout::default());
     let big_t = 10.0;
     let timing = |t2_s: f64| Timing {
         duration_s: big_t,
@@ -580,14 +570,7 @@ fn stopping_hold_fails_a_gripper_that_keeps_sg() {
     use plan::parametrisation::Timing;
     let (big_t, sg) = (10.0, 0.1);
     let hold = |speed: HoldSpeed| {
-        GraspHold::new(
-            twist_along_x(),
-            GraspWindow::AfterT2,
-            0.15,
-            5,
-            DecisionLayout::default(),
-        )
-        .with_speed(speed)
+        GraspHold::hold(twist_along_x(), 0.15, 5, DecisionLayout::default()).with_speed(speed)
     };
     // The base driving along x at S_g, the arm at rest: the TCP moves at S_g along n_g = x.
     let mut cruising = resting_arm(Timing {
@@ -727,10 +710,9 @@ fn grasp_velocity_band_never_lets_the_gripper_approach_faster_than_sg() {
 #[test]
 fn lead_in_check_sees_the_motion_before_t1() {
     use plan::parametrisation::Timing;
-    let lead_in = GraspHold::new(
+    let lead_in = GraspHold::lead_in(
         twist_along_x(),
-        GraspWindow::BeforeT1,
-        0.15,
+        lead(0.15, 0.0),
         5,
         DecisionLayout::default(),
     );
@@ -759,6 +741,61 @@ fn lead_in_check_sees_the_motion_before_t1() {
     let mut early = still.clone();
     early.timing = at(0.1);
     assert_eq!(lead_in.dense_violation(&early, 1000.0), f64::INFINITY);
+}
+
+/// A lead-in set by its distance sees a slow grasp's approach where a time alone does not: the
+/// base drives along n_g = x at v(t) = S_g + k (t - T1)^2 (arm at rest), so the gripper is
+/// k dt^2 faster than S_g dt before T1. With S_g = 0.1 m/s and k = 0.1 m/s^3 that is 2.5e-4
+/// m/s at 50 ms (inside the check's tolerance) and 0.025 m/s at 0.5 s = 50 mm / S_g (outside
+/// it). A T1 shorter than the window fails outright, on the dense grid and on the row that
+/// keeps the window inside [0, T].
+#[test]
+fn lead_in_set_by_distance_sees_a_slow_grasps_approach() {
+    use plan::parametrisation::Timing;
+    let (big_t, t1, sg, k) = (10.0, 4.0, 0.1, 0.1);
+    let timing = Timing {
+        duration_s: big_t,
+        t1_s: t1,
+        t2_s: 5.0,
+        sg_mps: sg,
+    };
+    let mut approach = resting_arm(timing);
+    // x(tau) = S_g T tau + (k / 3) ((T tau - T1)^3 + T1^3), a cubic in tau.
+    approach.coefficients[0][1] = sg * big_t + k * big_t * t1 * t1;
+    approach.coefficients[0][2] = -k * big_t * big_t * t1;
+    approach.coefficients[0][3] = k / 3.0 * big_t.powi(3);
+    let layout = DecisionLayout::default();
+    let by_time = GraspHold::lead_in(twist_along_x(), lead(0.05, 0.0), 10, layout);
+    let by_distance = GraspHold::lead_in(twist_along_x(), lead(0.05, 0.05), 10, layout);
+    assert!(by_time.dense_violation(&approach, 1000.0) < by_time.check_tolerance());
+    let v = by_distance.dense_violation(&approach, 1000.0);
+    assert!((v - k * 0.25).abs() < 1e-6, "{v}");
+    // The sampled rows see it too: the last sample, 0.5 s before T1.
+    let rows = |g: &GraspHold, x: &[f64]| {
+        let n = g.num_rows();
+        let (mut lo, mut hi, mut val) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        g.bounds(&mut lo, &mut hi);
+        g.evaluate(x, &mut val, None);
+        bound_violation(&val, &lo, &hi)
+    };
+    let x = approach.to_decision(&layout);
+    assert!(rows(&by_time, &x) < by_time.check_tolerance());
+    assert!((rows(&by_distance, &x) - k * 0.25).abs() < 1e-6);
+    // T1 = 0.4 s < 0.5 s: the window would start before t = 0.
+    let mut early = approach.clone();
+    early.timing.t1_s = 0.4;
+    assert_eq!(by_distance.dense_violation(&early, 1000.0), f64::INFINITY);
+    let x = early.to_decision(&layout);
+    let n = by_distance.num_rows();
+    let (mut lo, mut hi, mut val) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    by_distance.bounds(&mut lo, &mut hi);
+    by_distance.evaluate(&x, &mut val, None);
+    assert!(
+        (lo[n - 1] - val[n - 1] - 0.1).abs() < 1e-12,
+        "{} {}",
+        lo[n - 1],
+        val[n - 1]
+    );
 }
 
 /// The depart posture's independent check on a known motion: the shoulder lift from -1.2 rad

@@ -23,6 +23,7 @@ fn case(n: usize) -> PlanningProblem {
     // The paper's formulation, as when the reference was recorded: neither the lead-in before
     // T1 nor the depart posture (departures from the paper) add their rows.
     s.limits.lead_s = Some(0.0);
+    s.limits.lead_m = Some(0.0);
     s.refinement.depart_posture = false;
     let kinematics = Kinematics::for_scenario(&s.robot).expect("robot files load");
     let model = Arc::new(LogisticStandIn::for_uncertainty(&s.uncertainty));

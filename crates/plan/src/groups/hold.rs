@@ -1,6 +1,6 @@
 //! The grasp twist (S_g n_g, 0), within the bands of the grasp-velocity rows, extended beyond
-//! [T1, T2]: a lead-in over [T1 - t_lead, T1] and a hold over [T2, T2 + t_hold], in which the
-//! speed along n_g follows the success model's [`HoldSpeed`].
+//! [T1, T2]: a lead-in over [T1 - max(t_lead, d_lead / S_g), T1] and a hold over
+//! [T2, T2 + t_hold], in which the speed along n_g follows the success model's [`HoldSpeed`].
 //!
 //! Why: the learned success model labels a grasp by a simulation in which the gripper arrives
 //! on a straight line along n_g at S_g and, once closed, keeps moving so for the simulator's
@@ -10,7 +10,10 @@
 //! within the hold, 55 of 1000 physics rollouts dropped the part). Without the lead-in the
 //! gripper may sweep in sideways and from above until T1 (measured on the demo's case 1 plan:
 //! 2 cm/s across n_g, 2-10 cm/s downwards and 0.1-0.3 rad/s of roll in the second before T1),
-//! and the fingers knock parts the straight approach of the model would have grasped. With S_g
+//! and the fingers knock parts the straight approach of the model would have grasped; what
+//! the fingers need of that approach is a distance, so slow grasps get a longer lead-in (flat
+//! cases 1 and 6 held to S_g <= 0.03 m/s, 0.5 s = 15 mm of lead-in: verified 0.153 and 0.837
+//! against rho 0.969; with 40 mm case 6 verified 0.996). With S_g
 //! kept through the hold where the model's gripper stops (P3, 4 mm ahead of a fixture), flat
 //! case 5 verified 0.928 against rho 0.991 at S_g 0.19 m/s: the simulator alone, the palm kept
 //! at S_g, gives 0.901 there against 0.999 with the stop (1000 offsets at medium sigma).
@@ -18,54 +21,60 @@
 use super::{
     bound_violation, ConstraintGroup, GraspVelocity, PointConstraint, PointRows, SampledGroup,
 };
-use crate::parametrisation::{DecisionLayout, SampleTime, Timing};
+use crate::parametrisation::{DecisionLayout, LeadWindow, SampleTime, Timing};
 use crate::probability::HoldSpeed;
 use crate::trajectory::JointTrajectory;
 
-/// Which side of the grasp interval the window lies on.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum GraspWindow {
-    /// [T1 - t, T1]: the lead-in.
-    BeforeT1,
-    /// [T2, T2 + t]: the hold.
-    AfterT2,
+/// Which side of the grasp interval the window lies on, and how long it is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Window {
+    /// [T1 - length(S_g), T1]: the lead-in.
+    LeadIn(LeadWindow),
+    /// [T2, T2 + t]: the hold, a time (the simulator's hold period).
+    Hold { length_s: f64 },
 }
 
-/// The grasp twist rows at `m` instants T2 + k t / m, or T1 - k t / m (k = 1..=m; T1 and T2 are
-/// samples of the grasp interval's rows), and one row that keeps the window inside [0, T]:
-/// T - T2 >= t for the hold, T1 >= t for the lead-in.
+/// The grasp twist rows at `m` instants T2 + k t / m, or T1 - k length(S_g) / m (k = 1..=m; T1
+/// and T2 are samples of the grasp interval's rows), and one row that keeps the window inside
+/// [0, T]: T - T2 >= t for the hold, T1 >= length(S_g) for the lead-in.
 pub struct GraspHold {
     twist: SampledGroup<GraspVelocity>,
-    window: GraspWindow,
-    window_s: f64,
-    /// The samples' times after T2 (the hold) or before T1 (the lead-in), s.
+    window: Window,
+    /// The samples' times after T2 (the hold), s.
     offsets_s: Vec<f64>,
     speed: HoldSpeed,
     layout: DecisionLayout,
 }
 
 impl GraspHold {
-    pub fn new(
+    /// The hold over [T2, T2 + `window_s`].
+    pub fn hold(twist: GraspVelocity, window_s: f64, m: usize, layout: DecisionLayout) -> Self {
+        let m = m.max(1);
+        let offsets_s: Vec<f64> = (1..=m).map(|k| window_s * k as f64 / m as f64).collect();
+        let samples = offsets_s.iter().map(|&o| SampleTime::after_t2(o)).collect();
+        Self {
+            twist: SampledGroup::at_samples(twist, samples, layout),
+            window: Window::Hold { length_s: window_s },
+            offsets_s,
+            speed: HoldSpeed::KeepSg,
+            layout,
+        }
+    }
+
+    /// The lead-in over [T1 - length(S_g), T1]; its speed along n_g is S_g, at which the
+    /// simulator's gripper arrives.
+    pub fn lead_in(
         twist: GraspVelocity,
-        window: GraspWindow,
-        window_s: f64,
+        window: LeadWindow,
         m: usize,
         layout: DecisionLayout,
     ) -> Self {
         let m = m.max(1);
-        let offsets_s: Vec<f64> = (1..=m).map(|k| window_s * k as f64 / m as f64).collect();
-        let samples = offsets_s
-            .iter()
-            .map(|&offset_s| match window {
-                GraspWindow::AfterT2 => SampleTime::after_t2(offset_s),
-                GraspWindow::BeforeT1 => SampleTime::before_t1(offset_s),
-            })
-            .collect();
+        let samples = (1..=m).map(|k| SampleTime::lead_in(k, m, window)).collect();
         Self {
             twist: SampledGroup::at_samples(twist, samples, layout),
-            window,
-            window_s,
-            offsets_s,
+            window: Window::LeadIn(window),
+            offsets_s: Vec::new(),
             speed: HoldSpeed::KeepSg,
             layout,
         }
@@ -74,7 +83,7 @@ impl GraspHold {
     /// The hold with the speed along n_g of `speed` instead of S_g. The lead-in keeps S_g: the
     /// simulator's gripper arrives at it.
     pub fn with_speed(mut self, speed: HoldSpeed) -> Self {
-        if self.window == GraspWindow::AfterT2 {
+        if let Window::Hold { .. } = self.window {
             self.speed = speed;
         }
         self
@@ -107,17 +116,29 @@ impl GraspHold {
     /// The window's start and end on a trajectory with this timing.
     fn span(&self, timing: &Timing) -> (f64, f64) {
         match self.window {
-            GraspWindow::AfterT2 => (timing.t2_s, timing.t2_s + self.window_s),
-            GraspWindow::BeforeT1 => (timing.t1_s - self.window_s, timing.t1_s),
+            Window::Hold { length_s } => (timing.t2_s, timing.t2_s + length_s),
+            Window::LeadIn(w) => (timing.t1_s - w.length_s(timing.sg_mps).0, timing.t1_s),
         }
     }
 
-    /// The columns and coefficients of the row that keeps the window inside [0, T].
-    fn inside_row(&self) -> Vec<(usize, f64)> {
+    /// The value at `x` of the row that keeps the window inside [0, T], and its partials.
+    /// The lead-in's row is T1 - (length - min_s) >= min_s, which is T1 >= min_s itself
+    /// wherever the time floor governs.
+    fn inside_row(&self, x: &[f64]) -> (f64, Vec<(usize, f64)>) {
         let l = &self.layout;
         match self.window {
-            GraspWindow::AfterT2 => vec![(l.duration(), 1.0), (l.t2(), -1.0)],
-            GraspWindow::BeforeT1 => vec![(l.t1(), 1.0)],
+            Window::Hold { .. } => (
+                x[l.duration()] - x[l.t2()],
+                vec![(l.duration(), 1.0), (l.t2(), -1.0)],
+            ),
+            Window::LeadIn(w) => {
+                let (length_s, d_length) = w.length_s(x[l.sg()]);
+                let mut partials = vec![(l.t1(), 1.0)];
+                if w.distance_m > 0.0 {
+                    partials.push((l.sg(), -d_length));
+                }
+                (x[l.t1()] - (length_s - w.min_s), partials)
+            }
         }
     }
 }
@@ -125,8 +146,8 @@ impl GraspHold {
 impl ConstraintGroup for GraspHold {
     fn name(&self) -> &str {
         match self.window {
-            GraspWindow::AfterT2 => "grasp_hold",
-            GraspWindow::BeforeT1 => "grasp_lead_in",
+            Window::Hold { .. } => "grasp_hold",
+            Window::LeadIn(_) => "grasp_lead_in",
         }
     }
     fn num_rows(&self) -> usize {
@@ -135,12 +156,20 @@ impl ConstraintGroup for GraspHold {
     fn bounds(&self, lower: &mut [f64], upper: &mut [f64]) {
         let last = self.twist.num_rows();
         self.twist.bounds(&mut lower[..last], &mut upper[..last]);
-        lower[last] = self.window_s;
+        lower[last] = match self.window {
+            Window::Hold { length_s } => length_s,
+            Window::LeadIn(w) => w.min_s,
+        };
         upper[last] = f64::INFINITY;
     }
     fn sparsity(&self) -> Vec<Vec<usize>> {
         let mut out = self.twist.sparsity();
-        let mut last: Vec<usize> = self.inside_row().iter().map(|&(c, _)| c).collect();
+        let l = &self.layout;
+        let mut last = match self.window {
+            Window::Hold { .. } => vec![l.duration(), l.t2()],
+            Window::LeadIn(w) if w.distance_m > 0.0 => vec![l.t1(), l.sg()],
+            Window::LeadIn(_) => vec![l.t1()],
+        };
         last.sort_unstable();
         out.push(last);
         out
@@ -148,8 +177,8 @@ impl ConstraintGroup for GraspHold {
     fn evaluate(&self, x: &[f64], values: &mut [f64], jacobian: Option<&mut [f64]>) {
         let last = self.twist.num_rows();
         let n = self.layout.len();
-        let inside = self.inside_row();
-        values[last] = inside.iter().map(|&(c, w)| w * x[c]).sum();
+        let (inside_value, inside) = self.inside_row(x);
+        values[last] = inside_value;
         let sg = x[self.layout.sg()];
         match jacobian {
             Some(j) => {
@@ -188,7 +217,7 @@ impl ConstraintGroup for GraspHold {
             let t = start + (end - start) * k as f64 / steps as f64;
             let (q, qd) = trajectory.state(t);
             twist.evaluate_values(&q, &qd, timing.sg_mps, &mut rows);
-            if self.window == GraspWindow::AfterT2 {
+            if let Window::Hold { .. } = self.window {
                 rows.values[0] += self.target_shift(timing.sg_mps, t - timing.t2_s).0;
             }
             worst = worst.max(bound_violation(&rows.values, &lo, &hi));

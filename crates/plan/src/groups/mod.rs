@@ -19,7 +19,7 @@ pub use acceleration::{AccelerationBounds, AccelerationLimits};
 pub use control_points::{
     ControlPointBaseSpeed, ControlPointLimits, ForwardMotion, FORWARD_SPEED_FLOOR_MPS,
 };
-pub use hold::{GraspHold, GraspWindow};
+pub use hold::GraspHold;
 pub(crate) use kinematic::soft_min;
 pub use kinematic::{
     twist_partials, BaseRegion, CollisionAvoidance, GraspAreaMembership, GraspPose, GraspVelocity,
@@ -268,7 +268,7 @@ impl<C: PointConstraint> ConstraintGroup for SampledGroup<C> {
                         .flat_map(|d| self.layout.columns(d, sample))
                         .chain(self.layout.time_columns())
                         .collect();
-                    if self.constraint.uses_sg() {
+                    if self.constraint.uses_sg() || sample.moves_with_sg() {
                         cols.push(self.layout.sg());
                     }
                     cols.sort_unstable();
