@@ -226,13 +226,13 @@ pub const DEFAULT_HOLD_S: f64 = 0.15;
 pub const DEFAULT_LEAD_S: f64 = 0.5;
 
 /// The lead-in's least distance when a scenario leaves `limits.lead_m` out. Why a distance:
-/// at S_g = 0.026 m/s a 0.5 s lead-in is 13 mm of straight approach, and a flat case-6 plan
-/// with it verified 0.827 against rho 0.969 (1000 rollouts at medium sigma, every failure a
-/// knocked part; the same plan replayed from T1 - 0.5 s only: 0.996), while lead-ins of 29
-/// mm and more verified consistent with rho (P1, P3). Why 40 mm: P1's pads (22 mm long,
-/// centred on the TCP) reach the part's near face when the TCP is 31 mm before its centre,
-/// and the part may sit 21 mm (3 sigma_r at medium sigma) nearer; the grasp segment
-/// S_g (T2 - T1) adds its own straight travel to the 40 mm.
+/// flat cases 1 and 6 held to S_g <= 0.03 m/s had 15 mm of straight approach with the 0.5 s
+/// alone and verified 0.153 and 0.837 against rho 0.969 (1000 rollouts at medium sigma, the
+/// failures knocked parts); with 40 mm case 6 verified 0.996 (case 1 then found no plan), and
+/// lead-ins of 29 mm and more had verified consistent with rho (P1, P3). Why 40 mm: P1's
+/// pads (22 mm long, centred on the TCP) reach the part's near face when the TCP is 31 mm
+/// before its centre, and the part may sit 21 mm (3 sigma_r at medium sigma) nearer; the
+/// grasp segment S_g (T2 - T1) adds its own straight travel to the 40 mm.
 pub const DEFAULT_LEAD_M: f64 = 0.04;
 
 impl Default for Limits {
