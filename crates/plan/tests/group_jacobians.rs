@@ -493,6 +493,15 @@ fn acceleration_check_measures_known_accelerations() {
     }
 }
 
+/// A group's row values at `x` with their lower and upper bounds.
+fn rows_at(g: &dyn ConstraintGroup, x: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let n = g.num_rows();
+    let (mut lo, mut hi, mut val) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    g.bounds(&mut lo, &mut hi);
+    g.evaluate(x, &mut val, None);
+    (val, lo, hi)
+}
+
 /// A lead-in of at least `min_s` and at least `distance_m` of travel at S_g.
 fn lead(min_s: f64, distance_m: f64) -> LeadWindow {
     LeadWindow { min_s, distance_m }
@@ -589,10 +598,7 @@ fn stopping_hold_fails_a_gripper_that_keeps_sg() {
     let layout = DecisionLayout::default();
     let x = cruising.to_decision(&layout);
     let rows = |g: &GraspHold| {
-        let n = g.num_rows();
-        let (mut lo, mut hi, mut val) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-        g.bounds(&mut lo, &mut hi);
-        g.evaluate(&x, &mut val, None);
+        let (val, lo, hi) = rows_at(g, &x);
         bound_violation(&val, &lo, &hi)
     };
     assert!(rows(&keep) < 1e-9);
@@ -772,10 +778,7 @@ fn lead_in_set_by_distance_sees_a_slow_grasps_approach() {
     assert!((v - k * 0.25).abs() < 1e-6, "{v}");
     // The sampled rows see it too: the last sample, 0.5 s before T1.
     let rows = |g: &GraspHold, x: &[f64]| {
-        let n = g.num_rows();
-        let (mut lo, mut hi, mut val) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-        g.bounds(&mut lo, &mut hi);
-        g.evaluate(x, &mut val, None);
+        let (val, lo, hi) = rows_at(g, x);
         bound_violation(&val, &lo, &hi)
     };
     let x = approach.to_decision(&layout);
@@ -785,11 +788,8 @@ fn lead_in_set_by_distance_sees_a_slow_grasps_approach() {
     let mut early = approach.clone();
     early.timing.t1_s = 0.4;
     assert_eq!(by_distance.dense_violation(&early, 1000.0), f64::INFINITY);
-    let x = early.to_decision(&layout);
-    let n = by_distance.num_rows();
-    let (mut lo, mut hi, mut val) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    by_distance.bounds(&mut lo, &mut hi);
-    by_distance.evaluate(&x, &mut val, None);
+    let (val, lo, _) = rows_at(&by_distance, &early.to_decision(&layout));
+    let n = val.len();
     assert!(
         (lo[n - 1] - val[n - 1] - 0.1).abs() < 1e-12,
         "{} {}",
