@@ -89,6 +89,8 @@ fn every_case_file_parses_and_bad_fields_are_named() {
             "1000",
         ),
         ("hold_s = 6.0", "limits.hold_s", "6"),
+        ("lead_m = -0.01", "limits.lead_m", "-0.01"),
+        ("lead_m = 0.6", "limits.lead_m", "0.6"),
     ] {
         let bad = text.replace("[limits]", &format!("[limits]\n{line}"));
         match Scenario::from_toml_str(&bad) {
@@ -113,13 +115,20 @@ fn every_case_file_parses_and_bad_fields_are_named() {
     assert_eq!(flat.hold_s(), plan::scenario::DEFAULT_HOLD_S);
     flat.limits.hold_s = Some(0.0);
     assert_eq!(flat.hold_s(), 0.0);
+    // The lead-in: max(0.5 s, 40 mm / S_g) by default; both parts set, or off with both 0.
+    let lead = s.lead_window();
+    assert_eq!((lead.min_s, lead.distance_m), (0.5, 0.04));
+    let (slow_s, d_slow) = lead.length_s(0.02);
+    assert!((slow_s - 2.0).abs() < 1e-12 && (d_slow + 100.0).abs() < 1e-9);
+    assert_eq!(lead.length_s(0.2), (0.5, 0.0));
     let with = text.replace(
         "[limits]",
-        "[limits]\njoint_acceleration_radps2 = 4.0\nhold_s = 0.2",
+        "[limits]\njoint_acceleration_radps2 = 4.0\nhold_s = 0.2\nlead_s = 0.0\nlead_m = 0.0",
     );
     let s = Scenario::from_toml_str(&with).expect("valid limits");
     assert_eq!(s.limits.joint_acceleration_radps2, Some(4.0));
     assert_eq!(s.hold_s(), 0.2);
+    assert!(s.lead_window().is_off());
     for (joints, value) in [
         (vec![0, 2], "[0, 2]"),
         (vec![3, 3], "[3, 3]"),
