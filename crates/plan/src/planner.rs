@@ -687,6 +687,7 @@ impl PlanningProblem {
                 iterations: s.stall_iterations,
                 near_feasible: NEAR_FEASIBLE,
             }),
+            max_evaluations: None,
         }
     }
 
@@ -737,9 +738,12 @@ impl PlanningProblem {
         let settings = self.settings();
         let duration = self.layout.duration();
         let mut attempts = Vec::new();
-        let run = |backend: SolverBackend, start: &[f64], attempts: &mut Vec<Attempt>| {
+        let run = |backend: SolverBackend,
+                   start: &[f64],
+                   settings: &SolverSettings,
+                   attempts: &mut Vec<Attempt>| {
             let solver = solver_for(backend);
-            let sol = solver.solve(&program, start, &settings);
+            let sol = solver.solve(&program, start, settings);
             tracing::debug!(
                 stage,
                 backend = solver.name(),
@@ -761,20 +765,27 @@ impl PlanningProblem {
             });
             sol
         };
-        let mut sol = run(primary, x0, &mut attempts);
+        let mut sol = run(primary, x0, &settings, &mut attempts);
         if !sol.converged() && self.scenario.solver.fallback {
             // The other backend: from this result when it is nearly feasible (a polish), else
-            // from the stage's seed.
+            // from the stage's seed. SLSQP from the seed gets one evaluation per iteration of
+            // the budget instead of three: such second tries converged within 454 evaluations
+            // or not at all in the runs measured (crate README, "Planning time", session 15),
+            // and the failed ones ran to 500-1500 evaluations, at up to 0.6 s each.
             let near = sol.max_violation <= NEAR_FEASIBLE;
             let start = if near { sol.x.clone() } else { x0.to_vec() };
-            let second = run(other(primary), &start, &mut attempts);
+            let second_settings = SolverSettings {
+                max_evaluations: (!near).then_some(settings.max_iterations),
+                ..settings.clone()
+            };
+            let second = run(other(primary), &start, &second_settings, &mut attempts);
             let second_near = second.max_violation <= NEAR_FEASIBLE;
             let second_backend = other(primary);
             sol = second;
             if !sol.converged() && second_backend == SolverBackend::Ipopt && second_near {
                 // Ipopt reached the feasible region but not its optimality test: SLSQP polishes.
                 let start = sol.x.clone();
-                sol = run(SolverBackend::Slsqp, &start, &mut attempts);
+                sol = run(SolverBackend::Slsqp, &start, &settings, &mut attempts);
             }
         }
         let converged = sol.converged();

@@ -47,6 +47,10 @@ pub struct SolverSettings {
     /// near-feasible without lowering the objective for this many iterations (`None`: run to
     /// the iteration limit).
     pub stall: Option<StallRule>,
+    /// SLSQP only: the function evaluations it may use (`None`: 3 x `max_iterations`, as it
+    /// needs several per iteration).
+    #[serde(default)]
+    pub max_evaluations: Option<usize>,
 }
 
 impl Default for SolverSettings {
@@ -57,6 +61,7 @@ impl Default for SolverSettings {
             objective_tolerance: 1e-8,
             max_time_s: 30.0,
             stall: None,
+            max_evaluations: None,
         }
     }
 }
@@ -508,5 +513,21 @@ mod tests {
         };
         let sol = IpoptSolver.solve(&Hs071, &[1.0, 5.0, 5.0, 1.0], &settings);
         assert_eq!(sol.status, SolveStatus::IterationLimit);
+    }
+
+    /// SLSQP's evaluation budget: 3 x max_iterations unless `max_evaluations` says otherwise.
+    #[test]
+    fn slsqp_stops_at_its_evaluation_budget() {
+        let x0 = [1.0, 5.0, 5.0, 1.0];
+        let free = SlsqpSolver.solve(&Hs071, &x0, &SolverSettings::default());
+        assert!(free.converged(), "{:?}", free.status);
+        assert!(free.iterations > 4, "{}", free.iterations);
+        let budget = SolverSettings {
+            max_evaluations: Some(4),
+            ..Default::default()
+        };
+        let sol = SlsqpSolver.solve(&Hs071, &x0, &budget);
+        assert_eq!(sol.status, SolveStatus::IterationLimit);
+        assert_eq!(sol.iterations, 4);
     }
 }

@@ -127,7 +127,10 @@ impl NlpSolver for SlsqpSolver {
             opt.set_lower_bounds(&xl)?;
             opt.set_upper_bounds(&xu)?;
             // SLSQP counts function evaluations, several per iteration.
-            opt.set_maxeval(3 * settings.max_iterations as u32)?;
+            let evaluations = settings
+                .max_evaluations
+                .unwrap_or(3 * settings.max_iterations);
+            opt.set_maxeval(evaluations as u32)?;
             opt.set_maxtime(settings.max_time_s)?;
             opt.set_ftol_rel(settings.objective_tolerance)?;
             opt.set_xtol_rel(1e-10)?;
