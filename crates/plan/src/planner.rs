@@ -10,10 +10,12 @@
 //!
 //! A stage that does not converge with the scenario's backend is retried with the other backend
 //! when `solver.fallback` is set: from the failed attempt's point when that is nearly feasible
-//! (violation <= 1e-3, a polish), else from the stage's seed; an Ipopt attempt that ends nearly
-//! feasible without passing its optimality test is then polished by SLSQP. The stages of
-//! `Scenario::slsqp_first_stages` (flat stage 4 by default) start with SLSQP and fall back to
-//! Ipopt. Every attempt is recorded in the stage record and counted in the benchmark figures.
+//! (violation <= 1e-3, a polish), else from the stage's seed (SLSQP then with one function
+//! evaluation per allowed iteration instead of three: a second try, not a polish); an Ipopt
+//! attempt that ends nearly feasible without passing its optimality test is then polished by
+//! SLSQP. The stages of `Scenario::slsqp_first_stages` (flat stage 4 by default) start with
+//! SLSQP and fall back to Ipopt. Every attempt is recorded in the stage record and counted in
+//! the benchmark figures.
 
 use std::sync::Arc;
 use std::time::Instant;
