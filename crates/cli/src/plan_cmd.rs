@@ -219,6 +219,11 @@ pub fn print_human(s: &PlanSummary) {
             "  avg base speed {:.3} m/s, pose error {:.2e} mm / {:.2e} rad, non-holonomic slip {:.3e} m (max {:.3e} m/s)",
             m.avg_base_speed_mps, m.pose_error_mm, m.orientation_error_rad, m.nonholonomic_violation_m, m.nonholonomic_max_mps
         );
+        println!(
+            "  lead-in {:.3} s before T1: straight approach along n_g {:.1} mm up to T2",
+            m.lead_in_s,
+            m.straight_approach_m * 1e3
+        );
     }
     if let Some(run) = &s.stomp {
         println!(

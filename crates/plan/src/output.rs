@@ -118,6 +118,13 @@ pub struct PlanMetrics {
     pub nonholonomic_mean_mps: f64,
     /// Largest |xdot sin(phi) - ydot cos(phi)| on the dense grid (m/s).
     pub nonholonomic_max_mps: f64,
+    /// How long before T1 the lead-in rows hold the gripper on the grasp twist (0: none).
+    #[serde(default)]
+    pub lead_in_s: f64,
+    /// The straight approach along n_g at S_g that ends at T2, lead-in and grasp segment
+    /// together: what the learned model's rollouts assume of the gripper's path to the part.
+    #[serde(default)]
+    pub straight_approach_m: f64,
 }
 
 /// Base-motion metrics on a dense grid at `rate_hz`: (avg speed, slip integral, mean, max).

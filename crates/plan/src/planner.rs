@@ -1547,6 +1547,12 @@ impl PlanningProblem {
         let (avg, slip, mean, worst) =
             base_motion_metrics(trajectory, self.scenario.discretisation.check_rate_hz);
         let (dp, dr) = self.groups.grasp_pose.pose_error(trajectory);
+        let lead = self.scenario.lead_window();
+        let lead_in_s = if lead.is_off() {
+            0.0
+        } else {
+            lead.length_s(t.sg_mps).0
+        };
         PlanMetrics {
             duration_s: t.duration_s,
             t1_s: t.t1_s,
@@ -1562,6 +1568,8 @@ impl PlanningProblem {
             nonholonomic_violation_m: slip,
             nonholonomic_mean_mps: mean,
             nonholonomic_max_mps: worst,
+            lead_in_s,
+            straight_approach_m: t.sg_mps * (lead_in_s + grasp_time),
         }
     }
 

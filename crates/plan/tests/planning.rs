@@ -424,6 +424,12 @@ fn case1_plan_passes_the_independent_check() {
         m.rho
     );
     assert!(m.duration_s > m.t2_s && m.t2_s > m.t1_s && m.t1_s > 0.0);
+    // The default lead-in: max(0.5 s, 40 mm / S_g), the straight approach up to T2 at least
+    // 40 mm plus the grasp segment.
+    assert!((m.lead_in_s - (0.04 / m.sg_mps).max(0.5)).abs() < 1e-12);
+    let segment_m = m.sg_mps * (m.t2_s - m.t1_s);
+    assert!((m.straight_approach_m - (m.sg_mps * m.lead_in_s + segment_m)).abs() < 1e-12);
+    assert!(m.straight_approach_m >= 0.04 + segment_m - 1e-12);
 }
 
 /// The depart posture (default on): stage 1 of case 4 ends with the shoulder lift, elbow and
