@@ -118,8 +118,9 @@ fn plan_refuses_a_model_learned_for_another_part() {
 
 /// `--surface-cache` keeps the surface fitted from `--model`: the first run writes one file,
 /// a rerun reads it (same best rho, file unchanged; a surface lowered in the file lowers it),
-/// and a corrupt file is refitted and rewritten to the same bytes. The sweep's gammas are above what one learned pair reaches, so
-/// no plan is solved (two pairs: one S_c would leave no closing-speed range to plan in).
+/// and a corrupt file is refitted and rewritten to the same bytes. The sweep's gammas are
+/// above what one learned pair reaches, so no plan is solved (two pairs: one S_c would leave
+/// no closing-speed range to plan in).
 #[test]
 fn surface_cache_is_written_once_and_reused() {
     let dir = tempfile::tempdir().unwrap();

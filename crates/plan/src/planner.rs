@@ -1547,12 +1547,8 @@ impl PlanningProblem {
         let (avg, slip, mean, worst) =
             base_motion_metrics(trajectory, self.scenario.discretisation.check_rate_hz);
         let (dp, dr) = self.groups.grasp_pose.pose_error(trajectory);
-        let lead = self.scenario.lead_window();
-        let lead_in_s = if lead.is_off() {
-            0.0
-        } else {
-            lead.length_s(t.sg_mps).0
-        };
+        // 0 when the lead-in is off (both its parts 0).
+        let lead_in_s = self.scenario.lead_window().length_s(t.sg_mps).0;
         PlanMetrics {
             duration_s: t.duration_s,
             t1_s: t.t1_s,

@@ -129,6 +129,7 @@ fn every_case_file_parses_and_bad_fields_are_named() {
     assert_eq!(s.limits.joint_acceleration_radps2, Some(4.0));
     assert_eq!(s.hold_s(), 0.2);
     assert!(s.lead_window().is_off());
+    assert_eq!(s.lead_window().length_s(0.1), (0.0, 0.0));
     for (joints, value) in [
         (vec![0, 2], "[0, 2]"),
         (vec![3, 3], "[3, 3]"),
