@@ -100,9 +100,7 @@ fn solve(program: &KernelProgram) -> (Vec<f64>, f64, usize) {
     );
     opt.add_inequality_mconstraint(
         m,
-        |c: &mut [f64], x: &[f64], g: Option<&mut [f64]>, _: &mut ()| {
-            program.inequalities(c, x, g)
-        },
+        |c: &mut [f64], x: &[f64], g: Option<&mut [f64]>, _: &mut ()| program.inequalities(c, x, g),
         (),
         &vec![1e-10; m],
     )
@@ -139,9 +137,30 @@ fn fingerprint(x: &[f64], objective: f64) -> u64 {
 fn vendored_slsqp_gives_upstream_nlopts_bits() {
     // (n, inequality rows, upstream's objective bits, evaluations, rows active, fingerprint)
     let references = [
-        (23, 157, 0x4031_f80e_63bd_7790u64, 10, 17, 0xbe4d_7032_6d91_94a8u64),
-        (60, 400, 0x4048_e808_c2fe_3cda, 31, 52, 0xccf5_35fe_7724_c8ab),
-        (110, 1300, 0x405f_e42b_67ca_aec5, 21, 97, 0x096f_5ceb_e415_589d),
+        (
+            23,
+            157,
+            0x4031_f80e_63bd_7790u64,
+            10,
+            17,
+            0xbe4d_7032_6d91_94a8u64,
+        ),
+        (
+            60,
+            400,
+            0x4048_e808_c2fe_3cda,
+            31,
+            52,
+            0xccf5_35fe_7724_c8ab,
+        ),
+        (
+            110,
+            1300,
+            0x405f_e42b_67ca_aec5,
+            21,
+            97,
+            0x096f_5ceb_e415_589d,
+        ),
     ];
     for (n, m, objective_bits, evaluations, active, reference) in references {
         let program = KernelProgram::new(n, m);
@@ -157,7 +176,11 @@ fn vendored_slsqp_gives_upstream_nlopts_bits() {
         assert_eq!(rows_active, active, "n {n}");
         // And upstream's bits.
         assert_eq!(used, evaluations, "n {n}: evaluations");
-        assert_eq!(objective.to_bits(), objective_bits, "n {n}: f = {objective}");
+        assert_eq!(
+            objective.to_bits(),
+            objective_bits,
+            "n {n}: f = {objective}"
+        );
         assert_eq!(fingerprint(&x, objective), reference, "n {n}");
     }
 }
