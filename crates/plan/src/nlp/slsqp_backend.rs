@@ -1,4 +1,6 @@
-//! NLopt's SLSQP (bundled NLopt 2.9 through the `nlopt` crate): dense row-major Jacobians.
+//! NLopt's SLSQP (bundled NLopt 2.9 through the `nlopt` crate, vendored with faster
+//! least-squares kernels that give the same bits: `vendor/nlopt/VENDORED.md`): dense row-major
+//! Jacobians.
 //! Its slsqp.c corrupts memory when equality rows outnumber variables (shared solver notes), so
 //! such a problem is refused before NLopt sees it.
 
