@@ -2,9 +2,12 @@
 //! that run four independent dot products at a time, and builds at -O3. Both are meant to give
 //! the very bits of upstream NLopt 2.9.1. The reference fingerprints below were recorded with
 //! the crates.io `nlopt` 0.8.1 (upstream NLopt 2.9.1, its own build flags) running this same
-//! program (2026-12-17), so a kernel that reorders a single addition fails here. The sizes
-//! exercise the four-wide blocks and their remainders: NNLS adds and deletes columns, and the
-//! equality rows take LSEI's and HFTI's Householder paths.
+//! program (2026-12-17): reversing the order of one Householder dot product changes all three
+//! fingerprints (tried). The dual values only choose NNLS's next column, so a change in their
+//! rounding shows here only if it changes a choice (reversing their order did not, on this
+//! program); the planner's bit-identical plans cover them too (`vendor/nlopt/VENDORED.md`).
+//! The sizes exercise the four-wide blocks and their remainders; NNLS adds and deletes columns,
+//! and the equality rows take LSEI's Householder path.
 
 #[path = "support/kernel_program.rs"]
 mod kernel_program;
