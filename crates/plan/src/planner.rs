@@ -780,9 +780,9 @@ impl PlanningProblem {
                 max_evaluations: (!near).then_some(settings.max_iterations),
                 ..settings.clone()
             };
-            let second = run(other(primary), &start, &second_settings, &mut attempts);
-            let second_near = second.max_violation <= NEAR_FEASIBLE;
             let second_backend = other(primary);
+            let second = run(second_backend, &start, &second_settings, &mut attempts);
+            let second_near = second.max_violation <= NEAR_FEASIBLE;
             sol = second;
             if !sol.converged() && second_backend == SolverBackend::Ipopt && second_near {
                 // Ipopt reached the feasible region but not its optimality test: SLSQP polishes.
