@@ -640,42 +640,46 @@ fn flat_stage_five_bounds_the_base_speed_on_its_control_points() {
     assert_eq!(speed_groups, 1);
 }
 
-/// Stage 1 of flat case 1 with acceleration limits: it converges, the 1 kHz check (which
-/// differentiates the trajectory's velocities itself) finds the accelerations within their
-/// limits, and the limits cost time: T is longer than stage 1's without them.
+/// Stage 1 of flat case 1 with acceleration limits, with and without the depart posture: it
+/// converges, the 1 kHz check (which differentiates the trajectory's velocities itself) finds
+/// the accelerations within their limits, and the limits cost time: T is longer than stage 1's
+/// without them.
 #[test]
 fn flat_stage_one_meets_acceleration_limits() {
-    let mut s = case(1);
-    // Without the depart posture: with it (the default) this stage 1 converged at the samples
-    // and the check found the heading's acceleration 8.5e3 x its limit between them, the
-    // near-stop the crate README describes (measured 2026-12-16; "The depart posture").
-    s.refinement.depart_posture = false;
-    s.parametrisation.kind = plan::scenario::ParametrisationKind::Flat;
-    let free = problem(s.clone()).unwrap();
-    s.limits.base_acceleration_mps2 = Some(0.5);
-    s.limits.yaw_acceleration_radps2 = Some(1.0);
-    s.limits.joint_acceleration_radps2 = Some(2.0);
-    let limited = problem(s).unwrap();
-    let duration = |p: &PlanningProblem| {
-        let outcome = p.solve_sequential_until(Stage::BasePath).unwrap();
-        let record = &outcome.stages[0];
-        assert!(record.converged, "{:?}", record.attempts);
-        let trajectory = record.trajectory.clone().unwrap();
-        let report = check_trajectory(&p.groups.stage(Stage::BasePath), &trajectory, 1000.0);
-        (trajectory.duration_s(), report)
-    };
-    let (t_free, _) = duration(&free);
-    let (t_limited, report) = duration(&limited);
-    let acc = report
-        .groups
-        .iter()
-        .find(|g| g.group == "acceleration_limits")
-        .expect("the limits are a stage-1 group");
-    assert!(acc.passed, "{report:?}");
-    assert!(
-        t_limited > t_free,
-        "T {t_limited} with the limits, {t_free} without"
-    );
+    for depart_posture in [false, true] {
+        let mut s = case(1);
+        s.refinement.depart_posture = depart_posture;
+        s.parametrisation.kind = plan::scenario::ParametrisationKind::Flat;
+        let free = problem(s.clone()).unwrap();
+        s.limits.base_acceleration_mps2 = Some(0.5);
+        s.limits.yaw_acceleration_radps2 = Some(1.0);
+        s.limits.joint_acceleration_radps2 = Some(2.0);
+        let limited = problem(s).unwrap();
+        let duration = |p: &PlanningProblem| {
+            let outcome = p.solve_sequential_until(Stage::BasePath).unwrap();
+            let record = &outcome.stages[0];
+            assert!(
+                record.converged,
+                "posture {depart_posture}: {:?}",
+                record.attempts
+            );
+            let trajectory = record.trajectory.clone().unwrap();
+            let report = check_trajectory(&p.groups.stage(Stage::BasePath), &trajectory, 1000.0);
+            (trajectory.duration_s(), report)
+        };
+        let (t_free, _) = duration(&free);
+        let (t_limited, report) = duration(&limited);
+        let acc = report
+            .groups
+            .iter()
+            .find(|g| g.group == "acceleration_limits")
+            .expect("the limits are a stage-1 group");
+        assert!(acc.passed, "posture {depart_posture}: {report:?}");
+        assert!(
+            t_limited > t_free,
+            "posture {depart_posture}: T {t_limited} with the limits, {t_free} without"
+        );
+    }
 }
 
 /// The collision runs stage 5 records at its seed: a base driven straight through the table
