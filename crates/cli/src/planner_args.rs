@@ -65,6 +65,11 @@ pub struct ScenarioArgs {
     /// refinement.depart_posture_stage5).
     #[arg(long, value_parser = ["on", "off"])]
     pub depart_posture_stage5: Option<String>,
+    /// The base's clearance to the obstacles in stages 1-4 too (overrides
+    /// refinement.base_clearance_early; default on with the flat parametrisation, off with
+    /// the paper's).
+    #[arg(long, value_parser = ["on", "off"])]
+    pub base_clearance_early: Option<String>,
     /// Which sequence follows stage 1 first (overrides refinement.first_sequence): the
     /// paper's, or the one with the arm re-seeded by IK after stage 1.
     #[arg(long, value_parser = ["paper", "arm_reseeded"])]
@@ -121,6 +126,9 @@ impl ScenarioArgs {
         }
         if let Some(v) = &self.depart_posture_stage5 {
             r.depart_posture_stage5 = v == "on";
+        }
+        if let Some(v) = &self.base_clearance_early {
+            r.base_clearance_early = Some(v == "on");
         }
         if let Some(v) = &self.first_sequence {
             r.first_sequence = if v == "paper" {

@@ -104,6 +104,8 @@ pub struct GroupCatalogue {
     /// and the check with `refinement.depart_posture_stage5`.
     pub depart_posture: Option<Arc<dyn ConstraintGroup>>,
     pub depart_posture_stage5: bool,
+    /// The base spheres' clearance in stages 1-4 ([`Scenario::base_clearance_early`]).
+    pub base_clearance: Option<Arc<dyn ConstraintGroup>>,
 }
 
 impl GroupCatalogue {
@@ -128,6 +130,9 @@ impl GroupCatalogue {
         g.extend(self.acceleration.clone());
         if n <= 4 || self.depart_posture_stage5 {
             g.extend(self.depart_posture.clone());
+        }
+        if n <= 4 {
+            g.extend(self.base_clearance.clone());
         }
         if n >= 2 {
             g.push(self.grasp_pose.clone());
@@ -613,6 +618,18 @@ impl PlanningProblem {
                 )) as Arc<dyn ConstraintGroup>
             }),
             depart_posture_stage5: scenario.refinement.depart_posture_stage5,
+            base_clearance: scenario.base_clearance_early().then(|| {
+                Arc::new(SampledGroup::new(
+                    BaseClearance::new(
+                        scenario.obstacles.clone(),
+                        limits.collision_margin_m,
+                        kinematics.clone(),
+                    ),
+                    &ALL_INTERVALS,
+                    scenario.discretisation.collision_samples_per_interval,
+                    layout,
+                )) as Arc<dyn ConstraintGroup>
+            }),
         };
         let sg_mps = if scenario.hold_s() > 0.0 {
             [

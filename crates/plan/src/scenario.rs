@@ -409,6 +409,13 @@ pub struct RefinementSpec {
     /// The depart posture's rows in stage 5 (and so in the independent check) too; without,
     /// they only shape stages 1-4, i.e. stage 5's seed.
     pub depart_posture_stage5: bool,
+    /// The base's own clearance to the obstacles (the `base_clearance` rows stage 5 uses with
+    /// the grasp window) in stages 1-4 too, so that stage 5 starts from a base path that
+    /// already keeps out of the table (a departure from the paper, whose stages 1-4 carry no
+    /// collision rows). Absent: on with the flat parametrisation, off with the paper's
+    /// ([`Scenario::base_clearance_early`]; crate README, "Planning time", session 17).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub base_clearance_early: Option<bool>,
     /// Which of the two sequences after stage 1 runs first; the other runs only when it gives
     /// no plan.
     pub first_sequence: FirstSequence,
@@ -459,6 +466,7 @@ impl Default for RefinementSpec {
             depart_posture_band_rad: 0.5,
             depart_at_rest: false,
             depart_posture_stage5: true,
+            base_clearance_early: None,
         }
     }
 }
@@ -612,6 +620,14 @@ impl Scenario {
                 ParametrisationKind::Flat => DEFAULT_HOLD_S,
                 ParametrisationKind::Paper => 0.0,
             })
+    }
+
+    /// Whether stages 1-4 carry the base's clearance rows; see
+    /// [`RefinementSpec::base_clearance_early`].
+    pub fn base_clearance_early(&self) -> bool {
+        self.refinement
+            .base_clearance_early
+            .unwrap_or(self.parametrisation.kind == ParametrisationKind::Flat)
     }
 
     /// The lead-in before T1: max(t_lead, d_lead / S_g); see [`Limits::lead_s`].

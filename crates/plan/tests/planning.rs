@@ -728,3 +728,45 @@ fn collision_runs_find_a_drive_through_the_table_where_it_happens() {
     let beside = collision_runs(&kinematics, &s.obstacles, 0.01, &drive(3.0), 1000.0);
     assert!(beside.iter().all(|r| r.kind != table.name), "{beside:?}");
 }
+
+/// Flat stages 1-4 carry the base's clearance to the obstacles by default, the paper's stages
+/// and every stage 5 (whose collision rows hold all spheres) do not, and the scenario can turn
+/// it on or off; flat stage 1 of case 4 with the rows keeps the base out of the table on the
+/// 1 kHz grid, measured independently of the rows by the collision runs.
+#[test]
+fn flat_stages_keep_the_base_clear_of_the_table_from_stage_one() {
+    use plan::collision_runs::collision_runs;
+    let has_rows = |p: &PlanningProblem, stage: Stage| {
+        p.groups
+            .stage(stage)
+            .iter()
+            .any(|g| g.name() == "base_clearance")
+    };
+    let mut s = case(4);
+    let paper = problem(s.clone()).unwrap();
+    s.refinement.base_clearance_early = Some(true);
+    let paper_on = problem(s.clone()).unwrap();
+    s.refinement.base_clearance_early = None;
+    s.parametrisation.kind = plan::scenario::ParametrisationKind::Flat;
+    let flat = problem(s.clone()).unwrap();
+    s.refinement.base_clearance_early = Some(false);
+    let flat_off = problem(s.clone()).unwrap();
+    for stage in Stage::SEQUENCE {
+        let early = stage != Stage::Collision;
+        assert!(!has_rows(&paper, stage), "{stage:?}");
+        assert_eq!(has_rows(&paper_on, stage), early, "{stage:?}");
+        assert_eq!(has_rows(&flat, stage), early, "{stage:?}");
+        assert!(!has_rows(&flat_off, stage), "{stage:?}");
+    }
+    let outcome = flat.solve_sequential_until(Stage::BasePath).unwrap();
+    let record = &outcome.stages[0];
+    assert!(record.converged, "{:?}", record.attempts);
+    let trajectory = record.trajectory.clone().unwrap();
+    let kinematics = Kinematics::for_scenario(&s.robot).unwrap();
+    let margin = s.limits.collision_margin_m;
+    let base_runs: Vec<_> = collision_runs(&kinematics, &s.obstacles, margin, &trajectory, 1000.0)
+        .into_iter()
+        .filter(|r| r.kind != "self" && r.pair.starts_with("base_link"))
+        .collect();
+    assert!(base_runs.is_empty(), "{base_runs:?}");
+}
