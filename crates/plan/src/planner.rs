@@ -73,6 +73,21 @@ impl Stage {
     }
 }
 
+/// Rows of the robot's spheres against the obstacles on every interval, at the collision rows'
+/// own density (`discretisation.collision_samples_per_interval`).
+fn on_collision_samples<C: PointConstraint>(
+    constraint: C,
+    scenario: &Scenario,
+    layout: DecisionLayout,
+) -> SampledGroup<C> {
+    SampledGroup::new(
+        constraint,
+        &ALL_INTERVALS,
+        scenario.discretisation.collision_samples_per_interval,
+        layout,
+    )
+}
+
 /// Every group of the formulation, built once per scenario and shared by the stages.
 pub struct GroupCatalogue {
     pub timing: Arc<dyn ConstraintGroup>,
@@ -577,14 +592,13 @@ impl PlanningProblem {
                 probability.clone(),
                 layout,
             )),
-            collision: Arc::new(SampledGroup::new(
+            collision: Arc::new(on_collision_samples(
                 CollisionAvoidance::new(
                     scenario.obstacles.clone(),
                     limits.collision_margin_m,
                     kinematics.clone(),
                 ),
-                &ALL_INTERVALS,
-                scenario.discretisation.collision_samples_per_interval,
+                &scenario,
                 layout,
             )),
             acceleration: scenario.acceleration_bounds().any().then(|| {
@@ -619,14 +633,13 @@ impl PlanningProblem {
             }),
             depart_posture_stage5: scenario.refinement.depart_posture_stage5,
             base_clearance: scenario.base_clearance_early().then(|| {
-                Arc::new(SampledGroup::new(
+                Arc::new(on_collision_samples(
                     BaseClearance::new(
                         scenario.obstacles.clone(),
                         limits.collision_margin_m,
                         kinematics.clone(),
                     ),
-                    &ALL_INTERVALS,
-                    scenario.discretisation.collision_samples_per_interval,
+                    &scenario,
                     layout,
                 )) as Arc<dyn ConstraintGroup>
             }),
