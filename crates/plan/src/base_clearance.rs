@@ -1,7 +1,9 @@
 //! The mobile base's own clearance to the obstacles: the collision rows of stage 5 restricted
 //! to the spheres that only the base moves. With the arm's collision rows confined to the grasp
 //! window (`ArmCollisionScope::GraspWindow`), these rows keep the base path itself clear on the
-//! whole trajectory, and STOMP is left to clear the arm on the free segments.
+//! whole trajectory, and STOMP is left to clear the arm on the free segments. The same rows
+//! sit in stages 1-4 with `refinement.base_clearance_early` (the flat default), so that the
+//! base path stage 5 starts from already keeps out of the table.
 
 use robot::ARM_START;
 
