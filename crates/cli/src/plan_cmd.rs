@@ -106,7 +106,7 @@ pub fn run(args: PlanArgs) -> Result<()> {
     } else {
         print_human(&summary);
         println!(
-            "  lower bound on T: {:.3} s (shortest base route through the grasping area {:.3} m at the speed limit)",
+            "  lower bound on T: {:.3} s (shortest base route through the grasping area, {:.3} m, within the speed and acceleration limits)",
             bound.duration_s, bound.length_m
         );
         if let Some(b) = baseline {

@@ -94,7 +94,8 @@ struct Report<'a> {
     probability_model: String,
     /// The best rho any admissible (S_g, S_c) reaches: gammas above it are infeasible.
     best_probability: f64,
-    /// The base's shortest route through the grasping area at the speed limit (s).
+    /// The least time to drive the base's shortest route through the grasping area within
+    /// its speed (and acceleration) limit (s; `plan::lower_bound`).
     lower_bound_s: Option<f64>,
     points: &'a [TradeoffPoint],
     envelope: &'a [EnvelopePoint],
@@ -430,7 +431,7 @@ fn draw(path: &Path, report: &Report, title: &str) -> Result<()> {
                     BLACK.stroke_width(1),
                 ))?
                 .label(format!(
-                    "lower bound {bound:.2} s (base route at the speed limit)"
+                    "lower bound {bound:.2} s (base route within its speed and acceleration limits)"
                 ))
                 .legend(|(x, y)| PathElement::new([(x, y), (x + 15, y)], BLACK));
         }
