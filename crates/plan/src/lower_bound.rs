@@ -220,13 +220,15 @@ mod tests {
             }
             t
         };
+        // 2 m/s at 0.5 m/s^2: ramp 4 m (8 m to rest).
+        let limited = |to_rest| BaseMotion {
+            speed_mps: 2.0,
+            acceleration_mps2: Some(0.5),
+            to_rest,
+        };
         for to_rest in [false, true] {
-            let m = BaseMotion {
-                speed_mps: 2.0,
-                acceleration_mps2: Some(0.5),
-                to_rest,
-            };
-            // Ramp 4 m (8 m to rest): one route reaches the limit, one does not.
+            let m = limited(to_rest);
+            // One route reaches the speed limit, one does not.
             for length in [2.0, 9.3] {
                 let exact = m.travel_time_s(length);
                 let integrated = fastest(m, length);
@@ -237,12 +239,8 @@ mod tests {
             }
         }
         // 9.3 m: 4.65 s at 2 m/s, 2 s more for the ramp from rest, 4 s with the ramp down.
-        let from_rest = BaseMotion {
-            speed_mps: 2.0,
-            acceleration_mps2: Some(0.5),
-            to_rest: false,
-        };
-        assert!((from_rest.travel_time_s(9.3) - 6.65).abs() < 1e-12);
+        assert!((limited(false).travel_time_s(9.3) - 6.65).abs() < 1e-12);
+        assert!((limited(true).travel_time_s(9.3) - 8.65).abs() < 1e-12);
         assert!((BaseMotion::at_speed(2.0).travel_time_s(9.3) - 4.65).abs() < 1e-12);
     }
 }
