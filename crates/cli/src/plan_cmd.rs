@@ -176,7 +176,13 @@ fn baseline_stats(runs: &[plan::PlanOutcome]) -> serde_json::Value {
 
 pub fn print_human(s: &PlanSummary) {
     let parametrisation = match &s.parametrisation {
-        plan::parametrisation::Parametrisation::Paper => "paper".to_string(),
+        plan::parametrisation::Parametrisation::Paper(p) => {
+            if p.degrees == plan::parametrisation::DEGREES {
+                "paper".to_string()
+            } else {
+                format!("paper, degrees {:?}", p.degrees)
+            }
+        }
         plan::parametrisation::Parametrisation::Flat(f) => {
             format!("flat, {} control points per DOF", f.control_points)
         }

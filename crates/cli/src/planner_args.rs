@@ -48,6 +48,10 @@ pub struct ScenarioArgs {
     /// parametrisation.control_points; validated with the scenario).
     #[arg(long)]
     pub control_points: Option<usize>,
+    /// Polynomial degrees of the paper's parametrisation, nine comma-separated (x, y, phi,
+    /// theta_1..theta_6; overrides parametrisation.degrees; validated with the scenario).
+    #[arg(long, value_delimiter = ',')]
+    pub degrees: Option<Vec<usize>>,
     /// The arm's carry posture at T (overrides the scenario's refinement.depart_posture).
     #[arg(long, value_parser = ["on", "off"])]
     pub depart_posture: Option<String>,
@@ -110,6 +114,16 @@ impl ScenarioArgs {
         }
         if let Some(n) = self.control_points {
             scenario.parametrisation.control_points = n;
+        }
+        if let Some(d) = &self.degrees {
+            let degrees =
+                <[usize; plan::parametrisation::DOF]>::try_from(d.as_slice()).map_err(|_| {
+                    anyhow::anyhow!(
+                        "--degrees: {} values given, 9 needed (x, y, phi, theta_1..theta_6)",
+                        d.len()
+                    )
+                })?;
+            scenario.parametrisation.degrees = Some(degrees);
         }
         let r = &mut scenario.refinement;
         if let Some(v) = &self.depart_posture {

@@ -34,8 +34,32 @@ pub use crate::flat::FlatSpline;
 /// Degrees of freedom: x, y, phi, theta_1..theta_6.
 pub const DOF: usize = 9;
 
-/// Polynomial degree per DOF.
+/// Polynomial degree per DOF as shipped (the paper's with the changes above). The planner
+/// builds its seeds at these degrees; [`PaperPolynomials`] may raise them.
 pub const DEGREES: [usize; DOF] = [5, 5, 5, 5, 5, 5, 3, 3, 3];
+
+/// The highest degree [`PaperPolynomials`] accepts: beyond it the monomial basis in tau is
+/// ill-conditioned (tau^k and tau^(k+1) differ by little on most of [0, 1]).
+pub const MAX_DEGREE: usize = 9;
+
+/// The degrees of the paper's polynomials. One polynomial per DOF over [0, T] has to produce
+/// the grasp twist on [T1, T2] and the fast drive around it, so its degree bounds how sharply
+/// the base may slow down at the grasp and speed up after it (crate README, "Higher
+/// degrees"). At least [`DEGREES`] per DOF: the seeds are those polynomials, raised to these
+/// degrees with zero top coefficients, so a plan starts from the same trajectory whatever
+/// the degrees.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct PaperPolynomials {
+    /// x, y, phi, theta_1..theta_6.
+    pub degrees: [usize; DOF],
+}
+
+impl Default for PaperPolynomials {
+    fn default() -> Self {
+        Self { degrees: DEGREES }
+    }
+}
 
 /// How the trajectory of the nine DOF is parametrised by the decision vector.
 ///
@@ -44,12 +68,13 @@ pub const DEGREES: [usize; DOF] = [5, 5, 5, 5, 5, 5, 3, 3, 3];
 /// `Copy` so every group carries it by value, and the per-sample inner loops dispatch
 /// statically. It also keeps the paper's code path literally the code it was, so its results
 /// stay bit-identical (`tests/paper_bit_identity.rs`).
-#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Parametrisation {
-    /// The paper's: one polynomial in tau = t/T per DOF, degrees [`DEGREES`].
-    #[default]
-    Paper,
+    /// The paper's: one polynomial in tau = t/T per DOF, degrees [`DEGREES`] unless raised.
+    /// Files written before the degrees were a choice (`{"kind": "paper"}`) load with
+    /// [`DEGREES`].
+    Paper(PaperPolynomials),
     /// B-splines in tau for x, y and the arm, the heading derived from the base velocity
     /// ([`crate::flat`]).
     Flat(FlatSpline),
@@ -63,17 +88,24 @@ pub struct DecisionLayout {
     offsets: [usize; DOF + 1],
 }
 
+impl Default for Parametrisation {
+    /// The paper's polynomials at [`DEGREES`].
+    fn default() -> Self {
+        Parametrisation::Paper(PaperPolynomials::default())
+    }
+}
+
 impl Default for DecisionLayout {
     /// The paper's parametrisation.
     fn default() -> Self {
-        Self::new(Parametrisation::Paper)
+        Self::new(Parametrisation::default())
     }
 }
 
 impl DecisionLayout {
     pub fn new(parametrisation: Parametrisation) -> Self {
         let sizes: [usize; DOF] = match parametrisation {
-            Parametrisation::Paper => std::array::from_fn(|i| DEGREES[i] + 1),
+            Parametrisation::Paper(p) => std::array::from_fn(|i| p.degrees[i] + 1),
             Parametrisation::Flat(f) => f.block_sizes(),
         };
         let mut offsets = [0; DOF + 1];
@@ -101,7 +133,7 @@ impl DecisionLayout {
     /// tau in [0, s], a depart sample [s, 1], the start and the end only their own spans.
     pub fn columns(&self, dof: usize, sample: &SampleTime) -> Vec<usize> {
         match &self.parametrisation {
-            Parametrisation::Paper => self.coefficients(dof).collect(),
+            Parametrisation::Paper(_) => self.coefficients(dof).collect(),
             Parametrisation::Flat(f) => {
                 let [w1, w2, w3] = sample.weights;
                 let vertices = [w3, w2 + w3, w1 + w2 + w3];
@@ -126,13 +158,18 @@ impl DecisionLayout {
             lower[d + 1] = crate::flat::MIN_RAY_M;
         }
     }
-    /// A decision vector of this parametrisation from one of the paper's (the planner builds
-    /// its seeds as polynomials): the identity for the paper; for B-splines a least-squares fit
-    /// of every DOF to the polynomial's path sampled at 10 n instants (the heading follows
-    /// from the fitted base), with the same timing.
+    /// A decision vector of this parametrisation from one of the paper's at [`DEGREES`] (the
+    /// planner builds its seeds as those polynomials): for the paper's the same polynomials,
+    /// padded with zero coefficients up to their degrees; for B-splines a least-squares fit of
+    /// every DOF to the polynomial's path sampled at 10 n instants (the heading follows from
+    /// the fitted base), with the same timing.
     pub fn from_paper(&self, paper_x: &[f64]) -> Vec<f64> {
         match &self.parametrisation {
-            Parametrisation::Paper => paper_x.to_vec(),
+            Parametrisation::Paper(p) if p.degrees == DEGREES => paper_x.to_vec(),
+            Parametrisation::Paper(_) => {
+                let paper = DecisionLayout::default();
+                PolynomialTrajectory::from_decision(&paper, paper_x).to_decision(self)
+            }
             Parametrisation::Flat(f) => {
                 let paper = DecisionLayout::default();
                 let polynomial = PolynomialTrajectory::from_decision(&paper, paper_x);
@@ -157,23 +194,32 @@ impl DecisionLayout {
             }
         }
     }
-    /// Set arm joint `joint` (0..6) of `x` to the polynomial `c` in tau (c_0 its start value):
-    /// copied for the paper, fitted (at rest at the start) for B-splines.
+    /// Set arm joint `joint` (0..6) of `x` to the polynomial `c` in tau (c_0 its start value,
+    /// of at most the joint's degree): copied for the paper, the coefficients above c's degree
+    /// zero; fitted (at rest at the start) for B-splines.
     pub fn set_joint_polynomial(&self, x: &mut [f64], joint: usize, c: &[f64]) {
         let dof = 3 + joint;
         match &self.parametrisation {
-            Parametrisation::Paper => x[self.coefficients(dof)].copy_from_slice(c),
+            Parametrisation::Paper(_) => pad_into(&mut x[self.coefficients(dof)], c),
             Parametrisation::Flat(f) => f.fit_joint(&self.offsets, dof, &|tau| horner(c, tau).0, x),
         }
     }
-    /// Samples per interval for the path rows given the scenario's `m`: `m` for the paper; for
-    /// B-splines at least two per control point, since a spline of n control points can turn
-    /// between sparser samples (measured on case 1 with n = 16 and m = 10: stages 1-4 met every
-    /// row at the samples while the 1 kHz check found the base speed 0.47 m/s and the joint
-    /// rates 1.1 rad/s above their limits between them).
+    /// Samples per interval for the path rows given the scenario's `m`: `m` for the paper at
+    /// the shipped degrees, m (d / 5)^2 rounded up at raised ones (d the highest degree), since
+    /// a polynomial of degree d turns up to d^2 times faster than its range (Markov's
+    /// inequality) and so can leave its band between the samples (measured on case 4 at
+    /// degree 7: with m = 10 stage 1 met the non-holonomic rows at the samples and the 1 kHz
+    /// check found 0.35 m/s of slip between them, with 14 0.01002 against the check's 0.01,
+    /// with this rule's 20 the check passes); for B-splines at least
+    /// two per control point, for the same reason (measured on case 1 with n = 16 and m = 10:
+    /// stages 1-4 met every row at the samples while the 1 kHz check found the base speed 0.47
+    /// m/s and the joint rates 1.1 rad/s above their limits between them).
     pub fn samples_per_interval(&self, m: usize) -> usize {
         match &self.parametrisation {
-            Parametrisation::Paper => m,
+            Parametrisation::Paper(p) => {
+                let top = |d: &[usize; DOF]| d.iter().copied().max().unwrap_or(1).pow(2);
+                (m * top(&p.degrees)).div_ceil(top(&DEGREES))
+            }
             Parametrisation::Flat(f) => m.max(2 * f.control_points),
         }
     }
@@ -182,7 +228,7 @@ impl DecisionLayout {
     /// point up to [`FLAT_GRASP_SAMPLES`], and never fewer than `m`.
     pub fn grasp_samples(&self, m: usize) -> usize {
         match &self.parametrisation {
-            Parametrisation::Paper => m,
+            Parametrisation::Paper(_) => m,
             Parametrisation::Flat(f) => m.max((2 * f.control_points).min(FLAT_GRASP_SAMPLES)),
         }
     }
@@ -193,7 +239,7 @@ impl DecisionLayout {
     /// 6.2% of pi rad/s, above the limit).
     pub fn rate_sampling_margin_radps(&self, limit_radps: f64) -> f64 {
         match &self.parametrisation {
-            Parametrisation::Paper => 0.0,
+            Parametrisation::Paper(_) => 0.0,
             Parametrisation::Flat(_) => 0.08 * limit_radps,
         }
     }
@@ -410,10 +456,12 @@ impl PolynomialTrajectory {
         }
     }
 
+    /// The decision vector in `layout`; a polynomial of lower degree than the layout's is
+    /// padded with zero coefficients.
     pub fn to_decision(&self, layout: &DecisionLayout) -> Vec<f64> {
         let mut x = vec![0.0; layout.len()];
         for i in 0..DOF {
-            x[layout.coefficients(i)].copy_from_slice(&self.coefficients[i]);
+            pad_into(&mut x[layout.coefficients(i)], &self.coefficients[i]);
         }
         x[layout.duration()] = self.timing.duration_s;
         x[layout.t1()] = self.timing.t1_s;
@@ -465,6 +513,12 @@ impl PolynomialTrajectory {
             second / (big_t * big_t)
         })
     }
+}
+
+/// `block` set to the coefficients `c` followed by zeros (`c` no longer than `block`).
+fn pad_into(block: &mut [f64], c: &[f64]) {
+    block[..c.len()].copy_from_slice(c);
+    block[c.len()..].fill(0.0);
 }
 
 /// p(tau), p'(tau), p''(tau).
@@ -832,6 +886,61 @@ mod tests {
         }
     }
 
+    fn raised_layout() -> DecisionLayout {
+        DecisionLayout::new(Parametrisation::Paper(PaperPolynomials {
+            degrees: [7, 7, 7, 7, 7, 7, 5, 5, 5],
+        }))
+    }
+
+    /// Raised degrees: the sample partials, the top coefficients' columns included, match
+    /// central differences.
+    #[test]
+    fn raised_degree_sample_derivatives_match_finite_differences() {
+        let mut rng = ChaCha8Rng::seed_from_u64(12);
+        let layout = raised_layout();
+        assert_eq!(layout.coefficients(0).len(), 8);
+        assert_eq!(layout.coefficients(8).len(), 6);
+        let x = random_decision(&mut rng, &layout);
+        for interval in ALL_INTERVALS {
+            assert_sample_partials(&layout, &x, &SampleTime::uniform(interval, 3, 7), "raised");
+        }
+    }
+
+    /// A seed built at the shipped degrees, carried into raised degrees, is the same trajectory
+    /// to the last bit (zero top coefficients), with the same timing; at the shipped degrees
+    /// the carry is the identity.
+    #[test]
+    fn raised_degrees_carry_a_seed_exactly() {
+        let mut rng = ChaCha8Rng::seed_from_u64(13);
+        let paper = DecisionLayout::default();
+        let x = random_decision(&mut rng, &paper);
+        assert_eq!(paper.from_paper(&x), x);
+        let raised = raised_layout();
+        let y = raised.from_paper(&x);
+        assert_eq!(y.len(), raised.len());
+        let a = PolynomialTrajectory::from_decision(&paper, &x);
+        let b = PolynomialTrajectory::from_decision(&raised, &y);
+        assert_eq!(a.timing, b.timing);
+        for k in 0..=200 {
+            let t = a.timing.duration_s * k as f64 / 200.0;
+            assert_eq!(a.state(t), b.state(t), "t = {t}");
+        }
+    }
+
+    /// Files written before the degrees were a choice say `{"kind": "paper"}` and load with
+    /// the shipped degrees; raised degrees survive a round trip.
+    #[test]
+    fn paper_parametrisation_files_load_with_and_without_degrees() {
+        let old: Parametrisation = serde_json::from_str(r#"{"kind": "paper"}"#).unwrap();
+        assert_eq!(old, Parametrisation::default());
+        let raised = raised_layout().parametrisation();
+        let text = serde_json::to_string(&raised).unwrap();
+        assert_eq!(
+            serde_json::from_str::<Parametrisation>(&text).unwrap(),
+            raised
+        );
+    }
+
     pub(crate) fn flat_layout(n: usize) -> DecisionLayout {
         DecisionLayout::new(Parametrisation::Flat(FlatSpline {
             control_points: n,
@@ -1027,7 +1136,7 @@ mod tests {
         let mut rng = ChaCha8Rng::seed_from_u64(9);
         for layout in [DecisionLayout::default(), flat_layout(10)] {
             let mut x = match layout.parametrisation {
-                Parametrisation::Paper => random_decision(&mut rng, &layout),
+                Parametrisation::Paper(_) => random_decision(&mut rng, &layout),
                 Parametrisation::Flat(_) => random_flat_decision(&mut rng, &layout),
             };
             for (sg, back_s) in [(0.02, 1.0), (0.05, 0.4), (0.1, 0.25), (0.4, 0.25)] {

@@ -610,7 +610,7 @@ impl PlanningProblem {
                 // acceleration 4e4 x the limit there).
                 let margin = match layout.parametrisation() {
                     Parametrisation::Flat(_) => 0.2,
-                    Parametrisation::Paper => 0.0,
+                    Parametrisation::Paper(_) => 0.0,
                 };
                 Arc::new(AccelerationLimits::new(
                     scenario.acceleration_bounds(),

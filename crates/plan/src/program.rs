@@ -225,7 +225,7 @@ impl NlpProblem for TrajectoryProgram {
     /// every coefficient acts at every instant.
     fn column_blocks(&self) -> Vec<std::ops::Range<usize>> {
         match self.layout.parametrisation() {
-            Parametrisation::Paper => Vec::new(),
+            Parametrisation::Paper(_) => Vec::new(),
             Parametrisation::Flat(_) => (0..DOF)
                 .map(|d| self.layout.coefficients(d))
                 .filter(|r| !r.is_empty())

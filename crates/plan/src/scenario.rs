@@ -67,6 +67,11 @@ pub struct ParametrisationSpec {
     /// B-spline control points per DOF (`flat` only), within
     /// [`crate::flat::CONTROL_POINTS_RANGE`].
     pub control_points: usize,
+    /// Polynomial degree per DOF (x, y, phi, theta_1..theta_6; `paper` only), each from the
+    /// shipped [`crate::parametrisation::DEGREES`] up to
+    /// [`crate::parametrisation::MAX_DEGREE`]. Absent: the shipped degrees.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub degrees: Option<[usize; crate::parametrisation::DOF]>,
 }
 
 impl Default for ParametrisationSpec {
@@ -79,6 +84,7 @@ impl Default for ParametrisationSpec {
             // failed case 5 (session 11). With 16 cases 1 and 4 hit the 900 s time-out before
             // stage 5 finished (session 8).
             control_points: 14,
+            degrees: None,
         }
     }
 }
@@ -650,9 +656,14 @@ impl Scenario {
     /// Every field checked; the first problem found is reported with its name, value and range.
     /// The parametrisation the planner uses, with the start pose the flat base is built on.
     pub fn parametrisation(&self) -> crate::parametrisation::Parametrisation {
-        use crate::parametrisation::{FlatSpline, Parametrisation};
+        use crate::parametrisation::{FlatSpline, PaperPolynomials, Parametrisation};
         match self.parametrisation.kind {
-            ParametrisationKind::Paper => Parametrisation::Paper,
+            ParametrisationKind::Paper => Parametrisation::Paper(
+                self.parametrisation
+                    .degrees
+                    .map(|degrees| PaperPolynomials { degrees })
+                    .unwrap_or_default(),
+            ),
             ParametrisationKind::Flat => Parametrisation::Flat(FlatSpline {
                 control_points: self.parametrisation.control_points,
                 start_xy_m: self.start.base_xy_m,
@@ -902,6 +913,25 @@ impl Scenario {
                 k,
                 "stage numbers 1..=5",
             ));
+        }
+        if let Some(degrees) = self.parametrisation.degrees {
+            use crate::parametrisation::{DEGREES, MAX_DEGREE};
+            if self.parametrisation.kind != ParametrisationKind::Paper {
+                return Err(invalid(
+                    "parametrisation.degrees",
+                    format!("{degrees:?}"),
+                    "absent with parametrisation.kind = \"flat\" (the degrees are the paper polynomials')",
+                ));
+            }
+            for (dof, (&d, &lo)) in degrees.iter().zip(DEGREES.iter()).enumerate() {
+                if !(lo..=MAX_DEGREE).contains(&d) {
+                    return Err(invalid(
+                        &format!("parametrisation.degrees[{dof}]"),
+                        d,
+                        format!("{lo}..={MAX_DEGREE} (the shipped degree of this DOF up to {MAX_DEGREE})"),
+                    ));
+                }
+            }
         }
         if self.parametrisation.kind == ParametrisationKind::Flat {
             let [lo, hi] = crate::flat::CONTROL_POINTS_RANGE;

@@ -49,7 +49,7 @@ pub fn tangent_polynomial(trajectory: &dyn JointTrajectory, t_s: f64) -> Polynom
     PolynomialTrajectory {
         coefficients,
         timing,
-        parametrisation: Parametrisation::Paper,
+        parametrisation: Parametrisation::default(),
     }
 }
 
@@ -322,7 +322,7 @@ mod tests {
                 t2_s: 6.5,
                 sg_mps: 0.2,
             },
-            parametrisation: Parametrisation::Paper,
+            parametrisation: Parametrisation::default(),
         }
     }
 

@@ -14,8 +14,7 @@ use plan::scenario::UncertaintySpec;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-fn random_decision(rng: &mut ChaCha8Rng) -> Vec<f64> {
-    let layout = DecisionLayout::default();
+fn random_decision_in(rng: &mut ChaCha8Rng, layout: &DecisionLayout) -> Vec<f64> {
     let mut x: Vec<f64> = (0..layout.len())
         .map(|_| rng.gen_range(-0.6..0.6))
         .collect();
@@ -38,9 +37,18 @@ fn random_decision(rng: &mut ChaCha8Rng) -> Vec<f64> {
 }
 
 fn assert_jacobian(group: &dyn ConstraintGroup, seeds: u64, tolerance: f64) {
+    assert_jacobian_in(group, &DecisionLayout::default(), seeds, tolerance);
+}
+
+fn assert_jacobian_in(
+    group: &dyn ConstraintGroup,
+    layout: &DecisionLayout,
+    seeds: u64,
+    tolerance: f64,
+) {
     let mut rng = ChaCha8Rng::seed_from_u64(seeds);
     for _ in 0..3 {
-        let x = random_decision(&mut rng);
+        let x = random_decision_in(&mut rng, layout);
         let err = jacobian_error(group, &x, 1e-6);
         assert!(err < tolerance, "{}: Jacobian error {err:e}", group.name());
     }
@@ -211,6 +219,32 @@ fn kinematic_groups_match_finite_differences() {
         12,
         1e-5,
     );
+}
+
+/// Raised polynomial degrees: the path, kinematic and collision groups' Jacobians, the top
+/// coefficients' columns included, match central differences.
+#[test]
+fn groups_match_finite_differences_with_raised_degrees() {
+    use plan::parametrisation::PaperPolynomials;
+    let l = DecisionLayout::new(Parametrisation::Paper(PaperPolynomials {
+        degrees: [7, 7, 7, 7, 7, 7, 5, 5, 5],
+    }));
+    let kin = Kinematics::builtin();
+    let nh = NonHolonomic {
+        band_mps: 0.02,
+        check_slack: 1.5,
+    };
+    assert_jacobian_in(&SampledGroup::new(nh, &ALL_INTERVALS, 5, l), &l, 21, 1e-6);
+    assert_jacobian_in(&GraspPose::new(target(), kin.clone(), l), &l, 22, 1e-6);
+    let v = GraspVelocity::new(Vector3::new(0.6, 0.8, 0.0), 0.01, 0.02, 1.5, kin.clone());
+    assert_jacobian_in(
+        &SampledGroup::new(v, &[Interval::Grasp], 5, l),
+        &l,
+        23,
+        1e-6,
+    );
+    let c = CollisionAvoidance::new(vec![table()], 0.01, kin);
+    assert_jacobian_in(&SampledGroup::new(c, &ALL_INTERVALS, 3, l), &l, 24, 1e-5);
 }
 
 /// A rotated table near the paths of the random decision vectors.
@@ -453,7 +487,7 @@ fn acceleration_check_measures_known_accelerations() {
             t2_s: 5.0,
             sg_mps: 0.3,
         },
-        parametrisation: Parametrisation::Paper,
+        parametrisation: Parametrisation::default(),
     };
     let layout = DecisionLayout::default();
     let check = |bounds: AccelerationBounds| {
@@ -532,7 +566,7 @@ fn resting_arm(
     plan::parametrisation::PolynomialTrajectory {
         coefficients,
         timing,
-        parametrisation: Parametrisation::Paper,
+        parametrisation: Parametrisation::default(),
     }
 }
 
@@ -819,7 +853,7 @@ fn depart_posture_check_measures_the_final_state() {
             t2_s: 5.0,
             sg_mps: 0.3,
         },
-        parametrisation: Parametrisation::Paper,
+        parametrisation: Parametrisation::default(),
     };
     let posture = [0.0, -1.2, 1.6, -0.4, 1.57, 0.0];
     let layout = DecisionLayout::default();

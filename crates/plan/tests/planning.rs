@@ -532,6 +532,61 @@ fn parametrisation_fields_are_validated_and_named() {
     );
 }
 
+/// Raised polynomial degrees are named when out of their range (below the shipped degree of a
+/// DOF, above the maximum, or given with the flat parametrisation).
+#[test]
+fn paper_degrees_are_validated_and_named() {
+    use plan::parametrisation::{Parametrisation, DEGREES, MAX_DEGREE};
+    let mut s = case(4);
+    s.parametrisation.degrees = Some([7, 7, 7, 7, 7, 7, 5, 5, 5]);
+    s.validate().expect("raised degrees are valid");
+    assert!(
+        matches!(s.parametrisation(), Parametrisation::Paper(p) if p.degrees[0] == 7 && p.degrees[8] == 5)
+    );
+    let named = |s: &Scenario| match s.validate() {
+        Err(PlanError::InvalidField { field, value, .. }) => (field, value),
+        other => panic!("expected an invalid-field error, got {other:?}"),
+    };
+    let mut low = s.clone();
+    low.parametrisation.degrees = Some([7, 7, 7, 7, 7, 7, 5, DEGREES[7] - 1, 5]);
+    assert_eq!(
+        named(&low),
+        ("parametrisation.degrees[7]".to_string(), "2".to_string())
+    );
+    let mut high = s.clone();
+    high.parametrisation.degrees = Some([MAX_DEGREE + 1, 7, 7, 7, 7, 7, 5, 5, 5]);
+    assert_eq!(named(&high).0, "parametrisation.degrees[0]");
+    let mut flat = s.clone();
+    flat.parametrisation.kind = plan::scenario::ParametrisationKind::Flat;
+    assert_eq!(named(&flat).0, "parametrisation.degrees");
+}
+
+/// With raised degrees the planner starts from the seed of the shipped degrees (the same
+/// trajectory, zero top coefficients), samples its path rows (d / 5)^2 times as densely, and
+/// stage 1 converges from there. (Its 1 kHz check is not asserted: at degree 7 stage 1 of
+/// case 4 still leaves 0.037 m/s of slip between its 20 samples per interval against the
+/// check's 0.01, which the later stages remove on this case; crate README, "Higher degrees".)
+#[test]
+fn raised_degree_stage_one_starts_from_the_shipped_seed() {
+    use plan::parametrisation::PolynomialTrajectory;
+    let shipped = problem(case(4)).unwrap();
+    let mut s = case(4);
+    s.parametrisation.degrees = Some([7, 7, 7, 7, 7, 7, 5, 5, 5]);
+    let raised = problem(s).unwrap();
+    let a = PolynomialTrajectory::from_decision(shipped.layout(), &shipped.initial_seed().unwrap());
+    let b = PolynomialTrajectory::from_decision(raised.layout(), &raised.initial_seed().unwrap());
+    assert_eq!(a.timing, b.timing);
+    for k in 0..=100 {
+        let t = a.timing.duration_s * k as f64 / 100.0;
+        assert_eq!(a.state(t), b.state(t), "t = {t}");
+    }
+    assert_eq!(shipped.layout().samples_per_interval(10), 10);
+    assert_eq!(raised.layout().samples_per_interval(10), 20);
+    let outcome = raised.solve_sequential_until(Stage::BasePath).unwrap();
+    let record = &outcome.stages[0];
+    assert!(record.converged, "{:?}", record.attempts);
+}
+
 /// Stage 1 of case 1 with the flat parametrisation (the stage that shapes the base path, T
 /// near the speed limit): it converges, and the base's lateral velocity on the 1 kHz grid of
 /// its trajectory is at rounding level while the base moves at up to its speed limit.

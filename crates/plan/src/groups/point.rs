@@ -30,7 +30,7 @@ impl StartState {
     /// starts at the start pose, at rest and along its heading by construction.
     fn dofs(&self) -> std::ops::Range<usize> {
         match self.layout.parametrisation() {
-            Parametrisation::Paper => 0..DOF,
+            Parametrisation::Paper(_) => 0..DOF,
             Parametrisation::Flat(_) => 3..DOF,
         }
     }
@@ -55,7 +55,7 @@ impl ConstraintGroup for StartState {
     fn sparsity(&self) -> Vec<Vec<usize>> {
         let c0 = |i: usize| self.layout.coefficients(i).start;
         match self.layout.parametrisation() {
-            Parametrisation::Paper => (0..DOF)
+            Parametrisation::Paper(_) => (0..DOF)
                 .map(|i| vec![c0(i)])
                 .chain((0..DOF).map(|i| vec![c0(i) + 1]))
                 .collect(),
