@@ -82,6 +82,39 @@ fn bad_q_is_a_clear_error() {
     );
 }
 
+/// `--degrees` needs nine values, each within its DOF's range, and the paper parametrisation;
+/// every mistake fails before any solve, naming what is wrong.
+#[test]
+fn plan_names_bad_degrees() {
+    let scenario = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../assets/scenarios/case1.toml"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("traj.json");
+    let out = out.to_str().unwrap();
+    let fails_with = |extra: &[&str], needle: &str| {
+        let mut args = vec!["plan", "--scenario", scenario, "--out", out];
+        args.extend_from_slice(extra);
+        assert_fails_with(&args, needle);
+    };
+    fails_with(&["--degrees", "7,7,7"], "3 values given, 9 needed");
+    fails_with(
+        &["--degrees", "7,7,7,7,7,7,5,5,2"],
+        "parametrisation.degrees[8]",
+    );
+    fails_with(
+        &[
+            "--degrees",
+            "7,7,7,7,7,7,5,5,5",
+            "--parametrisation",
+            "flat",
+        ],
+        "parametrisation.degrees",
+    );
+    assert!(!std::path::Path::new(out).exists());
+}
+
 #[test]
 fn plan_refuses_a_model_learned_for_another_part() {
     let dir = tempfile::tempdir().unwrap();
