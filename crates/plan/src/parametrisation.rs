@@ -209,9 +209,9 @@ impl DecisionLayout {
     /// a polynomial of degree d turns up to d^2 times faster than its range (Markov's
     /// inequality) and so can leave its band between the samples (measured on case 4 at
     /// degree 7: with m = 10 stage 1 met the non-holonomic rows at the samples and the 1 kHz
-    /// check found 0.35 m/s of slip between them, with 14 0.01002 against the check's 0.01,
-    /// with this rule's 20 the check passes); for B-splines at least
-    /// two per control point, for the same reason (measured on case 1 with n = 16 and m = 10:
+    /// check found 0.35 m/s of slip between them; with this rule's 20, 0.037 m/s after stage 1,
+    /// which the later stages remove: the plan passes the check). For B-splines at least two
+    /// per control point, for the same reason (measured on case 1 with n = 16 and m = 10:
     /// stages 1-4 met every row at the samples while the 1 kHz check found the base speed 0.47
     /// m/s and the joint rates 1.1 rad/s above their limits between them).
     pub fn samples_per_interval(&self, m: usize) -> usize {
