@@ -206,8 +206,9 @@ impl DecisionLayout {
     }
     /// Samples per interval for the path rows given the scenario's `m`: `m` for the paper at
     /// the shipped degrees, m (d / 5)^2 rounded up at raised ones (d the highest degree), since
-    /// a polynomial of degree d turns up to d^2 times faster than its range (Markov's
-    /// inequality) and so can leave its band between the samples (measured on case 4 at
+    /// the derivative of a polynomial of degree d on [0, 1] can reach 2 d^2 times its largest
+    /// value (Markov's inequality), so a higher degree can leave its band between samples
+    /// spaced for degree 5 (measured on case 4 at
     /// degree 7: with m = 10 stage 1 met the non-holonomic rows at the samples and the 1 kHz
     /// check found 0.35 m/s of slip between them; with this rule's 20, 0.037 m/s after stage 1,
     /// which the later stages remove: the plan passes the check). For B-splines at least two
