@@ -165,10 +165,9 @@ impl DecisionLayout {
     /// the fitted base), with the same timing.
     pub fn from_paper(&self, paper_x: &[f64]) -> Vec<f64> {
         match &self.parametrisation {
-            Parametrisation::Paper(p) if p.degrees == DEGREES => paper_x.to_vec(),
             Parametrisation::Paper(_) => {
-                let paper = DecisionLayout::default();
-                PolynomialTrajectory::from_decision(&paper, paper_x).to_decision(self)
+                PolynomialTrajectory::from_decision(&DecisionLayout::default(), paper_x)
+                    .to_decision(self)
             }
             Parametrisation::Flat(f) => {
                 let paper = DecisionLayout::default();
