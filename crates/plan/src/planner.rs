@@ -717,7 +717,6 @@ impl PlanningProblem {
             max_time_s: s.max_time_per_stage_s,
             stall: (s.stall_iterations > 0).then_some(StallRule {
                 iterations: s.stall_iterations,
-                near_feasible: NEAR_FEASIBLE,
             }),
             max_evaluations: None,
         }

@@ -343,10 +343,10 @@ pub struct SolverSpec {
     /// budget takes: a solve stopped by it depends on the machine's load, and its record says
     /// `time_limit`.
     pub max_time_per_stage_s: f64,
-    /// Ipopt iterations without progress, near-feasible, after which a solve ends as stalled
-    /// and the fallback polishes its point with SLSQP (0: off, run to `max_iterations`).
-    /// Ipopt with L-BFGS often wanders near the optimum until its limit (crate README,
-    /// "Planning time").
+    /// Ipopt iterations in which no feasible iterate lowers T, after which a solve ends as
+    /// stalled at its best feasible iterate and the fallback polishes that with SLSQP (0: off,
+    /// run to `max_iterations`). Ipopt with L-BFGS often wanders near the optimum until its
+    /// limit (crate README, "Planning time").
     pub stall_iterations: usize,
     /// Stages (1-5) whose first solve is SLSQP's whatever `backend` says (`backend` is then the
     /// fallback). Absent: the parametrisation's default, [`Scenario::slsqp_first_stages`].

@@ -9,7 +9,9 @@ use std::time::Instant;
 use ipopt::{BasicProblem, ConstrainedProblem, Index, Ipopt, Number, SolveStatus as Ips};
 
 use super::focus::{Focus, FOCUS_MARGIN};
-use super::{finish, NlpProblem, NlpSolution, NlpSolver, SolveStatus, SolverSettings, StallWatch};
+use super::{
+    finish, Bounds, NlpProblem, NlpSolution, NlpSolver, SolveStatus, SolverSettings, StallWatch,
+};
 
 #[derive(Debug, Clone, Copy, Default)]
 pub struct IpoptSolver;
@@ -48,6 +50,24 @@ struct Adapter<'a> {
     iteration_offset: usize,
     iterations: Cell<usize>,
     stall: Cell<Option<StallWatch>>,
+    /// The point of the last Jacobian evaluation: Ipopt evaluates the Jacobian only at accepted
+    /// iterates (its optimality test needs it before the intermediate callback), so in the
+    /// callback this is the current iterate.
+    last_jacobian_x: RefCell<Vec<f64>>,
+    /// The point and row values of the last constraint evaluation: Ipopt evaluates the rows
+    /// at the trial point it then accepts, so the iterate's values are usually these.
+    last_constraints: RefCell<(Vec<f64>, Vec<f64>)>,
+    bounds: Bounds,
+    /// Largest row or bound violation of a feasible iterate.
+    feasible_tolerance: f64,
+    best_feasible: RefCell<Option<BestIterate>>,
+}
+
+/// The feasible iterate with the lowest objective a solve has met so far.
+#[derive(Debug, Clone)]
+struct BestIterate {
+    objective: f64,
+    x: Vec<f64>,
 }
 
 impl BasicProblem for Adapter<'_> {
@@ -83,6 +103,9 @@ impl ConstrainedProblem for Adapter<'_> {
     }
     fn constraint(&self, x: &[Number], _new_x: bool, g: &mut [Number]) -> bool {
         self.problem.constraints(x, g);
+        let mut last = self.last_constraints.borrow_mut();
+        last.0.copy_from_slice(x);
+        last.1.copy_from_slice(g);
         g.iter().all(|v| v.is_finite())
     }
     fn constraint_bounds(&self, g_l: &mut [Number], g_u: &mut [Number]) -> bool {
@@ -99,6 +122,7 @@ impl ConstrainedProblem for Adapter<'_> {
         true
     }
     fn constraint_jacobian_values(&self, x: &[Number], _new_x: bool, vals: &mut [Number]) -> bool {
+        self.last_jacobian_x.borrow_mut().copy_from_slice(x);
         match &self.focus {
             None => self.problem.jacobian_values(x, vals),
             Some(focus) => {
@@ -130,6 +154,33 @@ impl ConstrainedProblem for Adapter<'_> {
     }
 }
 
+impl Adapter<'_> {
+    /// The current iterate's measured violation, keeping the iterate when it is the best
+    /// feasible one so far.
+    fn record_if_feasible(&self) -> f64 {
+        let x = self.last_jacobian_x.borrow();
+        let violation = {
+            let mut last = self.last_constraints.borrow_mut();
+            if last.0 != *x {
+                last.0.copy_from_slice(&x);
+                self.problem.constraints(&x, &mut last.1);
+            }
+            self.bounds.violation(&x, &last.1)
+        };
+        if violation <= self.feasible_tolerance {
+            let objective = self.problem.objective(&x);
+            let mut best = self.best_feasible.borrow_mut();
+            if best.as_ref().is_none_or(|b| objective < b.objective) {
+                *best = Some(BestIterate {
+                    objective,
+                    x: x.clone(),
+                });
+            }
+        }
+        violation
+    }
+}
+
 /// Ipopt's own infinity is 1e19; pass that rather than IEEE infinity.
 fn clamp_infinite(v: &mut [f64]) {
     for x in v {
@@ -155,7 +206,10 @@ impl NlpSolver for IpoptSolver {
         let full = problem.jacobian_structure();
         let mut x_start = x0.to_vec();
         let mut iterations = 0;
-        let mut stall = settings.stall.map(StallWatch::new);
+        let mut stall = settings
+            .stall
+            .map(|rule| StallWatch::new(rule, settings.constraint_tolerance));
+        let mut best_feasible = None;
         let mut refocus = 0;
         loop {
             let focus = (refocus <= MAX_REFOCUS)
@@ -170,6 +224,7 @@ impl NlpSolver for IpoptSolver {
                 focus,
                 iteration_offset: iterations,
                 stall,
+                best_feasible: best_feasible.take(),
                 budget,
             };
             let run = match run_once(problem, &full, start, settings) {
@@ -188,6 +243,7 @@ impl NlpSolver for IpoptSolver {
             };
             iterations += run.iterations;
             stall = run.stall;
+            best_feasible = run.best_feasible;
             let claimed = if run.left_focus {
                 let out_of_time = started.elapsed().as_secs_f64() >= settings.max_time_s;
                 if iterations < settings.max_iterations && !out_of_time {
@@ -208,9 +264,15 @@ impl NlpSolver for IpoptSolver {
             } else {
                 run.status
             };
+            // A solve that ends without passing Ipopt's optimality test returns the best
+            // feasible iterate it met rather than wherever its last iterate wandered to.
+            let x = match (&claimed, best_feasible) {
+                (SolveStatus::Converged, _) | (_, None) => run.x,
+                (_, Some(best)) => best.x,
+            };
             return finish(
                 problem,
-                run.x,
+                x,
                 claimed,
                 iterations,
                 settings,
@@ -234,6 +296,7 @@ struct RunStart<'a> {
     /// Iterations of the solve's earlier runs.
     iteration_offset: usize,
     stall: Option<StallWatch>,
+    best_feasible: Option<BestIterate>,
     budget: Budget,
 }
 
@@ -242,6 +305,7 @@ struct Run {
     status: SolveStatus,
     iterations: usize,
     stall: Option<StallWatch>,
+    best_feasible: Option<BestIterate>,
     /// Ended (or would have been wrong to trust) because the iterate left the focus.
     left_focus: bool,
 }
@@ -258,6 +322,7 @@ fn run_once(
         focus,
         iteration_offset,
         stall,
+        best_feasible,
         budget,
     } = start;
     let structure = match &focus {
@@ -279,6 +344,14 @@ fn run_once(
         iteration_offset,
         iterations: Cell::new(0),
         stall: Cell::new(stall),
+        last_jacobian_x: RefCell::new(vec![f64::NAN; problem.num_variables()]),
+        last_constraints: RefCell::new((
+            vec![f64::NAN; problem.num_variables()],
+            vec![f64::NAN; problem.num_constraints()],
+        )),
+        bounds: Bounds::of(problem),
+        feasible_tolerance: settings.constraint_tolerance,
+        best_feasible: RefCell::new(best_feasible),
     };
     let large = problem.num_constraints() >= ROWS_WITHOUT_MATCHING;
     let mut ipopt = Ipopt::new(adapter).map_err(|e| format!("ipopt create: {e:?}"))?;
@@ -322,10 +395,11 @@ fn run_once(
         if p.left_focus.get() {
             return false;
         }
+        let violation = p.record_if_feasible();
         let Some(mut watch) = p.stall.get() else {
             return true;
         };
-        let stalled = watch.stalled(iteration, data.obj_value, data.inf_pr);
+        let stalled = watch.stalled(iteration, data.obj_value, violation);
         p.stall.set(Some(watch));
         !stalled
     }));
@@ -341,11 +415,14 @@ fn run_once(
         Ips::InfeasibleProblemDetected => SolveStatus::Infeasible,
         other => SolveStatus::Failed(format!("ipopt: {other:?}")),
     };
-    Ok(Run {
+    let best_feasible = adapter.best_feasible.borrow().clone();
+    let run = Run {
         x,
         status,
         iterations: adapter.iterations.get(),
         stall: adapter.stall.get(),
+        best_feasible,
         left_focus: adapter.left_focus.get(),
-    })
+    };
+    Ok(run)
 }

@@ -43,9 +43,9 @@ pub struct SolverSettings {
     /// Relative objective tolerance (Ipopt `tol`, SLSQP `ftol_rel`).
     pub objective_tolerance: f64,
     pub max_time_s: f64,
-    /// Ipopt only: end the solve as [`SolveStatus::Stalled`] once its iterates have stayed
-    /// near-feasible without lowering the objective for this many iterations (`None`: run to
-    /// the iteration limit).
+    /// Ipopt only: end the solve as [`SolveStatus::Stalled`], at its best feasible iterate,
+    /// once its feasible iterates have not lowered the objective for this many iterations
+    /// (`None`: run to the iteration limit).
     pub stall: Option<StallRule>,
     /// SLSQP only: the function evaluations it may use (`None`: 3 x `max_iterations`, as it
     /// needs several per iteration).
@@ -68,45 +68,50 @@ impl Default for SolverSettings {
 
 /// When an interior-point solve has stopped making progress. With the L-BFGS Hessian Ipopt
 /// often reaches the optimum's neighbourhood within ~100 iterations and then wanders there
-/// (objective within 0.3%, primal infeasibility between 1e-7 and 1e-2) until its iteration
-/// limit, where SLSQP, started from that point, converges in 15-30 iterations (measured on
-/// the paper cases with the learned models: plan crate README, "Planning time").
+/// (objective within 0.3%, primal infeasibility between 1e-9 and 0.3) until its iteration
+/// limit; started from its best feasible iterate, SLSQP then converges in 5-30 evaluations
+/// (plan crate README, "Planning time").
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
 pub struct StallRule {
-    /// Iterations without a new best objective among near-feasible iterates.
+    /// Iterations without a new best objective among feasible iterates (every row and bound
+    /// within the solve's constraint tolerance, measured on the program, not Ipopt's scaled
+    /// infeasibility).
     pub iterations: usize,
-    /// Largest primal infeasibility of an iterate that counts as near-feasible, and that the
-    /// stop happens at (the planner polishes from there with SLSQP).
-    pub near_feasible: f64,
 }
 
 impl StallRule {
-    /// Relative objective decrease that counts as progress.
-    const PROGRESS: f64 = 1e-6;
+    /// Relative objective decrease that counts as progress: on these programs (T of 5-40 s)
+    /// 1e-4 is under 4 ms of trajectory time, and the polish that follows a stall converges to
+    /// the optimum itself. With 1e-6 the wandering iterates kept finding "progress" of a few
+    /// microseconds and the rule seldom fired (session 18's trace).
+    const PROGRESS: f64 = 1e-4;
 }
 
 /// The progress record a solve keeps for its [`StallRule`].
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct StallWatch {
     rule: StallRule,
+    feasible_tolerance: f64,
     best: f64,
     best_iteration: Option<usize>,
 }
 
 impl StallWatch {
-    pub(crate) fn new(rule: StallRule) -> Self {
+    pub(crate) fn new(rule: StallRule, feasible_tolerance: f64) -> Self {
         Self {
             rule,
+            feasible_tolerance,
             best: f64::INFINITY,
             best_iteration: None,
         }
     }
 
-    /// Records one accepted iterate; true when the solve has stalled and should stop here.
-    pub(crate) fn stalled(&mut self, iteration: usize, objective: f64, infeasibility: f64) -> bool {
-        // A NaN infeasibility is not near-feasible.
-        let near = infeasibility <= self.rule.near_feasible;
-        if !near || !objective.is_finite() {
+    /// Records one accepted iterate with its measured violation; true when the solve has
+    /// stalled and should stop here.
+    pub(crate) fn stalled(&mut self, iteration: usize, objective: f64, violation: f64) -> bool {
+        // A NaN violation is not feasible.
+        let feasible = violation <= self.feasible_tolerance;
+        if !feasible || !objective.is_finite() {
             return false;
         }
         let margin = StallRule::PROGRESS * self.best.abs().max(1.0);
@@ -130,7 +135,7 @@ pub enum SolveStatus {
     /// The backend reported success but the re-check found a violation above tolerance.
     ConvergedInfeasible,
     IterationLimit,
-    /// Stopped by its [`StallRule`]: near-feasible, no progress in the objective.
+    /// Stopped by its [`StallRule`]: feasible iterates, no progress in the objective.
     Stalled,
     TimeLimit,
     /// The backend declared the problem locally infeasible.
@@ -171,24 +176,49 @@ pub trait NlpSolver: Sync {
 
 /// Largest violation of variable bounds and constraint rows at `x`.
 pub fn max_violation(problem: &dyn NlpProblem, x: &[f64]) -> f64 {
-    let n = problem.num_variables();
-    let m = problem.num_constraints();
-    let (mut xl, mut xu) = (vec![0.0; n], vec![0.0; n]);
-    problem.variable_bounds(&mut xl, &mut xu);
-    let (mut gl, mut gu, mut g) = (vec![0.0; m], vec![0.0; m], vec![0.0; m]);
-    problem.constraint_bounds(&mut gl, &mut gu);
+    let mut g = vec![0.0; problem.num_constraints()];
     problem.constraints(x, &mut g);
-    let mut worst = 0.0f64;
-    for i in 0..n {
-        worst = worst.max(xl[i] - x[i]).max(x[i] - xu[i]);
-    }
-    for i in 0..m {
-        if !g[i].is_finite() {
-            return f64::INFINITY;
+    Bounds::of(problem).violation(x, &g)
+}
+
+/// A program's variable and row bounds, read once.
+pub(crate) struct Bounds {
+    x_lower: Vec<f64>,
+    x_upper: Vec<f64>,
+    g_lower: Vec<f64>,
+    g_upper: Vec<f64>,
+}
+
+impl Bounds {
+    pub(crate) fn of(problem: &dyn NlpProblem) -> Self {
+        let (n, m) = (problem.num_variables(), problem.num_constraints());
+        let (mut x_lower, mut x_upper) = (vec![0.0; n], vec![0.0; n]);
+        problem.variable_bounds(&mut x_lower, &mut x_upper);
+        let (mut g_lower, mut g_upper) = (vec![0.0; m], vec![0.0; m]);
+        problem.constraint_bounds(&mut g_lower, &mut g_upper);
+        Self {
+            x_lower,
+            x_upper,
+            g_lower,
+            g_upper,
         }
-        worst = worst.max(gl[i] - g[i]).max(g[i] - gu[i]);
     }
-    worst
+
+    /// Largest violation of a bound at `x` or of a row by its values `g` there (infinite
+    /// when a row value is not finite).
+    pub(crate) fn violation(&self, x: &[f64], g: &[f64]) -> f64 {
+        let mut worst = 0.0f64;
+        for ((v, l), u) in x.iter().zip(&self.x_lower).zip(&self.x_upper) {
+            worst = worst.max(l - v).max(v - u);
+        }
+        for ((v, l), u) in g.iter().zip(&self.g_lower).zip(&self.g_upper) {
+            if !v.is_finite() {
+                return f64::INFINITY;
+            }
+            worst = worst.max(l - v).max(v - u);
+        }
+        worst
+    }
 }
 
 /// Number of equality rows (g_l == g_u).
@@ -436,18 +466,15 @@ mod tests {
         );
     }
 
-    /// The watch stops only after `iterations` near-feasible iterates without a new best,
-    /// counts progress only where the iterate is near-feasible, and restarts on progress.
+    /// The watch stops only after `iterations` feasible iterates without a new best, counts
+    /// progress only where the iterate is feasible, and restarts on progress.
     #[test]
-    fn stall_watch_stops_only_after_stagnation_near_feasibility() {
-        let rule = StallRule {
-            iterations: 3,
-            near_feasible: 1e-3,
-        };
-        let mut w = StallWatch::new(rule);
-        // Far from feasible: never a stall, however flat the objective.
+    fn stall_watch_stops_only_after_stagnation_at_feasible_iterates() {
+        let rule = StallRule { iterations: 3 };
+        let mut w = StallWatch::new(rule, 1e-3);
+        // Infeasible: never a stall, however flat the objective.
         assert!((0..20).all(|k| !w.stalled(k, 10.0, 0.5)));
-        // Steady progress near feasibility: never a stall.
+        // Steady progress at feasible iterates: never a stall.
         assert!((20..40).all(|k| !w.stalled(k, 100.0 - k as f64, 1e-4)));
         // Flat from iteration 40 (best at 39 = 61): stops at 39 + 3.
         assert!(!w.stalled(40, 61.0, 1e-4));
@@ -455,33 +482,32 @@ mod tests {
         // A lower objective at an infeasible iterate is not progress ...
         assert!(!w.stalled(41, 50.0, 0.1));
         assert!(w.stalled(42, 61.0, 1e-4));
-        // ... and a near-feasible one is.
-        let mut w = StallWatch::new(rule);
+        // ... and a feasible one is.
+        let mut w = StallWatch::new(rule, 1e-3);
         assert!(!w.stalled(0, 5.0, 0.0));
         assert!(!w.stalled(2, 5.0, 0.0));
         assert!(!w.stalled(2, 4.0, 0.0));
         assert!(
-            !w.stalled(4, 4.0 - 1e-7, 0.0),
-            "below the progress margin, not progress"
+            !w.stalled(4, 4.0 - 1e-5, 0.0),
+            "below the progress margin (1e-4 relative), not progress"
         );
         assert!(w.stalled(5, 4.0, 0.0));
-        // A NaN infeasibility or objective neither counts nor stops.
-        let mut w = StallWatch::new(rule);
+        // A NaN violation or objective neither counts nor stops.
+        let mut w = StallWatch::new(rule, 1e-3);
         assert!((0..10).all(|k| !w.stalled(k, f64::NAN, 0.0) && !w.stalled(k, 1.0, f64::NAN)));
     }
 
-    /// Through Ipopt: HS071's objective rises from 16 at the start to 17.014 at the optimum, so a
-    /// rule that counts every iterate as near-feasible stops it as stalled after its first
-    /// iterations; without the rule, or with one that counts only exactly feasible iterates
-    /// (the equality row sum x_i^2 = 40 is never met to the last bit), it converges.
+    /// Through Ipopt: HS071's objective rises from 16 at the start to 17.014 at the optimum, so
+    /// with a tolerance that makes every iterate feasible the rule stops it as stalled after
+    /// its first iterations; without the rule, or at the default tolerance, where only iterates
+    /// next to the optimum are feasible, it converges.
     #[test]
     fn ipopt_reports_a_stall_as_stalled_and_only_then() {
         let x0 = [1.0, 5.0, 5.0, 1.0];
+        let rule = Some(StallRule { iterations: 3 });
         let loose = SolverSettings {
-            stall: Some(StallRule {
-                iterations: 3,
-                near_feasible: 1e10,
-            }),
+            stall: rule,
+            constraint_tolerance: 1e10,
             ..Default::default()
         };
         let sol = IpoptSolver.solve(&Hs071, &x0, &loose);
@@ -492,10 +518,7 @@ mod tests {
             sol.iterations
         );
         let strict = SolverSettings {
-            stall: Some(StallRule {
-                iterations: 3,
-                near_feasible: 0.0,
-            }),
+            stall: rule,
             ..Default::default()
         };
         for settings in [strict, SolverSettings::default()] {
@@ -503,6 +526,92 @@ mod tests {
             assert!(sol.converged(), "{:?}", sol.status);
             assert!((sol.objective - 17.0140172891).abs() < 1e-6);
         }
+    }
+
+    /// HS071 with every point Ipopt evaluates its Jacobian at recorded.
+    struct RecordedHs071 {
+        points: std::sync::Mutex<Vec<Vec<f64>>>,
+    }
+
+    impl NlpProblem for RecordedHs071 {
+        fn num_variables(&self) -> usize {
+            Hs071.num_variables()
+        }
+        fn variable_bounds(&self, l: &mut [f64], u: &mut [f64]) {
+            Hs071.variable_bounds(l, u)
+        }
+        fn objective(&self, x: &[f64]) -> f64 {
+            Hs071.objective(x)
+        }
+        fn objective_gradient(&self, x: &[f64], g: &mut [f64]) {
+            Hs071.objective_gradient(x, g)
+        }
+        fn num_constraints(&self) -> usize {
+            Hs071.num_constraints()
+        }
+        fn constraint_bounds(&self, l: &mut [f64], u: &mut [f64]) {
+            Hs071.constraint_bounds(l, u)
+        }
+        fn constraints(&self, x: &[f64], g: &mut [f64]) {
+            Hs071.constraints(x, g)
+        }
+        fn jacobian_structure(&self) -> Vec<(usize, usize)> {
+            Hs071.jacobian_structure()
+        }
+        fn jacobian_values(&self, x: &[f64], v: &mut [f64]) {
+            self.points.lock().unwrap().push(x.to_vec());
+            Hs071.jacobian_values(x, v)
+        }
+    }
+
+    /// An Ipopt solve that ends at its iteration limit returns the feasible iterate with the
+    /// lowest objective among those it met (measured on the program), not its last iterate;
+    /// with no feasible iterate it returns the last. The limits are chosen around the first
+    /// iterates that meet a 1e-2 tolerance on HS071.
+    #[test]
+    fn ipopt_ends_an_unconverged_solve_at_its_best_feasible_iterate() {
+        let x0 = [1.0, 5.0, 5.0, 1.0];
+        let mut saw_best_before_last = false;
+        let mut saw_none_feasible = false;
+        for limit in 1..12 {
+            let problem = RecordedHs071 {
+                points: std::sync::Mutex::new(Vec::new()),
+            };
+            let settings = SolverSettings {
+                max_iterations: limit,
+                constraint_tolerance: 1e-2,
+                ..Default::default()
+            };
+            let sol = IpoptSolver.solve(&problem, &x0, &settings);
+            if sol.converged() {
+                break;
+            }
+            assert_eq!(sol.status, SolveStatus::IterationLimit, "limit {limit}");
+            let points = problem.points.into_inner().unwrap();
+            let best = points
+                .iter()
+                .filter(|x| max_violation(&Hs071, x) <= settings.constraint_tolerance)
+                .min_by(|a, b| Hs071.objective(a).total_cmp(&Hs071.objective(b)));
+            match best {
+                Some(best) => {
+                    assert_eq!(&sol.x, best, "limit {limit}");
+                    assert!(sol.max_violation <= settings.constraint_tolerance);
+                    saw_best_before_last |= points.last() != Some(best);
+                }
+                None => {
+                    assert!(sol.max_violation > settings.constraint_tolerance);
+                    saw_none_feasible = true;
+                }
+            }
+        }
+        assert!(
+            saw_none_feasible,
+            "no limit ended before the first feasible iterate"
+        );
+        assert!(
+            saw_best_before_last,
+            "the best feasible iterate was always the last"
+        );
     }
 
     #[test]
