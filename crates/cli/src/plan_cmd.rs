@@ -41,36 +41,60 @@ pub fn run(args: PlanArgs) -> Result<()> {
     let name = scenario.name.clone();
     let width = scenario.part.kind.width_at_grasp_m();
     let control_rate = scenario.discretisation.control_rate_hz;
+    let fallback = !scenario.parametrisation.fallback_degrees.is_empty();
+    if fallback && args.no_sequencing {
+        bail!(
+            "parametrisation.fallback_degrees (--fallback-degrees) applies to the sequential method; \
+             --no-sequencing plans with parametrisation.degrees only"
+        );
+    }
     let embedded_scenario = scenario.clone();
-    let problem = match PlanningProblem::new(scenario, kinematics, probability) {
+    let build = |scenario| PlanningProblem::new(scenario, kinematics.clone(), probability.clone());
+    let planned = if fallback {
+        plan::degree_fallback::plan_with_fallback_degrees(
+            &scenario,
+            |one| {
+                let problem = build(one)?;
+                let outcome = problem.solve_sequential()?;
+                Ok((problem, outcome))
+            },
+            |degrees, (_, outcome)| plan::degree_fallback::DegreeAttempt::of(degrees, outcome),
+        )
+        .map(|((problem, outcome), attempts)| (problem, Some(outcome), Some(attempts)))
+    } else {
+        build(scenario).and_then(|problem| {
+            let outcome = (!args.no_sequencing)
+                .then(|| problem.solve_sequential())
+                .transpose()?;
+            Ok((problem, outcome, None))
+        })
+    };
+    let (problem, sequential, attempts) = match planned {
         Ok(p) => p,
         Err(e @ PlanError::Infeasible(_)) => return report_infeasible(&name, &e, args.json),
-        Err(e) => return Err(e).context("building the planning problem"),
+        Err(e) => return Err(e).context("planning"),
     };
 
     let bound = plan::lower_bound::for_problem(&problem);
-    let (outcome, baseline) = if args.no_sequencing {
-        let runs = problem.solve_no_sequencing(args.seeds);
-        let stats = baseline_stats(&runs);
-        let best = runs
-            .iter()
-            .filter(|r| r.succeeded)
-            .min_by(|a, b| {
-                a.metrics
-                    .as_ref()
-                    .map(|m| m.duration_s)
-                    .unwrap_or(f64::MAX)
-                    .total_cmp(&b.metrics.as_ref().map(|m| m.duration_s).unwrap_or(f64::MAX))
-            })
-            .or(runs.first())
-            .cloned()
-            .context("no run")?;
-        (best, Some(stats))
-    } else {
-        match problem.solve_sequential() {
-            Ok(o) => (o, None),
-            Err(e @ PlanError::Infeasible(_)) => return report_infeasible(&name, &e, args.json),
-            Err(e) => return Err(e.into()),
+    let (outcome, baseline) = match sequential {
+        Some(o) => (o, None),
+        None => {
+            let runs = problem.solve_no_sequencing(args.seeds);
+            let stats = baseline_stats(&runs);
+            let best = runs
+                .iter()
+                .filter(|r| r.succeeded)
+                .min_by(|a, b| {
+                    a.metrics
+                        .as_ref()
+                        .map(|m| m.duration_s)
+                        .unwrap_or(f64::MAX)
+                        .total_cmp(&b.metrics.as_ref().map(|m| m.duration_s).unwrap_or(f64::MAX))
+                })
+                .or(runs.first())
+                .cloned()
+                .context("no run")?;
+            (best, Some(stats))
         }
     };
 
@@ -102,6 +126,11 @@ pub fn run(args: PlanArgs) -> Result<()> {
         if let Some(b) = baseline {
             v["no_sequencing"] = b;
         }
+        if let Some(a) = &attempts {
+            v["degree_attempts"] = serde_json::to_value(a)?;
+            v["degree_attempts_solve_time_s"] =
+                serde_json::to_value(a.iter().map(|a| a.solve_time_s).sum::<f64>())?;
+        }
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
         print_human(&summary);
@@ -111,6 +140,16 @@ pub fn run(args: PlanArgs) -> Result<()> {
         );
         if let Some(b) = baseline {
             println!("no-sequencing baseline: {}", serde_json::to_string(&b)?);
+        }
+        for a in attempts.iter().flatten() {
+            println!(
+                "  degrees {:?}: {} (T {}, {:.1} s of planning)",
+                a.degrees,
+                if a.succeeded { "planned" } else { "no plan" },
+                a.duration_s
+                    .map_or("-".to_string(), |t| format!("{t:.3} s")),
+                a.solve_time_s
+            );
         }
     }
     if !outcome.succeeded {

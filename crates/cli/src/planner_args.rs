@@ -52,6 +52,11 @@ pub struct ScenarioArgs {
     /// theta_1..theta_6; overrides parametrisation.degrees; validated with the scenario).
     #[arg(long, value_delimiter = ',')]
     pub degrees: Option<Vec<usize>>,
+    /// A degree layout to plan with, from its own first seed, when the degrees give no plan:
+    /// nine comma-separated as for --degrees; repeat the option for more, tried in order
+    /// (overrides parametrisation.fallback_degrees; sequential method only).
+    #[arg(long, value_name = "D_X,..,D_6")]
+    pub fallback_degrees: Vec<String>,
     /// The arm's carry posture at T (overrides the scenario's refinement.depart_posture).
     #[arg(long, value_parser = ["on", "off"])]
     pub depart_posture: Option<String>,
@@ -125,6 +130,13 @@ impl ScenarioArgs {
                 })?;
             scenario.parametrisation.degrees = Some(degrees);
         }
+        if !self.fallback_degrees.is_empty() {
+            scenario.parametrisation.fallback_degrees = self
+                .fallback_degrees
+                .iter()
+                .map(|text| parse_degrees(text))
+                .collect::<Result<_>>()?;
+        }
         let r = &mut scenario.refinement;
         if let Some(v) = &self.depart_posture {
             r.depart_posture = v == "on";
@@ -176,4 +188,22 @@ impl ScenarioArgs {
             cache.as_deref(),
         )?))
     }
+}
+
+/// One --fallback-degrees value: nine comma-separated degrees.
+fn parse_degrees(text: &str) -> Result<[usize; plan::parametrisation::DOF]> {
+    let values = text
+        .split(',')
+        .map(|v| {
+            v.trim().parse::<usize>().map_err(|_| {
+                anyhow::anyhow!("--fallback-degrees {text}: `{v}` is not a degree (a whole number)")
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
+    <[usize; plan::parametrisation::DOF]>::try_from(values.as_slice()).map_err(|_| {
+        anyhow::anyhow!(
+            "--fallback-degrees {text}: {} values given, 9 needed (x, y, phi, theta_1..theta_6)",
+            values.len()
+        )
+    })
 }

@@ -82,7 +82,8 @@ fn bad_q_is_a_clear_error() {
     );
 }
 
-/// `--degrees` needs nine values, each within its DOF's range, and the paper parametrisation;
+/// `--degrees` and each `--fallback-degrees` need nine values, each within its DOF's range, and
+/// the paper parametrisation (the fallback also the sequential method);
 /// every mistake fails before any solve, naming what is wrong.
 #[test]
 fn plan_names_bad_degrees() {
@@ -111,6 +112,21 @@ fn plan_names_bad_degrees() {
             "flat",
         ],
         "parametrisation.degrees",
+    );
+    fails_with(&["--fallback-degrees", "8,8"], "2 values given, 9 needed");
+    fails_with(&["--fallback-degrees", "8,8,8,8,x,8,5,5,5"], "`x`");
+    fails_with(
+        &[
+            "--fallback-degrees",
+            "8,8,8,8,8,8,5,5,5",
+            "--fallback-degrees",
+            "8,8,8,8,8,8,5,5,2",
+        ],
+        "parametrisation.fallback_degrees[1][8]",
+    );
+    fails_with(
+        &["--fallback-degrees", "8,8,8,8,8,8,5,5,5", "--no-sequencing"],
+        "applies to the sequential method",
     );
     assert!(!std::path::Path::new(out).exists());
 }

@@ -11,6 +11,7 @@
 pub mod base_clearance;
 pub mod check;
 pub mod collision_runs;
+pub mod degree_fallback;
 pub mod error;
 pub mod flat;
 pub mod free_segments;

@@ -60,7 +60,7 @@ pub enum ParametrisationKind {
     Flat,
 }
 
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Eq)]
 #[serde(deny_unknown_fields, default)]
 pub struct ParametrisationSpec {
     pub kind: ParametrisationKind,
@@ -72,6 +72,11 @@ pub struct ParametrisationSpec {
     /// [`crate::parametrisation::MAX_DEGREE`]. Absent: the shipped degrees.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub degrees: Option<[usize; crate::parametrisation::DOF]>,
+    /// Degree layouts tried in order, each from its own first seed, when `degrees` gives no
+    /// plan (`paper` only; each within the same ranges as `degrees`; [`crate::degree_fallback`]).
+    /// Empty: none.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub fallback_degrees: Vec<[usize; crate::parametrisation::DOF]>,
 }
 
 impl Default for ParametrisationSpec {
@@ -85,6 +90,7 @@ impl Default for ParametrisationSpec {
             // stage 5 finished (session 8).
             control_points: 14,
             degrees: None,
+            fallback_degrees: Vec::new(),
         }
     }
 }
@@ -914,11 +920,23 @@ impl Scenario {
                 "stage numbers 1..=5",
             ));
         }
-        if let Some(degrees) = self.parametrisation.degrees {
+        let layouts = self
+            .parametrisation
+            .degrees
+            .iter()
+            .map(|d| ("parametrisation.degrees".to_string(), d))
+            .chain(
+                self.parametrisation
+                    .fallback_degrees
+                    .iter()
+                    .enumerate()
+                    .map(|(i, d)| (format!("parametrisation.fallback_degrees[{i}]"), d)),
+            );
+        for (field, degrees) in layouts {
             use crate::parametrisation::{DEGREES, MAX_DEGREE};
             if self.parametrisation.kind != ParametrisationKind::Paper {
                 return Err(invalid(
-                    "parametrisation.degrees",
+                    &field,
                     format!("{degrees:?}"),
                     "absent with parametrisation.kind = \"flat\" (the degrees are the paper polynomials')",
                 ));
@@ -926,7 +944,7 @@ impl Scenario {
             for (dof, (&d, &lo)) in degrees.iter().zip(DEGREES.iter()).enumerate() {
                 if !(lo..=MAX_DEGREE).contains(&d) {
                     return Err(invalid(
-                        &format!("parametrisation.degrees[{dof}]"),
+                        &format!("{field}[{dof}]"),
                         d,
                         format!("{lo}..={MAX_DEGREE} (the shipped degree of this DOF up to {MAX_DEGREE})"),
                     ));

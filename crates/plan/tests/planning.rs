@@ -559,6 +559,41 @@ fn paper_degrees_are_validated_and_named() {
     let mut flat = s.clone();
     flat.parametrisation.kind = plan::scenario::ParametrisationKind::Flat;
     assert_eq!(named(&flat).0, "parametrisation.degrees");
+    // The fallback layouts: each checked as `degrees` is, named by its place in the list.
+    let mut fallback = s.clone();
+    fallback.parametrisation.fallback_degrees = vec![
+        [8, 8, 8, 8, 8, 8, 5, 5, 5],
+        [8, 8, 8, MAX_DEGREE + 1, 8, 8, 5, 5, 5],
+    ];
+    assert_eq!(
+        named(&fallback),
+        (
+            "parametrisation.fallback_degrees[1][3]".to_string(),
+            (MAX_DEGREE + 1).to_string()
+        )
+    );
+    fallback.parametrisation.fallback_degrees.pop();
+    fallback.validate().expect("one valid fallback layout");
+    let mut flat = fallback.clone();
+    flat.parametrisation.kind = plan::scenario::ParametrisationKind::Flat;
+    flat.parametrisation.degrees = None;
+    assert_eq!(named(&flat).0, "parametrisation.fallback_degrees[0]");
+    // Read from a file as a list of layouts; absent, none.
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../assets/scenarios/case4.toml"
+    ))
+    .unwrap();
+    let base = Scenario::from_toml_str(&text).unwrap();
+    assert!(base.parametrisation.fallback_degrees.is_empty());
+    let with = Scenario::from_toml_str(&format!(
+        "{text}\n[parametrisation]\nkind = \"paper\"\nfallback_degrees = [[8, 8, 8, 8, 8, 8, 5, 5, 5]]\n"
+    ))
+    .unwrap();
+    assert_eq!(
+        with.parametrisation.fallback_degrees,
+        vec![[8, 8, 8, 8, 8, 8, 5, 5, 5]]
+    );
 }
 
 /// With raised degrees the planner starts from the seed of the shipped degrees (the same
