@@ -159,6 +159,10 @@ impl Adapter<'_> {
     /// feasible one so far.
     fn record_if_feasible(&self) -> f64 {
         let x = self.last_jacobian_x.borrow();
+        if !x.iter().all(|v| v.is_finite()) {
+            // No Jacobian evaluated yet (or at a non-finite point): nothing to measure.
+            return f64::INFINITY;
+        }
         let violation = {
             let mut last = self.last_constraints.borrow_mut();
             if last.0 != *x {
