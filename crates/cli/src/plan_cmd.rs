@@ -74,6 +74,13 @@ pub fn run(args: PlanArgs) -> Result<()> {
         Err(e @ PlanError::Infeasible(_)) => return report_infeasible(&name, &e, args.json),
         Err(e) => return Err(e).context("planning"),
     };
+    // The trajectory file embeds the scenario as the layout that gave the result was planned:
+    // its degrees, no fallback list (planning from it again gives that plan directly).
+    let mut embedded_scenario = embedded_scenario;
+    if let Some(last) = attempts.as_ref().and_then(|a| a.last()) {
+        embedded_scenario.parametrisation.degrees = Some(last.degrees);
+        embedded_scenario.parametrisation.fallback_degrees.clear();
+    }
 
     let bound = plan::lower_bound::for_problem(&problem);
     let (outcome, baseline) = match sequential {
