@@ -77,8 +77,8 @@ pub fn run(args: PlanArgs) -> Result<()> {
     // The trajectory file embeds the scenario as the layout that gave the result was planned:
     // its degrees, no fallback list (planning from it again gives that plan directly).
     let mut embedded_scenario = embedded_scenario;
-    if let Some(last) = attempts.as_ref().and_then(|a| a.last()) {
-        embedded_scenario.parametrisation.degrees = Some(last.degrees);
+    if attempts.is_some() {
+        embedded_scenario.parametrisation.degrees = problem.scenario.parametrisation.degrees;
         embedded_scenario.parametrisation.fallback_degrees.clear();
     }
 

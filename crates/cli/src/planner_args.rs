@@ -7,7 +7,9 @@ use std::sync::Arc;
 
 use anyhow::{Context, Result};
 use plan::probability::{LogisticStandIn, SuccessProbability};
-use plan::scenario::{ArmCollisionScope, FirstSequence, ParametrisationKind, SolverBackend};
+use plan::scenario::{
+    ArmCollisionScope, DegreeChoice, FirstSequence, ParametrisationKind, SolverBackend,
+};
 use plan::Scenario;
 
 use crate::success_model::{surface_cache_file, LearnedSurface};
@@ -57,6 +59,10 @@ pub struct ScenarioArgs {
     /// (overrides parametrisation.fallback_degrees; sequential method only).
     #[arg(long, value_name = "D_X,..,D_6")]
     pub fallback_degrees: Vec<String>,
+    /// With --fallback-degrees: the first layout that plans gives the plan, or every layout is
+    /// planned and the shortest T kept (overrides parametrisation.degree_choice).
+    #[arg(long, value_parser = ["first_plan", "shortest"])]
+    pub degree_choice: Option<String>,
     /// The arm's carry posture at T (overrides the scenario's refinement.depart_posture).
     #[arg(long, value_parser = ["on", "off"])]
     pub depart_posture: Option<String>,
@@ -136,6 +142,13 @@ impl ScenarioArgs {
                 .iter()
                 .map(|text| parse_degrees(text))
                 .collect::<Result<_>>()?;
+        }
+        if let Some(choice) = &self.degree_choice {
+            scenario.parametrisation.degree_choice = if choice == "shortest" {
+                DegreeChoice::Shortest
+            } else {
+                DegreeChoice::FirstPlan
+            };
         }
         let r = &mut scenario.refinement;
         if let Some(v) = &self.depart_posture {

@@ -1,16 +1,17 @@
 //! The paper parametrisation's degree fallback: plan with `parametrisation.degrees`, and when
 //! that gives no plan, with each layout of `parametrisation.fallback_degrees` in turn, each
-//! from its own first seed, until one plans.
+//! from its own first seed, until one plans (`degree_choice = "first_plan"`), or plan every
+//! layout and keep the plan with the shortest T (`"shortest"`).
 //!
 //! Why: raised degrees shorten T 1.5-2.2 x on the paper's six cases, but no single layout
 //! plans all six (degrees 7/5 give no plan on cases 5 and 6, 8/5 none on 1 and 4; plan README,
-//! "Higher degrees"), and which one plans is not known before stage 5 has run. The order is
-//! the user's: the first layout that plans gives the plan, so a faster layout later in the
-//! list is not tried.
+//! "Higher degrees"), and neither whether a layout plans nor the T it gives is known before
+//! stage 5 has run.
 
 use serde::{Deserialize, Serialize};
 
 use crate::parametrisation::{DEGREES, DOF};
+use crate::scenario::DegreeChoice;
 use crate::{PlanError, PlanOutcome, Scenario};
 
 /// One layout tried.
@@ -43,17 +44,21 @@ pub fn layouts(scenario: &Scenario) -> Vec<[usize; DOF]> {
         .collect()
 }
 
-/// Plans `scenario` with each of its [`layouts`] in turn through `plan_one` (given the
-/// scenario with that layout as its `degrees` and no fallback of its own) until one plans, as
-/// `attempt` judges the result ([`DegreeAttempt::of`] for a [`PlanOutcome`]). Returns what
-/// the last layout tried gave, with every attempt; an error (bad input, an infeasible
-/// scenario: neither depends on the degrees) ends the fallback at once.
+/// Plans `scenario` with its [`layouts`] in turn through `plan_one` (given the scenario with
+/// that layout as its `degrees` and no fallback of its own), as its `degree_choice` says:
+/// until one plans, or all of them. `attempt` judges each result ([`DegreeAttempt::of`] for a
+/// [`PlanOutcome`]). Returns the chosen plan (the shortest T among those that planned with
+/// `shortest`, the earlier layout on a tie), or the last layout's result when none planned,
+/// with every attempt; an error (bad input, an infeasible scenario: neither depends on the
+/// degrees) ends the fallback at once.
 pub fn plan_with_fallback_degrees<T>(
     scenario: &Scenario,
     mut plan_one: impl FnMut(Scenario) -> Result<T, PlanError>,
     attempt: impl Fn([usize; DOF], &T) -> DegreeAttempt,
 ) -> Result<(T, Vec<DegreeAttempt>), PlanError> {
+    let first_plan = scenario.parametrisation.degree_choice == DegreeChoice::FirstPlan;
     let mut attempts = Vec::new();
+    let mut best: Option<(f64, T)> = None;
     let mut last = None;
     for degrees in layouts(scenario) {
         let mut one = scenario.clone();
@@ -61,20 +66,26 @@ pub fn plan_with_fallback_degrees<T>(
         one.parametrisation.fallback_degrees.clear();
         let result = plan_one(one)?;
         let judged = attempt(degrees, &result);
-        tracing::info!(
-            ?degrees,
-            succeeded = judged.succeeded,
-            "degree layout tried"
-        );
-        let succeeded = judged.succeeded;
+        tracing::info!(?degrees, succeeded = judged.succeeded, t = ?judged.duration_s, "degree layout tried");
+        let planned = judged
+            .succeeded
+            .then(|| judged.duration_s.unwrap_or(f64::INFINITY));
         attempts.push(judged);
-        last = Some(result);
-        if succeeded {
+        match planned {
+            Some(t) if best.as_ref().is_none_or(|(b, _)| t < *b) => best = Some((t, result)),
+            Some(_) => {}
+            None => last = Some(result),
+        }
+        if first_plan && best.is_some() {
             break;
         }
     }
-    let last = last.expect("layouts() always holds the first layout");
-    Ok((last, attempts))
+    let chosen = match (best, last) {
+        (Some((_, plan)), _) => plan,
+        (None, Some(failed)) => failed,
+        (None, None) => unreachable!("layouts() always holds the first layout"),
+    };
+    Ok((chosen, attempts))
 }
 
 #[cfg(test)]
@@ -164,6 +175,30 @@ mod tests {
         let (result, calls) = run(&s, &[DEGREES]);
         assert_eq!(result.expect("no error").1.len(), 1);
         assert_eq!(calls.len(), 1);
+    }
+
+    /// With `shortest` every layout is planned and the plan with the lowest T is kept (here T is
+    /// the layout's first degree), the earlier layout on a tie; with none planned, the last.
+    #[test]
+    fn shortest_plans_every_layout_and_keeps_the_lowest_t() {
+        let mut s = scenario(Some(D8), vec![D7, [8, 8, 8, 8, 8, 8, 5, 5, 4], DEGREES]);
+        s.parametrisation.degree_choice = DegreeChoice::Shortest;
+        let d84 = [8, 8, 8, 8, 8, 8, 5, 5, 4];
+        let (result, calls) = run(&s, &[D8, D7, d84]);
+        let (chosen, attempts) = result.expect("no error");
+        assert_eq!(calls.len(), 4, "every layout planned");
+        assert_eq!(chosen, D7, "T 7 < 8");
+        assert_eq!(
+            attempts.iter().filter(|a| a.succeeded).count(),
+            3,
+            "{attempts:?}"
+        );
+        // A tie (D8 and d84 both T 8): the earlier layout.
+        let (result, _) = run(&s, &[D8, d84]);
+        assert_eq!(result.expect("no error").0, D8);
+        // None plans: the last layout's result.
+        let (result, _) = run(&s, &[]);
+        assert_eq!(result.expect("no error").0, DEGREES);
     }
 
     #[test]

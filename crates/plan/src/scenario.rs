@@ -77,6 +77,20 @@ pub struct ParametrisationSpec {
     /// Empty: none.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub fallback_degrees: Vec<[usize; crate::parametrisation::DOF]>,
+    /// Which plan the layouts give when `fallback_degrees` is not empty.
+    pub degree_choice: DegreeChoice,
+}
+
+/// How `degrees` and `fallback_degrees` choose the plan ([`crate::degree_fallback`]).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum DegreeChoice {
+    /// The first layout that plans gives the plan; the layouts after it are not planned.
+    #[default]
+    FirstPlan,
+    /// Every layout is planned and the plan with the shortest T is kept (the earlier layout
+    /// on a tie): the failed and the slower layouts' planning time buys the shorter T.
+    Shortest,
 }
 
 impl Default for ParametrisationSpec {
@@ -91,6 +105,7 @@ impl Default for ParametrisationSpec {
             control_points: 14,
             degrees: None,
             fallback_degrees: Vec::new(),
+            degree_choice: DegreeChoice::FirstPlan,
         }
     }
 }

@@ -594,6 +594,23 @@ fn paper_degrees_are_validated_and_named() {
         with.parametrisation.fallback_degrees,
         vec![[8, 8, 8, 8, 8, 8, 5, 5, 5]]
     );
+    assert_eq!(
+        with.parametrisation.degree_choice,
+        plan::scenario::DegreeChoice::FirstPlan,
+        "the first layout that plans, unless the file says otherwise"
+    );
+    let shortest = Scenario::from_toml_str(&format!(
+        "{text}\n[parametrisation]\nkind = \"paper\"\ndegree_choice = \"shortest\"\n"
+    ))
+    .unwrap();
+    assert_eq!(
+        shortest.parametrisation.degree_choice,
+        plan::scenario::DegreeChoice::Shortest
+    );
+    let unknown = format!("{text}\n[parametrisation]\ndegree_choice = \"fastest\"\n");
+    assert!(
+        matches!(Scenario::from_toml_str(&unknown), Err(PlanError::Parse { message }) if message.contains("fastest"))
+    );
 }
 
 /// With raised degrees the planner starts from the seed of the shipped degrees (the same
