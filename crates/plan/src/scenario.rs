@@ -78,6 +78,7 @@ pub struct ParametrisationSpec {
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub fallback_degrees: Vec<[usize; crate::parametrisation::DOF]>,
     /// Which plan the layouts give when `fallback_degrees` is not empty.
+    #[serde(skip_serializing_if = "DegreeChoice::is_first_plan")]
     pub degree_choice: DegreeChoice,
 }
 
@@ -91,6 +92,12 @@ pub enum DegreeChoice {
     /// Every layout is planned and the plan with the shortest T is kept (the earlier layout
     /// on a tie): the failed and the slower layouts' planning time buys the shorter T.
     Shortest,
+}
+
+impl DegreeChoice {
+    fn is_first_plan(&self) -> bool {
+        *self == Self::FirstPlan
+    }
 }
 
 impl Default for ParametrisationSpec {
