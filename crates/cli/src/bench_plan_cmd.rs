@@ -19,6 +19,7 @@ use plan::{PlanningProblem, Scenario};
 use serde::Serialize;
 
 use crate::bench_stomp::thread_cpu_time_s;
+use crate::planner_args::degree_layout;
 
 #[derive(clap::Args)]
 pub struct PlanBenchArgs {
@@ -44,6 +45,10 @@ pub struct PlanBenchArgs {
     /// refinement.stage5_arm_collisions).
     #[arg(long, value_parser = ["all_intervals", "grasp_window", "grasp_window_fallback"])]
     stage5_arm_collisions: Option<String>,
+    /// Polynomial degrees of the paper's parametrisation, nine comma-separated as for `plan
+    /// --degrees` (default: the scenario's; validated with it).
+    #[arg(long, value_delimiter = ',')]
+    degrees: Option<Vec<usize>>,
 }
 
 #[derive(Serialize)]
@@ -155,6 +160,9 @@ fn bench_case(args: &PlanBenchArgs, case: u32) -> Result<CaseFigures> {
             "grasp_window_fallback" => ArmCollisionScope::GraspWindowFallback,
             _ => ArmCollisionScope::AllIntervals,
         };
+    }
+    if let Some(d) = &args.degrees {
+        scenario.parametrisation.degrees = Some(degree_layout("--degrees", d)?);
     }
     let kinematics = Kinematics::for_scenario(&scenario.robot)
         .context("loading the robot (scenario field robot)")?;

@@ -127,14 +127,7 @@ impl ScenarioArgs {
             scenario.parametrisation.control_points = n;
         }
         if let Some(d) = &self.degrees {
-            let degrees =
-                <[usize; plan::parametrisation::DOF]>::try_from(d.as_slice()).map_err(|_| {
-                    anyhow::anyhow!(
-                        "--degrees: {} values given, 9 needed (x, y, phi, theta_1..theta_6)",
-                        d.len()
-                    )
-                })?;
-            scenario.parametrisation.degrees = Some(degrees);
+            scenario.parametrisation.degrees = Some(degree_layout("--degrees", d)?);
         }
         if !self.fallback_degrees.is_empty() {
             scenario.parametrisation.fallback_degrees = self
@@ -213,9 +206,18 @@ fn parse_degrees(text: &str) -> Result<[usize; plan::parametrisation::DOF]> {
             })
         })
         .collect::<Result<Vec<_>>>()?;
-    <[usize; plan::parametrisation::DOF]>::try_from(values.as_slice()).map_err(|_| {
+    degree_layout(&format!("--fallback-degrees {text}"), &values)
+}
+
+/// The nine degrees an option gave (x, y, phi, theta_1..theta_6), or an error naming `option`
+/// and the count; their ranges are checked with the scenario.
+pub fn degree_layout(
+    option: &str,
+    values: &[usize],
+) -> Result<[usize; plan::parametrisation::DOF]> {
+    <[usize; plan::parametrisation::DOF]>::try_from(values).map_err(|_| {
         anyhow::anyhow!(
-            "--fallback-degrees {text}: {} values given, 9 needed (x, y, phi, theta_1..theta_6)",
+            "{option}: {} values given, 9 needed (x, y, phi, theta_1..theta_6)",
             values.len()
         )
     })

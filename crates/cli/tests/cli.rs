@@ -131,6 +131,31 @@ fn plan_names_bad_degrees() {
     assert!(!std::path::Path::new(out).exists());
 }
 
+/// `bench plan --degrees` is checked as `plan --degrees` is, before any case is planned.
+#[test]
+fn bench_plan_names_bad_degrees() {
+    let scenarios = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/scenarios");
+    let fails_with = |degrees: &str, needle: &str| {
+        assert_fails_with(
+            &[
+                "bench",
+                "plan",
+                "--scenarios",
+                scenarios,
+                "--cases",
+                "1",
+                "--repeats",
+                "1",
+                "--degrees",
+                degrees,
+            ],
+            needle,
+        );
+    };
+    fails_with("7,7,7", "--degrees: 3 values given, 9 needed");
+    fails_with("7,7,7,7,7,7,5,5,2", "parametrisation.degrees[8]");
+}
+
 #[test]
 fn plan_refuses_a_model_learned_for_another_part() {
     let dir = tempfile::tempdir().unwrap();
