@@ -4,8 +4,8 @@
 //! layout and keep the plan with the shortest T (`"shortest"`).
 //!
 //! Why: raised degrees shorten T 1.5-2.2 x on the paper's six cases, but no single layout
-//! plans all six (degrees 7/5 give no plan on cases 5 and 6, 8/5 none on 1 and 4; plan README,
-//! "Higher degrees"), and neither whether a layout plans nor the T it gives is known before
+//! plans all six (degrees 7/5 give no plan on cases 5 and 6, 8/5 none on 4 and 5; plan README,
+//! "Fallback degrees"), and neither whether a layout plans nor the T it gives is known before
 //! stage 5 has run.
 
 use serde::{Deserialize, Serialize};
