@@ -49,6 +49,7 @@ pub fn plan_scenario(
     method: Method,
     bar: &ProgressBar,
 ) -> Result<(Planned, Option<SeedTally>)> {
+    crate::planner_args::refuse_fallback_degrees(&scenario, "this command")?;
     let kinematics = Kinematics::for_scenario(&scenario.robot)
         .context("loading the robot (scenario field robot)")?;
     let model_name = probability.describe();

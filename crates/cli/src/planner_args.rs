@@ -222,3 +222,15 @@ pub fn degree_layout(
         )
     })
 }
+
+/// Commands that plan one layout refuse a scenario with fallback degrees rather than ignore
+/// them: only `movegrasp plan` runs the fallback.
+pub fn refuse_fallback_degrees(scenario: &Scenario, command: &str) -> Result<()> {
+    if scenario.parametrisation.fallback_degrees.is_empty() {
+        return Ok(());
+    }
+    anyhow::bail!(
+        "parametrisation.fallback_degrees (--fallback-degrees) is planned by `movegrasp plan` only; \
+         `{command}` plans parametrisation.degrees alone: remove the fallback layouts"
+    )
+}

@@ -107,6 +107,7 @@ struct Report<'a> {
 pub fn run(args: TradeoffArgs) -> Result<()> {
     let started = Instant::now();
     let scenario = args.scenario.load()?;
+    crate::planner_args::refuse_fallback_degrees(&scenario, "movegrasp tradeoff")?;
     let gammas = parse_gammas(&args.gammas)?;
     let probability = args.scenario.probability(&scenario)?;
     let model_hash = match &args.scenario.model {

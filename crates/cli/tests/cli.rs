@@ -129,6 +129,22 @@ fn plan_names_bad_degrees() {
         "applies to the sequential method",
     );
     assert!(!std::path::Path::new(out).exists());
+    // `tradeoff` plans one layout per gamma: it refuses the fallback instead of ignoring it.
+    let dir = dir.path().join("tradeoff");
+    assert_fails_with(
+        &[
+            "tradeoff",
+            "--scenario",
+            scenario,
+            "--gammas",
+            "0.9",
+            "--fallback-degrees",
+            "8,8,8,8,8,8,5,5,5",
+            "--out",
+            dir.to_str().unwrap(),
+        ],
+        "planned by `movegrasp plan` only",
+    );
 }
 
 /// `bench plan --degrees` is checked as `plan --degrees` is, before any case is planned.
