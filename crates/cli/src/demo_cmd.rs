@@ -72,7 +72,7 @@ pub fn run(args: DemoArgs) -> Result<()> {
     let surface = LearnedSurface::load(&model, scenario.part.kind, u.sigma_r_m, u.sigma_phi_rad)?;
     let name = scenario.name.clone();
     let bar = spinner(&format!("planning {name}"));
-    let file = match plan_scenario(scenario, Arc::new(surface), Method::Sequential, &bar)?.0 {
+    let file = match plan_scenario(scenario, Arc::new(surface), Method::Sequential, &bar)?.planned {
         Planned::Plan(file) => file,
         Planned::Failed { summary, reason } => {
             if let Some(s) = summary {

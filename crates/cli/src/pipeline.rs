@@ -7,6 +7,7 @@ use std::sync::Arc;
 
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
+use plan::degree_fallback::{plan_with_fallback_degrees, DegreeAttempt};
 use plan::kinematics::Kinematics;
 use plan::output::{
     write_atomically, PlanSummary, SampledTrajectory, TrajectoryFile, TRAJECTORY_FILE_VERSION,
@@ -41,56 +42,50 @@ pub struct SeedTally {
     pub succeeded: usize,
 }
 
+/// One planning run of a scenario, as `plan_scenario` ends it.
+pub struct ScenarioRun {
+    pub planned: Planned,
+    /// How many of the no-sequencing baseline's seeds planned (None for the sequential method).
+    pub seeds: Option<SeedTally>,
+    /// Each degree layout's attempt, when the scenario lists fallback layouts.
+    pub degree_attempts: Option<Vec<DegreeAttempt>>,
+}
+
 /// Plans `scenario` with `probability`; `bar` (a spinner, or hidden) is cleared at the end.
-/// The tally is that of the no-sequencing seeds (None for the sequential method).
+/// The sequential method runs the scenario's fallback degree layouts as `movegrasp plan` does;
+/// the no-sequencing baseline plans one layout and refuses a scenario with fallback layouts.
 pub fn plan_scenario(
     scenario: Scenario,
     probability: Arc<dyn SuccessProbability>,
     method: Method,
     bar: &ProgressBar,
-) -> Result<(Planned, Option<SeedTally>)> {
-    crate::planner_args::refuse_fallback_degrees(&scenario, "this command")?;
+) -> Result<ScenarioRun> {
+    if let Method::NoSequencing(_) = method {
+        crate::planner_args::refuse_fallback_degrees(&scenario, "the no-sequencing baseline")?;
+    }
     let kinematics = Kinematics::for_scenario(&scenario.robot)
         .context("loading the robot (scenario field robot)")?;
     let model_name = probability.describe();
     let name = scenario.name.clone();
     let width = scenario.part.kind.width_at_grasp_m();
     let control_rate = scenario.discretisation.control_rate_hz;
-    let embedded = scenario.clone();
-    let problem = match PlanningProblem::new(scenario, kinematics, probability) {
-        Ok(p) => p,
-        Err(e @ PlanError::Infeasible(_)) => {
-            return Ok((
-                Planned::Failed {
-                    summary: None,
-                    reason: format!("infeasible: {e}"),
-                },
-                None,
-            ))
-        }
-        Err(e) => return Err(e).context("building the planning problem"),
-    };
-    let (outcome, tally) = match method {
-        Method::Sequential => match problem.solve_sequential() {
-            Ok(o) => (o, None),
-            Err(e) => {
-                bar.finish_and_clear();
-                return Ok((
-                    Planned::Failed {
-                        summary: None,
-                        reason: e.to_string(),
-                    },
-                    None,
-                ));
-            }
+    let planned_scenario = scenario.clone();
+    let (problem, outcome, seeds, degree_attempts) = match method {
+        Method::Sequential => match solve_sequential(scenario, &kinematics, &probability) {
+            Ok(run) => (run.problem, run.outcome, None, run.degree_attempts),
+            Err(e) => return refused(e, bar),
         },
         Method::NoSequencing(seeds) => {
+            let problem = match PlanningProblem::new(scenario, kinematics, probability) {
+                Ok(p) => p,
+                Err(e) => return refused(e, bar),
+            };
             let runs = problem.solve_no_sequencing(seeds);
             let tally = SeedTally {
                 seeds: runs.len(),
                 succeeded: runs.iter().filter(|r| r.succeeded).count(),
             };
-            (best_run(runs)?, Some(tally))
+            (problem, best_run(runs)?, Some(tally), None)
         }
     };
     bar.finish_and_clear();
@@ -105,7 +100,7 @@ pub fn plan_scenario(
         (Some(poly), Some(final_trajectory), true) => Planned::Plan(Box::new(TrajectoryFile {
             version: TRAJECTORY_FILE_VERSION,
             summary,
-            scenario: embedded,
+            scenario: embedded_scenario(planned_scenario, &problem),
             polynomial: poly.clone(),
             spliced: (final_trajectory.approach.is_some() || final_trajectory.depart.is_some())
                 .then(|| final_trajectory.clone()),
@@ -119,7 +114,81 @@ pub fn plan_scenario(
             }
         }
     };
-    Ok((planned, tally))
+    Ok(ScenarioRun {
+        planned,
+        seeds,
+        degree_attempts,
+    })
+}
+
+/// An infeasible scenario is a failed run (a row of a report); any other error is bad input
+/// and ends the command.
+fn refused(e: PlanError, bar: &ProgressBar) -> Result<ScenarioRun> {
+    bar.finish_and_clear();
+    match e {
+        PlanError::Infeasible(_) => Ok(ScenarioRun {
+            planned: Planned::Failed {
+                summary: None,
+                reason: format!("infeasible: {e}"),
+            },
+            seeds: None,
+            degree_attempts: None,
+        }),
+        e => Err(e).context("planning"),
+    }
+}
+
+/// The sequential method's result on a scenario.
+pub struct SequentialRun {
+    /// The problem of the layout that gave `outcome`.
+    pub problem: PlanningProblem,
+    pub outcome: PlanOutcome,
+    /// Each degree layout's attempt, when the scenario lists fallback layouts.
+    pub degree_attempts: Option<Vec<DegreeAttempt>>,
+}
+
+/// The sequential method on `scenario`, through its fallback degree layouts when it lists any
+/// ([`plan::degree_fallback`]): `movegrasp plan` and the pipeline's commands plan alike.
+pub fn solve_sequential(
+    scenario: Scenario,
+    kinematics: &Kinematics,
+    probability: &Arc<dyn SuccessProbability>,
+) -> Result<SequentialRun, PlanError> {
+    let build = |s| PlanningProblem::new(s, kinematics.clone(), probability.clone());
+    if scenario.parametrisation.fallback_degrees.is_empty() {
+        let problem = build(scenario)?;
+        let outcome = problem.solve_sequential()?;
+        return Ok(SequentialRun {
+            problem,
+            outcome,
+            degree_attempts: None,
+        });
+    }
+    let ((problem, outcome), attempts) = plan_with_fallback_degrees(
+        &scenario,
+        |one| {
+            let problem = build(one)?;
+            let outcome = problem.solve_sequential()?;
+            Ok((problem, outcome))
+        },
+        |degrees, (_, outcome)| DegreeAttempt::of(degrees, outcome),
+    )?;
+    Ok(SequentialRun {
+        problem,
+        outcome,
+        degree_attempts: Some(attempts),
+    })
+}
+
+/// `scenario` as a trajectory file embeds it once `problem` planned it: with fallback layouts,
+/// the layout that gave the result as its degrees and no fallback list, so that planning from
+/// the file again gives that plan directly.
+pub fn embedded_scenario(mut scenario: Scenario, problem: &PlanningProblem) -> Scenario {
+    if !scenario.parametrisation.fallback_degrees.is_empty() {
+        scenario.parametrisation.degrees = problem.scenario.parametrisation.degrees;
+        scenario.parametrisation.fallback_degrees.clear();
+    }
+    scenario
 }
 
 /// The fastest successful run, else the first.

@@ -9,6 +9,7 @@ use plan::output::{
 };
 use plan::{PlanError, PlanningProblem};
 
+use crate::pipeline::{embedded_scenario, solve_sequential};
 use crate::planner_args::ScenarioArgs;
 
 #[derive(clap::Args)]
@@ -41,46 +42,25 @@ pub fn run(args: PlanArgs) -> Result<()> {
     let name = scenario.name.clone();
     let width = scenario.part.kind.width_at_grasp_m();
     let control_rate = scenario.discretisation.control_rate_hz;
-    let fallback = !scenario.parametrisation.fallback_degrees.is_empty();
-    if fallback && args.no_sequencing {
+    if args.no_sequencing && !scenario.parametrisation.fallback_degrees.is_empty() {
         bail!(
             "parametrisation.fallback_degrees (--fallback-degrees) applies to the sequential method; \
              --no-sequencing plans with parametrisation.degrees only"
         );
     }
-    let embedded_scenario = scenario.clone();
-    let build = |scenario| PlanningProblem::new(scenario, kinematics.clone(), probability.clone());
-    let planned = if fallback {
-        plan::degree_fallback::plan_with_fallback_degrees(
-            &scenario,
-            |one| {
-                let problem = build(one)?;
-                let outcome = problem.solve_sequential()?;
-                Ok((problem, outcome))
-            },
-            |degrees, (_, outcome)| plan::degree_fallback::DegreeAttempt::of(degrees, outcome),
-        )
-        .map(|((problem, outcome), attempts)| (problem, Some(outcome), Some(attempts)))
+    let planned_scenario = scenario.clone();
+    let planned = if args.no_sequencing {
+        PlanningProblem::new(scenario, kinematics, probability).map(|p| (p, None, None))
     } else {
-        build(scenario).and_then(|problem| {
-            let outcome = (!args.no_sequencing)
-                .then(|| problem.solve_sequential())
-                .transpose()?;
-            Ok((problem, outcome, None))
-        })
+        solve_sequential(scenario, &kinematics, &probability)
+            .map(|run| (run.problem, Some(run.outcome), run.degree_attempts))
     };
     let (problem, sequential, attempts) = match planned {
         Ok(p) => p,
         Err(e @ PlanError::Infeasible(_)) => return report_infeasible(&name, &e, args.json),
         Err(e) => return Err(e).context("planning"),
     };
-    // The trajectory file embeds the scenario as the layout that gave the result was planned:
-    // its degrees, no fallback list (planning from it again gives that plan directly).
-    let mut embedded_scenario = embedded_scenario;
-    if attempts.is_some() {
-        embedded_scenario.parametrisation.degrees = problem.scenario.parametrisation.degrees;
-        embedded_scenario.parametrisation.fallback_degrees.clear();
-    }
+    let embedded_scenario = embedded_scenario(planned_scenario, &problem);
 
     let bound = plan::lower_bound::for_problem(&problem);
     let (outcome, baseline) = match sequential {

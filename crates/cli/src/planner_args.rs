@@ -8,7 +8,8 @@ use std::sync::Arc;
 use anyhow::{Context, Result};
 use plan::probability::{LogisticStandIn, SuccessProbability};
 use plan::scenario::{
-    ArmCollisionScope, DegreeChoice, FirstSequence, ParametrisationKind, SolverBackend,
+    ArmCollisionScope, DegreeChoice, FirstSequence, ParametrisationKind, ParametrisationSpec,
+    SolverBackend,
 };
 use plan::Scenario;
 
@@ -50,19 +51,8 @@ pub struct ScenarioArgs {
     /// parametrisation.control_points; validated with the scenario).
     #[arg(long)]
     pub control_points: Option<usize>,
-    /// Polynomial degrees of the paper's parametrisation, nine comma-separated (x, y, phi,
-    /// theta_1..theta_6; overrides parametrisation.degrees; validated with the scenario).
-    #[arg(long, value_delimiter = ',')]
-    pub degrees: Option<Vec<usize>>,
-    /// A degree layout to plan with, from its own first seed, when the degrees give no plan:
-    /// nine comma-separated as for --degrees; repeat the option for more, tried in order
-    /// (overrides parametrisation.fallback_degrees; sequential method only).
-    #[arg(long, value_name = "D_X,..,D_6")]
-    pub fallback_degrees: Vec<String>,
-    /// With --fallback-degrees: the first layout that plans gives the plan, or every layout is
-    /// planned and the shortest T kept (overrides parametrisation.degree_choice).
-    #[arg(long, value_parser = ["first_plan", "shortest"])]
-    pub degree_choice: Option<String>,
+    #[command(flatten)]
+    pub degrees: DegreeArgs,
     /// The arm's carry posture at T (overrides the scenario's refinement.depart_posture).
     #[arg(long, value_parser = ["on", "off"])]
     pub depart_posture: Option<String>,
@@ -89,6 +79,103 @@ pub struct ScenarioArgs {
     /// paper's, or the one with the arm re-seeded by IK after stage 1.
     #[arg(long, value_parser = ["paper", "arm_reseeded"])]
     pub first_sequence: Option<String>,
+}
+
+/// The paper parametrisation's degree layouts on the command line (`plan`, `tradeoff`,
+/// `reproduce`): the layout, the layouts tried when it gives no plan, and how the plan is
+/// chosen among them.
+#[derive(clap::Args)]
+pub struct DegreeArgs {
+    /// Polynomial degrees of the paper's parametrisation, nine comma-separated (x, y, phi,
+    /// theta_1..theta_6; overrides parametrisation.degrees; validated with the scenario).
+    #[arg(long, value_delimiter = ',')]
+    pub degrees: Option<Vec<usize>>,
+    /// A degree layout to plan with, from its own first seed, when the degrees give no plan:
+    /// nine comma-separated as for --degrees; repeat the option for more, tried in order
+    /// (overrides parametrisation.fallback_degrees; sequential method only).
+    #[arg(long, value_name = "D_X,..,D_6")]
+    pub fallback_degrees: Vec<String>,
+    /// With --fallback-degrees: the first layout that plans gives the plan, or every layout is
+    /// planned and the shortest T kept (overrides parametrisation.degree_choice).
+    #[arg(long, value_parser = ["first_plan", "shortest"])]
+    pub degree_choice: Option<String>,
+}
+
+/// What [`DegreeArgs`] asked for, parsed: the overrides of `parametrisation.degrees`,
+/// `fallback_degrees` and `degree_choice` (each absent or empty: the scenario's own).
+#[derive(Clone, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct DegreeLayouts {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub degrees: Option<[usize; plan::parametrisation::DOF]>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub fallback_degrees: Vec<[usize; plan::parametrisation::DOF]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub degree_choice: Option<DegreeChoice>,
+}
+
+impl DegreeArgs {
+    /// The options as given (for a worker process that plans with them).
+    pub fn options(&self) -> Vec<String> {
+        let mut v = Vec::new();
+        if let Some(d) = &self.degrees {
+            let d: Vec<String> = d.iter().map(usize::to_string).collect();
+            v.extend(["--degrees".to_string(), d.join(",")]);
+        }
+        for text in &self.fallback_degrees {
+            v.extend(["--fallback-degrees".to_string(), text.clone()]);
+        }
+        if let Some(c) = &self.degree_choice {
+            v.extend(["--degree-choice".to_string(), c.clone()]);
+        }
+        v
+    }
+
+    /// The options parsed; a wrong count or a value that is not a whole number is named here,
+    /// the ranges with the scenario.
+    pub fn layouts(&self) -> Result<DegreeLayouts> {
+        Ok(DegreeLayouts {
+            degrees: self
+                .degrees
+                .as_ref()
+                .map(|d| degree_layout("--degrees", d))
+                .transpose()?,
+            fallback_degrees: self
+                .fallback_degrees
+                .iter()
+                .map(|text| parse_degrees(text))
+                .collect::<Result<_>>()?,
+            degree_choice: self.degree_choice.as_ref().map(|c| {
+                if c == "shortest" {
+                    DegreeChoice::Shortest
+                } else {
+                    DegreeChoice::FirstPlan
+                }
+            }),
+        })
+    }
+}
+
+impl DegreeLayouts {
+    /// These overrides on `spec` (not validated here: the scenario's validation names them).
+    pub fn apply(&self, spec: &mut ParametrisationSpec) {
+        if let Some(d) = self.degrees {
+            spec.degrees = Some(d);
+        }
+        if !self.fallback_degrees.is_empty() {
+            spec.fallback_degrees = self.fallback_degrees.clone();
+        }
+        if let Some(choice) = self.degree_choice {
+            spec.degree_choice = choice;
+        }
+    }
+
+    /// The same layout without the fallback (for the methods that plan one layout).
+    pub fn first_only(&self) -> Self {
+        Self {
+            degrees: self.degrees,
+            ..Self::default()
+        }
+    }
 }
 
 impl ScenarioArgs {
@@ -126,23 +213,7 @@ impl ScenarioArgs {
         if let Some(n) = self.control_points {
             scenario.parametrisation.control_points = n;
         }
-        if let Some(d) = &self.degrees {
-            scenario.parametrisation.degrees = Some(degree_layout("--degrees", d)?);
-        }
-        if !self.fallback_degrees.is_empty() {
-            scenario.parametrisation.fallback_degrees = self
-                .fallback_degrees
-                .iter()
-                .map(|text| parse_degrees(text))
-                .collect::<Result<_>>()?;
-        }
-        if let Some(choice) = &self.degree_choice {
-            scenario.parametrisation.degree_choice = if choice == "shortest" {
-                DegreeChoice::Shortest
-            } else {
-                DegreeChoice::FirstPlan
-            };
-        }
+        self.degrees.layouts()?.apply(&mut scenario.parametrisation);
         let r = &mut scenario.refinement;
         if let Some(v) = &self.depart_posture {
             r.depart_posture = v == "on";
@@ -224,13 +295,14 @@ pub fn degree_layout(
 }
 
 /// Commands that plan one layout refuse a scenario with fallback degrees rather than ignore
-/// them: only `movegrasp plan` runs the fallback.
+/// them: the sequential method of `movegrasp plan`, `demo` and `reproduce` runs the fallback.
 pub fn refuse_fallback_degrees(scenario: &Scenario, command: &str) -> Result<()> {
     if scenario.parametrisation.fallback_degrees.is_empty() {
         return Ok(());
     }
     anyhow::bail!(
-        "parametrisation.fallback_degrees (--fallback-degrees) is planned by `movegrasp plan` only; \
-         `{command}` plans parametrisation.degrees alone: remove the fallback layouts"
+        "parametrisation.fallback_degrees (--fallback-degrees) is planned by the sequential method \
+         of `movegrasp plan` and `movegrasp reproduce`; `{command}` plans parametrisation.degrees \
+         alone: remove the fallback layouts"
     )
 }

@@ -17,9 +17,10 @@ use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
+use plan::degree_fallback::DegreeAttempt;
 use plan::output::{write_atomically, PlanSummary};
 use plan::probability::SuccessProbability;
-use plan::scenario::{ParametrisationKind, PartKind};
+use plan::scenario::{DegreeChoice, ParametrisationKind, PartKind};
 use plan::Scenario;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -29,8 +30,10 @@ use crate::figures::{draw_speed_profiles, draw_surface, SpeedProfile};
 use crate::model_cache::ModelRecipe;
 use crate::paper_tables::{table_iv, tables_i_to_iii, Ours, Table};
 use crate::pipeline::{
-    binary_fingerprint, content_hash, plan_scenario, write_trajectory, Method, Planned, SeedTally,
+    binary_fingerprint, content_hash, plan_scenario, write_trajectory, Method, Planned,
+    ScenarioRun, SeedTally,
 };
+use crate::planner_args::{DegreeArgs, DegreeLayouts};
 use crate::run_queue::run_costliest_first;
 use crate::sampling_cmd::{sampling_report, SamplingArgs};
 use crate::success_model::{surface_cache_file, LearnedSurface};
@@ -62,6 +65,11 @@ pub struct ReproduceArgs {
     /// polynomials or the differentially flat base with B-spline arm.
     #[arg(long, value_parser = ["paper", "flat"], default_value = "paper")]
     parametrisation: String,
+    /// The paper parametrisation's degree layouts: the no-sequencing baseline plans with
+    /// `--degrees`, the sequential runs also fall back to `--fallback-degrees` as `movegrasp
+    /// plan` does.
+    #[command(flatten)]
+    degrees: DegreeArgs,
     /// Internal: plan and verify only this run (its id) into `--out` and exit. The parent
     /// runs each planning run in a worker process of its own, so that the Ipopt solves of
     /// two runs can overlap (inside one process they are serialised) and a run that crashes
@@ -89,6 +97,7 @@ impl ReproduceArgs {
         if let Some(n) = self.rollouts {
             v.extend(["--rollouts".to_string(), n.to_string()]);
         }
+        v.extend(self.degrees.options());
         v
     }
 
@@ -153,23 +162,43 @@ pub struct RunSpec {
     /// Absent in run files written before the flat parametrisation: the paper's.
     #[serde(default)]
     pub parametrisation: ParametrisationKind,
+    /// Degree layouts over the case file's (absent in run files written before them).
+    #[serde(default, flatten)]
+    pub layouts: DegreeLayouts,
 }
 
 const PI: f64 = std::f64::consts::PI;
 
 impl RunSpec {
-    fn sequential(case: u8, sigma: SigmaLevel, parametrisation: ParametrisationKind) -> Self {
+    fn sequential(
+        case: u8,
+        sigma: SigmaLevel,
+        parametrisation: ParametrisationKind,
+        layouts: &DegreeLayouts,
+    ) -> Self {
         Self {
             case,
             sigma,
             no_sequencing_seeds: None,
             joint_rate_radps: PI,
             parametrisation,
+            layouts: layouts.clone(),
+        }
+    }
+
+    /// The no-sequencing baseline with `seeds` seeds beside the sequential run `self`: the
+    /// same layout, without the fallback layouts (the baseline plans one layout).
+    fn no_sequencing(&self, seeds: usize) -> Self {
+        Self {
+            no_sequencing_seeds: Some(seeds),
+            layouts: self.layouts.first_only(),
+            ..self.clone()
         }
     }
 
     /// File stem, e.g. `case1-medium-seq`, `case1-medium-noseq`, `case1-medium-seq-rate4.71`,
-    /// `case1-medium-seq-flat`.
+    /// `case1-medium-seq-flat`, `case1-medium-seq-d777777555-f888888555-shortest` (degrees,
+    /// each fallback layout, the choice when it is `shortest`).
     pub fn id(&self) -> String {
         let method = if self.no_sequencing_seeds.is_some() {
             "noseq"
@@ -182,6 +211,16 @@ impl RunSpec {
         }
         if self.parametrisation == ParametrisationKind::Flat {
             id.push_str("-flat");
+        }
+        let digits = |d: &[usize]| d.iter().map(usize::to_string).collect::<String>();
+        if let Some(d) = &self.layouts.degrees {
+            write!(id, "-d{}", digits(d)).expect("writing to a String");
+        }
+        for d in &self.layouts.fallback_degrees {
+            write!(id, "-f{}", digits(d)).expect("writing to a String");
+        }
+        if self.layouts.degree_choice == Some(DegreeChoice::Shortest) {
+            id.push_str("-shortest");
         }
         id
     }
@@ -197,6 +236,7 @@ impl RunSpec {
         s.uncertainty.sigma_phi_rad = phi;
         s.limits.joint_rate_radps = self.joint_rate_radps;
         s.parametrisation.kind = self.parametrisation;
+        self.layouts.apply(&mut s.parametrisation);
         if let Some(max) = sg_max_mps {
             s.limits.sg_range_mps[1] = s.limits.sg_range_mps[1].min(max);
         }
@@ -222,6 +262,9 @@ pub struct RunResult {
     pub verification: Option<VerificationReport>,
     /// The trajectory file, relative to the output directory.
     pub trajectory: Option<PathBuf>,
+    /// Each degree layout's attempt, when the run has fallback layouts.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub degree_attempts: Option<Vec<DegreeAttempt>>,
     pub elapsed_s: f64,
 }
 
@@ -239,15 +282,17 @@ struct Budgets {
 /// The runs of the paper's experiments for `cases`: Tables I-III (medium sigma, both
 /// methods), Table IV (low and high sigma, cases 1, 4, 6), Fig. 5 (case 1, joint rates 3 pi
 /// and pi/2).
-pub fn runs_for(cases: &[u8], seeds: usize, parametrisation: ParametrisationKind) -> Vec<RunSpec> {
-    let seq = |c: u8, level| RunSpec::sequential(c, level, parametrisation);
+pub fn runs_for(
+    cases: &[u8],
+    seeds: usize,
+    parametrisation: ParametrisationKind,
+    layouts: &DegreeLayouts,
+) -> Vec<RunSpec> {
+    let seq = |c: u8, level| RunSpec::sequential(c, level, parametrisation, layouts);
     let mut runs = Vec::new();
     for &c in cases {
         runs.push(seq(c, SigmaLevel::Medium));
-        runs.push(RunSpec {
-            no_sequencing_seeds: Some(seeds),
-            ..seq(c, SigmaLevel::Medium)
-        });
+        runs.push(seq(c, SigmaLevel::Medium).no_sequencing(seeds));
     }
     for &c in cases.iter().filter(|c| [1, 4, 6].contains(*c)) {
         runs.push(seq(c, SigmaLevel::Low));
@@ -304,6 +349,13 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
             fig3_rollouts: 1000,
         }
     };
+    // Every run's scenario is validated before the models are built (minutes): a degree
+    // layout out of range, or given with the flat parametrisation, is named at once.
+    let layouts = args.degrees.layouts()?;
+    let runs = runs_for(&cases, budgets.seeds, args.parametrisation(), &layouts);
+    for spec in &runs {
+        spec.scenario(budgets.sg_max_mps)?;
+    }
     let out = &args.out;
     std::fs::create_dir_all(out.join("runs"))
         .with_context(|| format!("creating {}", out.join("runs").display()))?;
@@ -325,7 +377,6 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
     let model_of = |part: PartKind| models[&format!("{part:?}")].clone();
 
     // 2. rho_sigma surfaces for every (part, sigma) a run needs.
-    let runs = runs_for(&cases, budgets.seeds, args.parametrisation());
     let mut needed: Vec<(PartKind, SigmaLevel)> =
         runs.iter().map(|r| (part_of(r.case), r.sigma)).collect();
     needed.sort_by_key(|(p, s)| (format!("{p:?}"), *s));
@@ -398,11 +449,8 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
     };
 
     // 4. Tables.
-    let seq = |c: u8, level| RunSpec::sequential(c, level, args.parametrisation());
-    let noseq = |c: u8| RunSpec {
-        no_sequencing_seeds: Some(budgets.seeds),
-        ..seq(c, SigmaLevel::Medium)
-    };
+    let seq = |c: u8, level| RunSpec::sequential(c, level, args.parametrisation(), &layouts);
+    let noseq = |c: u8| seq(c, SigmaLevel::Medium).no_sequencing(budgets.seeds);
     let medium: [(Ours, Ours); 6] = std::array::from_fn(|i| {
         let c = i as u8 + 1;
         (ours(&seq(c, SigmaLevel::Medium)), ours(&noseq(c)))
@@ -628,6 +676,7 @@ fn run_in_worker(
         seeds: None,
         verification: None,
         trajectory: None,
+        degree_attempts: None,
         elapsed_s: started.elapsed().as_secs_f64(),
     })
 }
@@ -657,7 +706,11 @@ fn run_one(
         None => Method::Sequential,
         Some(n) => Method::NoSequencing(n),
     };
-    let (planned, seeds) = plan_scenario(scenario, surface, method, &ProgressBar::hidden())
+    let ScenarioRun {
+        planned,
+        seeds,
+        degree_attempts,
+    } = plan_scenario(scenario, surface, method, &ProgressBar::hidden())
         .with_context(|| format!("run {id}"))?;
     let result = match planned {
         Planned::Plan(file) => {
@@ -682,6 +735,7 @@ fn run_one(
                 seeds,
                 verification,
                 trajectory: Some(rel),
+                degree_attempts,
                 elapsed_s: started.elapsed().as_secs_f64(),
             }
         }
@@ -694,6 +748,7 @@ fn run_one(
             seeds,
             verification: None,
             trajectory: None,
+            degree_attempts,
             elapsed_s: started.elapsed().as_secs_f64(),
         },
     };
@@ -872,9 +927,102 @@ fn report_markdown(
         }
         md.push('\n');
     }
+    let with_layouts: Vec<(&RunResult, &Vec<DegreeAttempt>)> = results
+        .iter()
+        .filter_map(|r| Some((r, r.degree_attempts.as_ref()?)))
+        .collect();
+    if !with_layouts.is_empty() {
+        md.push_str("## Degree layouts of the sequential runs\n\n");
+        md.push_str("Each layout tried, in order (degrees of x, y, phi, theta_1..theta_6): T of its plan or no plan, and its planning time.\n\n");
+        for (r, attempts) in with_layouts {
+            let tried: Vec<String> = attempts
+                .iter()
+                .map(|a| {
+                    let t = match (a.succeeded, a.duration_s) {
+                        (true, Some(t)) => format!("T {t:.2} s"),
+                        _ => "no plan".to_string(),
+                    };
+                    format!("{:?}: {t}, {:.0} s", a.degrees, a.solve_time_s)
+                })
+                .collect();
+            let _ = writeln!(md, "- {}: {}", r.spec.id(), tried.join("; "));
+        }
+        md.push('\n');
+    }
     md.push_str("## Figures\n\n");
     for (title, png) in figures {
         let _ = writeln!(md, "### {title}\n\n![{title}]({png})\n");
     }
     md
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const RAISED: [usize; 9] = [7, 7, 7, 7, 7, 7, 5, 5, 5];
+    const HIGHER: [usize; 9] = [8, 8, 8, 8, 8, 8, 5, 5, 5];
+
+    fn layouts() -> DegreeLayouts {
+        DegreeLayouts {
+            degrees: Some(RAISED),
+            fallback_degrees: vec![HIGHER],
+            degree_choice: Some(DegreeChoice::Shortest),
+        }
+    }
+
+    /// The sequential runs plan the layouts with their fallback; the no-sequencing baseline
+    /// plans the first layout alone; each combination has a file name of its own.
+    #[test]
+    fn runs_carry_the_degree_layouts_into_their_scenarios() {
+        let runs = runs_for(&[1, 2], 3, ParametrisationKind::Paper, &layouts());
+        let mut ids: Vec<String> = runs.iter().map(RunSpec::id).collect();
+        assert!(ids.contains(&"case1-medium-seq-d777777555-f888888555-shortest".to_string()));
+        assert!(ids.contains(&"case2-medium-noseq-d777777555".to_string()));
+        let n = ids.len();
+        ids.sort();
+        ids.dedup();
+        assert_eq!(ids.len(), n, "run ids are unique");
+        for spec in &runs {
+            let p = spec.scenario(None).unwrap().parametrisation;
+            assert_eq!(p.degrees, Some(RAISED));
+            if spec.no_sequencing_seeds.is_some() {
+                assert!(p.fallback_degrees.is_empty());
+                assert_eq!(p.degree_choice, DegreeChoice::FirstPlan);
+            } else {
+                assert_eq!(p.fallback_degrees, vec![HIGHER]);
+                assert_eq!(p.degree_choice, DegreeChoice::Shortest);
+            }
+        }
+        let plain = RunSpec::sequential(
+            1,
+            SigmaLevel::Medium,
+            ParametrisationKind::Paper,
+            &DegreeLayouts::default(),
+        );
+        assert_eq!(plain.id(), "case1-medium-seq");
+        assert_ne!(
+            plain.scenario(None).unwrap().to_toml_string(),
+            runs[0].scenario(None).unwrap().to_toml_string(),
+            "the layouts change the run's input hash"
+        );
+    }
+
+    /// Run files written before the layouts existed load as runs of the case file's degrees,
+    /// and such a run is written back without layout fields.
+    #[test]
+    fn run_specs_without_layouts_round_trip() {
+        let old = r#"{"case":4,"sigma":"high","no_sequencing_seeds":null,"joint_rate_radps":3.141592653589793,"parametrisation":"paper"}"#;
+        let spec: RunSpec = serde_json::from_str(old).unwrap();
+        assert_eq!(spec.layouts, DegreeLayouts::default());
+        assert_eq!(spec.id(), "case4-high-seq");
+        let back = serde_json::to_value(&spec).unwrap();
+        assert_eq!(
+            back,
+            serde_json::from_str::<serde_json::Value>(old).unwrap()
+        );
+        let with = RunSpec::sequential(4, SigmaLevel::High, ParametrisationKind::Paper, &layouts());
+        let text = serde_json::to_string(&with).unwrap();
+        assert_eq!(serde_json::from_str::<RunSpec>(&text).unwrap(), with);
+    }
 }

@@ -240,13 +240,14 @@ fn plan_point(
             }
         }
     }
-    let (planned, _) = plan_scenario(
+    let planned = plan_scenario(
         scenario,
         probability.clone(),
         Method::Sequential,
         &ProgressBar::hidden(),
     )
-    .with_context(|| format!("planning at gamma {gamma}"))?;
+    .with_context(|| format!("planning at gamma {gamma}"))?
+    .planned;
     let mut point = TradeoffPoint {
         input_hash,
         gamma,

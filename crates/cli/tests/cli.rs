@@ -143,7 +143,41 @@ fn plan_names_bad_degrees() {
             "--out",
             dir.to_str().unwrap(),
         ],
-        "planned by `movegrasp plan` only",
+        "`movegrasp tradeoff` plans parametrisation.degrees alone",
+    );
+}
+
+/// `reproduce` checks its degree layouts on every run's scenario before it builds a model.
+#[test]
+fn reproduce_names_bad_degrees() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("rep");
+    let fails_with = |extra: &[&str], needle: &str| {
+        let mut args = vec!["reproduce", "--quick", "--out", out.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        assert_fails_with(&args, needle);
+    };
+    fails_with(&["--degrees", "7,7,7"], "3 values given, 9 needed");
+    fails_with(
+        &["--degrees", "7,7,7,7,7,7,5,5,2"],
+        "parametrisation.degrees[8]",
+    );
+    fails_with(
+        &["--fallback-degrees", "8,8,8,8,8,8,5,5,2"],
+        "parametrisation.fallback_degrees[0][8]",
+    );
+    fails_with(
+        &[
+            "--parametrisation",
+            "flat",
+            "--fallback-degrees",
+            "8,8,8,8,8,8,5,5,5",
+        ],
+        "parametrisation.fallback_degrees",
+    );
+    assert!(
+        !out.exists(),
+        "nothing is built before the layouts are checked"
     );
 }
 
