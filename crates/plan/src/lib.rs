@@ -21,6 +21,7 @@ pub mod lower_bound;
 pub mod nlp;
 pub mod output;
 pub mod parametrisation;
+pub mod part_clearance;
 pub mod planner;
 pub mod probability;
 pub mod program;

@@ -36,10 +36,12 @@ use crate::nlp::{
     IpoptSolver, NlpProblem, NlpSolver, SlsqpSolver, SolveStatus, SolverSettings, StallRule,
 };
 use crate::output::{base_motion_metrics, PlanMetrics};
+use crate::parametrisation::LeadWindow;
 use crate::parametrisation::{
     DecisionLayout, Interval, Parametrisation, PolynomialTrajectory, SampleTime, Timing,
     ALL_INTERVALS, DEGREES, DOF,
 };
+use crate::part_clearance::part_clearance_check;
 use crate::probability::{HoldSpeed, SuccessProbability};
 use crate::program::{Objective, TrajectoryProgram, VariableBounds};
 use crate::scenario::{
@@ -1526,6 +1528,17 @@ impl PlanningProblem {
                 (None, None)
             };
         let succeeded = all_converged && check.as_ref().is_some_and(|c| c.passed);
+        if let (true, Some(c)) = (all_converged, &check) {
+            if !c.passed {
+                // A later sequence may replace this outcome; the log keeps why this one failed.
+                tracing::info!(
+                    method,
+                    t = trajectory.timing.duration_s,
+                    failed = ?c.failed_groups(),
+                    "every stage converged but the independent check failed"
+                );
+            }
+        }
         PlanOutcome {
             method: method.to_string(),
             stages,
@@ -1543,8 +1556,9 @@ impl PlanningProblem {
         }
     }
 
-    /// The independent dense check of every group, and of the positions' continuity
-    /// ([`continuity_check`]) with the allowance the rate rows have between samples.
+    /// The independent dense check of every group, of the positions' continuity
+    /// ([`continuity_check`]) with the allowance the rate rows have between samples, and of
+    /// the gripper's clearance to the part before the lead-in ([`part_clearance_check`]).
     pub fn check(&self, trajectory: &dyn JointTrajectory) -> CheckReport {
         let rate_hz = self.scenario.discretisation.check_rate_hz;
         let limits = &self.scenario.limits;
@@ -1555,13 +1569,37 @@ impl PlanningProblem {
                 .rate_sampling_margin_radps(limits.joint_rate_radps),
         };
         let allowance = rates.check_tolerance() / limits.joint_rate_radps;
-        check_trajectory(&self.groups.all(), trajectory, rate_hz).with(continuity_check(
-            trajectory,
-            rate_hz,
-            limits.base_speed_mps,
-            limits.joint_rate_radps,
-            allowance,
-        ))
+        let part = self.scenario.part_box_world();
+        check_trajectory(&self.groups.all(), trajectory, rate_hz)
+            .with(continuity_check(
+                trajectory,
+                rate_hz,
+                limits.base_speed_mps,
+                limits.joint_rate_radps,
+                allowance,
+            ))
+            .with(part_clearance_check(
+                trajectory,
+                rate_hz,
+                &self.kinematics,
+                &part,
+                self.part_clearance_window(),
+            ))
+    }
+
+    /// Where the part clearance check ends, T1 minus this window: the lead-in, or with the
+    /// lead-in off (the paper's formulation) the default one, since the straight approach the
+    /// pads need is there whether or not rows hold it.
+    fn part_clearance_window(&self) -> LeadWindow {
+        let lead = self.scenario.lead_window();
+        if lead.is_off() {
+            LeadWindow {
+                min_s: crate::scenario::DEFAULT_LEAD_S,
+                distance_m: crate::scenario::DEFAULT_LEAD_M,
+            }
+        } else {
+            lead
+        }
     }
 
     pub fn metrics(&self, trajectory: &dyn JointTrajectory) -> PlanMetrics {

@@ -523,6 +523,18 @@ impl PartKind {
         }
     }
 
+    /// The part's bounding box in its frame P, (centre, half extents): the simulator's
+    /// collider (`sim::PartModel::builtin`; P2's 32-sided prism with faces 25 mm from its axis,
+    /// P3's plate without the fixture under it). A test in the `verify` crate holds
+    /// them to the simulator's.
+    pub fn bounding_box_in_part_m(self) -> ([f64; 3], [f64; 3]) {
+        match self {
+            PartKind::P1 => ([0.0, 0.0, 0.040], [0.020, 0.020, 0.040]),
+            PartKind::P2 => ([0.0, 0.0, 0.050], [0.025, 0.025, 0.050]),
+            PartKind::P3 => ([0.0, 0.0, 0.004], [0.060, 0.040, 0.004]),
+        }
+    }
+
     /// The grasp strategy the built-in part is defined with.
     pub fn grasp_strategy(self) -> GraspStrategy {
         match self {
@@ -619,6 +631,16 @@ impl Scenario {
             ),
             UnitQuaternion::from_axis_angle(&Vector3::z_axis(), p.yaw_rad),
         )
+    }
+
+    /// The part's bounding box at its nominal pose: what the gripper keeps out of before the
+    /// lead-in ([`crate::part_clearance`]).
+    pub fn part_box_world(&self) -> crate::part_clearance::WorldBox {
+        let (centre, half_extents_m) = self.part.kind.bounding_box_in_part_m();
+        crate::part_clearance::WorldBox {
+            pose: self.part_pose_world() * Translation3::new(centre[0], centre[1], centre[2]),
+            half_extents_m,
+        }
     }
 
     /// World pose the TCP must have at T2.

@@ -106,11 +106,16 @@ fn fingerprints() -> Vec<(String, u64)> {
     out.push(("trajectory states".to_string(), h.0));
     let report = problem.check(outcome_trajectory.as_ref());
     let mut h = Fnv::new();
-    // The continuity check came after the reference; it must pass on this trajectory.
+    // The continuity and part clearance checks came after the reference; they must pass on
+    // this trajectory.
+    let later = [
+        plan::check::CONTINUITY,
+        plan::part_clearance::PART_CLEARANCE,
+    ];
     report
         .groups
         .iter()
-        .filter(|g| g.group != plan::check::CONTINUITY || !g.passed)
+        .filter(|g| !later.contains(&g.group.as_str()) || !g.passed)
         .for_each(|g| h.word(g.max_violation.to_bits()));
     out.push(("check".to_string(), h.0));
     out
