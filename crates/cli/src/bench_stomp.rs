@@ -246,6 +246,7 @@ pub fn run(args: StompBenchArgs) -> Result<()> {
             let (_, r) = refine_free_segments(
                 &src.polynomial,
                 &stomp,
+                &src.scenario.part_obstacle(),
                 &src.scenario.refinement,
                 src.scenario
                     .lead_window()

@@ -6,6 +6,7 @@
 
 use std::time::Instant;
 
+use robot::BoxObstacle;
 use serde::{Deserialize, Serialize};
 
 use crate::parametrisation::PolynomialTrajectory;
@@ -48,10 +49,14 @@ const MIN_SEGMENT_S: f64 = 0.05;
 /// depart segment ends at rest in that arm posture instead of the polynomial's state at T:
 /// stages 1-4 leave the arm after T2 to its limits and rates only, and a polynomial folded
 /// into the base at T gives STOMP fixed end timesteps it cannot clear. Deterministic: the
-/// approach uses `settings.seed`, the depart `settings.seed + 1`.
+/// approach uses `settings.seed`, the depart `settings.seed + 1`. On the approach `part` is one
+/// more obstacle: the fingers close around it only after the lead-in, and an approach that
+/// STOMP bent over it (paper case 6 at degrees 9,9,9,7,7,7,5,5,5) knocked the part in 876 of
+/// 1000 rollouts ([`crate::part_clearance`]).
 pub fn refine_free_segments(
     polynomial: &PolynomialTrajectory,
     problem: &StompProblem,
+    part: &BoxObstacle,
     spec: &RefinementSpec,
     lead_s: f64,
     depart_after_t2_s: f64,
@@ -90,7 +95,20 @@ pub fn refine_free_segments(
         };
         let mut settings = spec.stomp_settings.clone();
         settings.seed = settings.seed.wrapping_add(seed_offset);
-        let (refined, report) = refine(&input, problem, &settings)?;
+        let with_part: Vec<BoxObstacle>;
+        let approach: StompProblem;
+        let segment_problem = match segment {
+            FreeSegment::Approach => {
+                with_part = problem.obstacles.iter().chain([part]).cloned().collect();
+                approach = StompProblem {
+                    obstacles: &with_part,
+                    ..*problem
+                };
+                &approach
+            }
+            FreeSegment::Depart => problem,
+        };
+        let (refined, report) = refine(&input, segment_problem, &settings)?;
         let nodes = match end {
             Some(q) => SplicedTrajectory::nodes_joining_to_rest(polynomial, a, b, refined.arm, q),
             None => SplicedTrajectory::nodes_joining(polynomial, a, b, refined.arm),

@@ -18,7 +18,8 @@
 //! T1 - 2 s), so their verifications (0.991, 0.992) never saw it. Widened by 2 sigma_r, it also
 //! failed three plans whose pads passed 4-13 mm from the nominal box and which verified 0.992
 //! to 0.995.
-use nalgebra::{Isometry3, Point3, Vector3};
+use nalgebra::{Point3, Vector3};
+use robot::BoxObstacle;
 
 use crate::check::GroupCheck;
 use crate::kinematics::Kinematics;
@@ -43,23 +44,6 @@ pub const GRIPPER_BOXES_G: [([f64; 3], [f64; 3]); 3] = [
 
 /// Largest spacing of the surface points on the gripper's boxes (m).
 const POINT_SPACING_M: f64 = 0.0055;
-
-/// A box in the world: its pose (centre and axes) and half extents.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct WorldBox {
-    pub pose: Isometry3<f64>,
-    pub half_extents_m: [f64; 3],
-}
-
-impl WorldBox {
-    /// Signed distance of `p` to the box (negative inside: minus the depth to its nearest face).
-    fn signed_distance(&self, p: &Point3<f64>) -> f64 {
-        let local = self.pose.inverse_transform_point(p);
-        let q: [f64; 3] = std::array::from_fn(|k| local[k].abs() - self.half_extents_m[k]);
-        let outside = Vector3::new(q[0].max(0.0), q[1].max(0.0), q[2].max(0.0)).norm();
-        outside + q[0].max(q[1]).max(q[2]).min(0.0)
-    }
-}
 
 /// Points on the faces of a box with half extents `h` centred at `c`, at most
 /// [`POINT_SPACING_M`] apart along each edge.
@@ -96,9 +80,10 @@ pub fn part_clearance_check(
     trajectory: &dyn JointTrajectory,
     rate_hz: f64,
     kinematics: &Kinematics,
-    part: &WorldBox,
+    part: &BoxObstacle,
     lead: LeadWindow,
 ) -> GroupCheck {
+    let part = part.prepared();
     let timing = trajectory.timing();
     let end = timing.t1_s - lead.length_s(timing.sg_mps).0;
     let points = gripper_points_g();
@@ -113,7 +98,7 @@ pub fn part_clearance_check(
             }
             let tcp = kinematics.tcp_pose(&q);
             for p in &points {
-                let d = part.signed_distance(&(tcp * Point3::from(*p)));
+                let d = part.signed_distance(&(tcp * Point3::from(*p)).coords);
                 deepest = deepest.max(-d);
             }
         }
@@ -130,19 +115,6 @@ pub fn part_clearance_check(
 mod tests {
     use super::*;
     use crate::parametrisation::{Timing, DOF};
-
-    #[test]
-    fn signed_distance_of_a_box() {
-        let b = WorldBox {
-            pose: Isometry3::translation(1.0, 0.0, 0.0),
-            half_extents_m: [0.1, 0.2, 0.3],
-        };
-        let d = |x: f64, y: f64, z: f64| b.signed_distance(&Point3::new(x, y, z));
-        assert!((d(1.3, 0.0, 0.0) - 0.2).abs() < 1e-12);
-        assert!((d(1.0, 0.0, 0.0) + 0.1).abs() < 1e-12);
-        assert!((d(1.2, 0.5, 0.0) - (0.1f64.hypot(0.3))).abs() < 1e-12);
-        assert!((d(1.05, 0.1, 0.25) + 0.05).abs() < 1e-12);
-    }
 
     #[test]
     fn surface_points_cover_every_face_within_the_spacing() {
@@ -183,11 +155,20 @@ mod tests {
         }
     }
 
-    /// A part box around the gripper's TCP fails by the pads' depth in it; the same box 5 cm
-    /// ahead of the fingertips passes with no violation; a lead-in that starts at t = 0 leaves
-    /// nothing to check.
+    fn box_at(centre: Vector3<f64>, half: f64) -> BoxObstacle {
+        BoxObstacle {
+            name: "part".into(),
+            center_m: centre.into(),
+            yaw_rad: 0.0,
+            half_extents_m: [half; 3],
+        }
+    }
+
+    /// A part box around the gripper's TCP fails (the pads are in it); the same box 0.2 m
+    /// ahead of the TCP along the approach passes with no violation; a lead-in that starts at
+    /// t = 0 leaves nothing to check.
     #[test]
-    fn a_part_under_the_gripper_fails_and_one_ahead_of_it_passes() {
+    fn a_part_at_the_gripper_fails_and_one_ahead_of_it_passes() {
         let kinematics = Kinematics::builtin();
         let q = [0.0, 0.0, 0.0, 0.0, -1.2, 1.6, -0.4, 1.57, 0.0];
         let tcp = kinematics.tcp_pose(&q);
@@ -195,18 +176,10 @@ mod tests {
             min_s: 0.5,
             distance_m: 0.0,
         };
-        let around = WorldBox {
-            pose: tcp,
-            half_extents_m: [0.02, 0.06, 0.02],
-        };
+        let around = box_at(tcp.translation.vector, 0.06);
         let c = part_clearance_check(&Still(q), 1000.0, &kinematics, &around, lead);
-        assert!(!c.passed, "{c:?}");
-        // The pads' inner faces sit 42.5 mm from the TCP: 17.5 mm inside a 60 mm half width.
-        assert!((c.max_violation - 0.0175).abs() < 1e-9, "{c:?}");
-        let ahead = WorldBox {
-            pose: tcp * Isometry3::translation(0.0, 0.0, 0.011 + 0.05 + 0.02),
-            half_extents_m: [0.02, 0.02, 0.02],
-        };
+        assert!(!c.passed && c.max_violation > 0.009, "{c:?}");
+        let ahead = box_at(tcp * Vector3::new(0.0, 0.0, 0.2), 0.03);
         let c = part_clearance_check(&Still(q), 1000.0, &kinematics, &ahead, lead);
         assert!(c.passed && c.max_violation == 0.0, "{c:?}");
         let whole = LeadWindow {

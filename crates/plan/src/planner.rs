@@ -1391,6 +1391,7 @@ impl PlanningProblem {
             match refine_free_segments(
                 polynomial,
                 &problem,
+                &self.scenario.part_obstacle(),
                 &spec,
                 self.scenario
                     .lead_window()
@@ -1569,7 +1570,7 @@ impl PlanningProblem {
                 .rate_sampling_margin_radps(limits.joint_rate_radps),
         };
         let allowance = rates.check_tolerance() / limits.joint_rate_radps;
-        let part = self.scenario.part_box_world();
+        let part = self.scenario.part_obstacle();
         check_trajectory(&self.groups.all(), trajectory, rate_hz)
             .with(continuity_check(
                 trajectory,

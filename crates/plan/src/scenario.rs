@@ -634,11 +634,15 @@ impl Scenario {
     }
 
     /// The part's bounding box at its nominal pose: what the gripper keeps out of before the
-    /// lead-in ([`crate::part_clearance`]).
-    pub fn part_box_world(&self) -> crate::part_clearance::WorldBox {
+    /// lead-in ([`crate::part_clearance`]) and STOMP's approach segment keeps the robot's
+    /// spheres off ([`crate::free_segments`]).
+    pub fn part_obstacle(&self) -> robot::BoxObstacle {
         let (centre, half_extents_m) = self.part.kind.bounding_box_in_part_m();
-        crate::part_clearance::WorldBox {
-            pose: self.part_pose_world() * Translation3::new(centre[0], centre[1], centre[2]),
+        let centre = self.part_pose_world() * nalgebra::Point3::from(centre);
+        robot::BoxObstacle {
+            name: "part".to_string(),
+            center_m: centre.coords.into(),
+            yaw_rad: self.part.yaw_rad,
             half_extents_m,
         }
     }
