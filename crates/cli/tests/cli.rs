@@ -82,6 +82,15 @@ fn bad_q_is_a_clear_error() {
     );
 }
 
+/// A wrong count and a degree out of range, named by every command that takes `--degrees`.
+fn assert_names_bad_degree_layouts(fails_with: &dyn Fn(&[&str], &str)) {
+    fails_with(&["--degrees", "7,7,7"], "3 values given, 9 needed");
+    fails_with(
+        &["--degrees", "7,7,7,7,7,7,5,5,2"],
+        "parametrisation.degrees[8]",
+    );
+}
+
 /// `--degrees` and each `--fallback-degrees` need nine values, each within its DOF's range, and
 /// the paper parametrisation (the fallback also the sequential method);
 /// every mistake fails before any solve, naming what is wrong.
@@ -95,15 +104,12 @@ fn plan_names_bad_degrees() {
     let out = dir.path().join("traj.json");
     let out = out.to_str().unwrap();
     let fails_with = |extra: &[&str], needle: &str| {
-        let mut args = vec!["plan", "--scenario", scenario, "--out", out];
-        args.extend_from_slice(extra);
-        assert_fails_with(&args, needle);
+        assert_fails_with(
+            &[&["plan", "--scenario", scenario, "--out", out], extra].concat(),
+            needle,
+        )
     };
-    fails_with(&["--degrees", "7,7,7"], "3 values given, 9 needed");
-    fails_with(
-        &["--degrees", "7,7,7,7,7,7,5,5,2"],
-        "parametrisation.degrees[8]",
-    );
+    assert_names_bad_degree_layouts(&fails_with);
     fails_with(
         &[
             "--degrees",
@@ -153,15 +159,16 @@ fn reproduce_names_bad_degrees() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("rep");
     let fails_with = |extra: &[&str], needle: &str| {
-        let mut args = vec!["reproduce", "--quick", "--out", out.to_str().unwrap()];
-        args.extend_from_slice(extra);
-        assert_fails_with(&args, needle);
+        assert_fails_with(
+            &[
+                &["reproduce", "--quick", "--out", out.to_str().unwrap()],
+                extra,
+            ]
+            .concat(),
+            needle,
+        )
     };
-    fails_with(&["--degrees", "7,7,7"], "3 values given, 9 needed");
-    fails_with(
-        &["--degrees", "7,7,7,7,7,7,5,5,2"],
-        "parametrisation.degrees[8]",
-    );
+    assert_names_bad_degree_layouts(&fails_with);
     fails_with(
         &["--fallback-degrees", "8,8,8,8,8,8,5,5,2"],
         "parametrisation.fallback_degrees[0][8]",
