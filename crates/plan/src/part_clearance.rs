@@ -4,12 +4,13 @@
 //! The collision rows keep the robot's spheres off the obstacles (the table); the part is not
 //! one of them, since the fingers close around it, and the sphere model does not cover the
 //! pads. From the lead-in on (T1 - L) the twist rows hold the gripper on its straight line along
-//! n_g; before that nothing keeps it off the part. Paper case 6 at degrees 9,9,9,7,7,7,5,5,5
-//! (session 20, learned P1 model) swept its open pads 12 mm into the part's box 1.2 s before T1
-//! and came back for the lead-in: the plan passed every other check and verified 0.123 (876 of
-//! 1000 rollouts knocked the part). This check fails such a plan: on the dense grid over
-//! [0, T1 - L] the simulator's pads and palm, fully open, stay out of the part's bounding box
-//! at its nominal pose.
+//! n_g; before that only STOMP's approach cost (which has had the part as an obstacle since
+//! session 20, [`crate::free_segments`]) keeps it off. Paper case 6 at degrees
+//! 9,9,9,7,7,7,5,5,5 (learned P1 model), before that cost, had STOMP bend the open pads 12 mm
+//! into the part's box 1.2 s before T1 and back out for the lead-in: the plan passed every other
+//! check and verified 0.123 (876 of 1000 rollouts knocked the part). This check fails such a
+//! plan: on the dense grid over [0, T1 - L] the simulator's pads and palm, fully open, stay out
+//! of the part's bounding box at its nominal pose.
 //!
 //! Why the nominal box and not one widened by the pose uncertainty: over 346 saved plans of
 //! sessions 17-20 (each with its verification), the nominal box fails three, all at raised
@@ -18,6 +19,7 @@
 //! T1 - 2 s), so their verifications (0.991, 0.992) never saw it. Widened by 2 sigma_r, it also
 //! failed three plans whose pads passed 4-13 mm from the nominal box and which verified 0.992
 //! to 0.995.
+
 use nalgebra::{Point3, Vector3};
 use robot::BoxObstacle;
 
@@ -73,9 +75,8 @@ fn gripper_points_g() -> Vec<Vector3<f64>> {
         .collect()
 }
 
-/// The deepest any gripper point reaches into `part` on the dense
-/// grid over [0, T1 - L] at `rate_hz`; 0 when the gripper stays outside, or when the lead-in
-/// starts at t = 0.
+/// The deepest any gripper point reaches into `part` on the dense grid over [0, T1 - L] at
+/// `rate_hz`; 0 when the gripper stays outside, or when the lead-in starts at t = 0.
 pub fn part_clearance_check(
     trajectory: &dyn JointTrajectory,
     rate_hz: f64,

@@ -36,10 +36,9 @@ use crate::nlp::{
     IpoptSolver, NlpProblem, NlpSolver, SlsqpSolver, SolveStatus, SolverSettings, StallRule,
 };
 use crate::output::{base_motion_metrics, PlanMetrics};
-use crate::parametrisation::LeadWindow;
 use crate::parametrisation::{
-    DecisionLayout, Interval, Parametrisation, PolynomialTrajectory, SampleTime, Timing,
-    ALL_INTERVALS, DEGREES, DOF,
+    DecisionLayout, Interval, LeadWindow, Parametrisation, PolynomialTrajectory, SampleTime,
+    Timing, ALL_INTERVALS, DEGREES, DOF,
 };
 use crate::part_clearance::part_clearance_check;
 use crate::probability::{HoldSpeed, SuccessProbability};
@@ -1589,8 +1588,8 @@ impl PlanningProblem {
     }
 
     /// Where the part clearance check ends, T1 minus this window: the lead-in, or with the
-    /// lead-in off (the paper's formulation) the default one, since the straight approach the
-    /// pads need is there whether or not rows hold it.
+    /// lead-in off (the paper's formulation) the default one, since the pads need that much
+    /// straight approach whether or not rows hold it.
     fn part_clearance_window(&self) -> LeadWindow {
         let lead = self.scenario.lead_window();
         if lead.is_off() {
