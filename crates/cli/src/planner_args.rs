@@ -169,6 +169,24 @@ impl DegreeLayouts {
         }
     }
 
+    /// What names these layouts in file names and table cells: `-d<degrees>` when the degrees
+    /// are given, `-f<degrees>` per fallback layout, `-shortest` with that choice (each degree
+    /// one digit: at most 9), or nothing.
+    pub fn suffix(&self) -> String {
+        let digits = |d: &[usize]| d.iter().map(usize::to_string).collect::<String>();
+        let mut s = String::new();
+        if let Some(d) = &self.degrees {
+            s.push_str(&format!("-d{}", digits(d)));
+        }
+        for d in &self.fallback_degrees {
+            s.push_str(&format!("-f{}", digits(d)));
+        }
+        if self.degree_choice == Some(DegreeChoice::Shortest) {
+            s.push_str("-shortest");
+        }
+        s
+    }
+
     /// The same layout without the fallback (for the methods that plan one layout).
     pub fn first_only(&self) -> Self {
         Self {

@@ -20,7 +20,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use plan::degree_fallback::DegreeAttempt;
 use plan::output::{write_atomically, PlanSummary};
 use plan::probability::SuccessProbability;
-use plan::scenario::{DegreeChoice, ParametrisationKind, PartKind};
+use plan::scenario::{ParametrisationKind, PartKind};
 use plan::Scenario;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -212,16 +212,7 @@ impl RunSpec {
         if self.parametrisation == ParametrisationKind::Flat {
             id.push_str("-flat");
         }
-        let digits = |d: &[usize]| d.iter().map(usize::to_string).collect::<String>();
-        if let Some(d) = &self.layouts.degrees {
-            write!(id, "-d{}", digits(d)).expect("writing to a String");
-        }
-        for d in &self.layouts.fallback_degrees {
-            write!(id, "-f{}", digits(d)).expect("writing to a String");
-        }
-        if self.layouts.degree_choice == Some(DegreeChoice::Shortest) {
-            id.push_str("-shortest");
-        }
+        id.push_str(&self.layouts.suffix());
         id
     }
 
@@ -462,10 +453,12 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
             ours(&seq(c, SigmaLevel::High)),
         )
     });
-    let mut tables: Vec<Table> = tables_i_to_iii(&medium, &args.parametrisation)
+    // The tables' parametrisation column names the degree layouts too (`paper-d999999555`).
+    let parametrisation = format!("{}{}", args.parametrisation, layouts.suffix());
+    let mut tables: Vec<Table> = tables_i_to_iii(&medium, &parametrisation)
         .into_iter()
         .collect();
-    tables.push(table_iv(&iv, &args.parametrisation));
+    tables.push(table_iv(&iv, &parametrisation));
     tables.push(verification_table(&runs, &by_id));
     for t in &tables {
         t.write_csv(&out.join(format!("{}.csv", t.name)))?;
@@ -959,6 +952,7 @@ fn report_markdown(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use plan::scenario::DegreeChoice;
 
     const RAISED: [usize; 9] = [7, 7, 7, 7, 7, 7, 5, 5, 5];
     const HIGHER: [usize; 9] = [8, 8, 8, 8, 8, 8, 5, 5, 5];
@@ -1001,6 +995,7 @@ mod tests {
             &DegreeLayouts::default(),
         );
         assert_eq!(plain.id(), "case1-medium-seq");
+        assert_eq!(layouts().suffix(), "-d777777555-f888888555-shortest");
         assert_ne!(
             plain.scenario(None).unwrap().to_toml_string(),
             runs[0].scenario(None).unwrap().to_toml_string(),
