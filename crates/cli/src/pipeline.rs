@@ -85,7 +85,7 @@ pub fn plan_scenario(
                 seeds: runs.len(),
                 succeeded: runs.iter().filter(|r| r.succeeded).count(),
             };
-            (problem, best_run(runs)?, Some(tally), None)
+            (problem, best_run(&runs)?, Some(tally), None)
         }
     };
     bar.finish_and_clear();
@@ -191,8 +191,9 @@ pub fn embedded_scenario(mut scenario: Scenario, problem: &PlanningProblem) -> S
     scenario
 }
 
-/// The fastest successful run, else the first.
-fn best_run(runs: Vec<PlanOutcome>) -> Result<PlanOutcome> {
+/// The fastest successful run of the no-sequencing baseline, else the first (`plan
+/// --no-sequencing` and the pipeline keep the same one).
+pub fn best_run(runs: &[PlanOutcome]) -> Result<PlanOutcome> {
     let duration = |r: &PlanOutcome| r.metrics.as_ref().map_or(f64::MAX, |m| m.duration_s);
     let best = runs
         .iter()

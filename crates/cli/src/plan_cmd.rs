@@ -9,7 +9,7 @@ use plan::output::{
 };
 use plan::{PlanError, PlanningProblem};
 
-use crate::pipeline::{embedded_scenario, solve_sequential};
+use crate::pipeline::{best_run, embedded_scenario, solve_sequential};
 use crate::planner_args::ScenarioArgs;
 
 #[derive(clap::Args)]
@@ -67,21 +67,7 @@ pub fn run(args: PlanArgs) -> Result<()> {
         Some(o) => (o, None),
         None => {
             let runs = problem.solve_no_sequencing(args.seeds);
-            let stats = baseline_stats(&runs);
-            let best = runs
-                .iter()
-                .filter(|r| r.succeeded)
-                .min_by(|a, b| {
-                    a.metrics
-                        .as_ref()
-                        .map(|m| m.duration_s)
-                        .unwrap_or(f64::MAX)
-                        .total_cmp(&b.metrics.as_ref().map(|m| m.duration_s).unwrap_or(f64::MAX))
-                })
-                .or(runs.first())
-                .cloned()
-                .context("no run")?;
-            (best, Some(stats))
+            (best_run(&runs)?, Some(baseline_stats(&runs)))
         }
     };
 
