@@ -720,6 +720,7 @@ impl PlanningProblem {
                 iterations: s.stall_iterations,
             }),
             max_evaluations: None,
+            low_rank_solve: self.scenario.ipopt_limited_memory_aug_solver(),
         }
     }
 

@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
 use crate::error::PlanError;
+use crate::nlp::LowRankSolve;
 use crate::parametrisation::LeadWindow;
 
 /// The only scenario file version this crate reads.
@@ -379,6 +380,10 @@ pub struct SolverSpec {
     /// Stages (1-5) whose first solve is SLSQP's whatever `backend` says (`backend` is then the
     /// fallback). Absent: the parametrisation's default, [`Scenario::slsqp_first_stages`].
     pub slsqp_first_stages: Option<Vec<usize>>,
+    /// How Ipopt solves its augmented system with the L-BFGS Hessian (Ipopt's
+    /// `limited_memory_aug_solver`). Absent: the parametrisation's default,
+    /// [`Scenario::ipopt_limited_memory_aug_solver`].
+    pub ipopt_limited_memory_aug_solver: Option<LowRankSolve>,
     /// Seed for every random choice (no-sequencing seeds, seed perturbations).
     pub seed: u64,
 }
@@ -393,6 +398,7 @@ impl Default for SolverSpec {
             max_time_per_stage_s: 600.0,
             stall_iterations: 50,
             slsqp_first_stages: None,
+            ipopt_limited_memory_aug_solver: None,
             seed: 0,
         }
     }
@@ -617,6 +623,24 @@ impl Scenario {
             (Some(stages), _) => stages,
             (None, ParametrisationKind::Flat) => &[4],
             (None, ParametrisationKind::Paper) => &[],
+        }
+    }
+
+    /// How Ipopt solves its L-BFGS augmented system: `solver.ipopt_limited_memory_aug_solver`,
+    /// else the extended system with the flat parametrisation and Sherman-Morrison with the
+    /// paper's. On the six flat cases the extended system took a third less time per
+    /// iteration (no low-rank back-solves), and the planner 1.8 x less time over the six with
+    /// every plan within 0.01 s of its T and verified; on the paper's polynomials it lengthened
+    /// T on cases 1 and 2 and left case 3 without a plan (crate README, "Planning time",
+    /// session 21).
+    pub fn ipopt_limited_memory_aug_solver(&self) -> LowRankSolve {
+        match (
+            self.solver.ipopt_limited_memory_aug_solver,
+            self.parametrisation.kind,
+        ) {
+            (Some(solve), _) => solve,
+            (None, ParametrisationKind::Flat) => LowRankSolve::Extended,
+            (None, ParametrisationKind::Paper) => LowRankSolve::ShermanMorrison,
         }
     }
 

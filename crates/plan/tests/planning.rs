@@ -59,6 +59,29 @@ fn every_case_file_parses_and_bad_fields_are_named() {
     assert_eq!(s.slsqp_first_stages(), &[4]);
     s.solver.slsqp_first_stages = Some(vec![]);
     assert!(s.slsqp_first_stages().is_empty());
+    // Ipopt's extended augmented system with the flat parametrisation, Sherman-Morrison with
+    // the paper's, unless the scenario says otherwise.
+    use plan::nlp::LowRankSolve;
+    assert_eq!(s.ipopt_limited_memory_aug_solver(), LowRankSolve::Extended);
+    s.parametrisation.kind = plan::scenario::ParametrisationKind::Paper;
+    assert_eq!(
+        s.ipopt_limited_memory_aug_solver(),
+        LowRankSolve::ShermanMorrison
+    );
+    let with = |value: &str| {
+        text.replace(
+            "[solver]\n",
+            &format!("[solver]\nipopt_limited_memory_aug_solver = \"{value}\"\n"),
+        )
+    };
+    let chosen = Scenario::from_toml_str(&with("extended")).unwrap();
+    assert_eq!(
+        chosen.ipopt_limited_memory_aug_solver(),
+        LowRankSolve::Extended
+    );
+    assert!(
+        matches!(Scenario::from_toml_str(&with("dense")), Err(PlanError::Parse { message }) if message.contains("dense") && message.contains("ipopt_limited_memory_aug_solver"))
+    );
     let mut bad = case(1);
     bad.discretisation.grasp_samples = Some(2);
     assert!(

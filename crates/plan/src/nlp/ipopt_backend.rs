@@ -359,10 +359,14 @@ fn run_once(
     };
     let large = problem.num_constraints() >= ROWS_WITHOUT_MATCHING;
     let mut ipopt = Ipopt::new(adapter).map_err(|e| format!("ipopt create: {e:?}"))?;
-    let options: [(&str, ipopt::IpoptOption); 10] = [
+    let options: [(&str, ipopt::IpoptOption); 11] = [
         ("print_level", 0.into()),
         ("sb", "yes".into()),
         ("hessian_approximation", "limited-memory".into()),
+        (
+            "limited_memory_aug_solver",
+            settings.low_rank_solve.ipopt_value().into(),
+        ),
         ("max_iter", (budget.iterations as i32).into()),
         ("tol", settings.objective_tolerance.into()),
         (

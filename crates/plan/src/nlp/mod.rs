@@ -51,6 +51,33 @@ pub struct SolverSettings {
     /// needs several per iteration).
     #[serde(default)]
     pub max_evaluations: Option<usize>,
+    /// Ipopt only: how it solves the augmented system of its L-BFGS Hessian.
+    #[serde(default)]
+    pub low_rank_solve: LowRankSolve,
+}
+
+/// How Ipopt solves its augmented (KKT) system when the Hessian is the L-BFGS approximation
+/// sigma I + V M V^T (Ipopt's `limited_memory_aug_solver`).
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum LowRankSolve {
+    /// Factor the system with sigma I and apply the low-rank part by the Sherman-Morrison
+    /// formula: two back-solves per stored pair per iteration (Ipopt's default).
+    #[default]
+    ShermanMorrison,
+    /// Factor one system extended by the low-rank part's columns: no extra back-solves, a
+    /// slightly larger factor.
+    Extended,
+}
+
+impl LowRankSolve {
+    /// The value of Ipopt's `limited_memory_aug_solver`.
+    pub fn ipopt_value(self) -> &'static str {
+        match self {
+            Self::ShermanMorrison => "sherman-morrison",
+            Self::Extended => "extended",
+        }
+    }
 }
 
 impl Default for SolverSettings {
@@ -62,6 +89,7 @@ impl Default for SolverSettings {
             max_time_s: 30.0,
             stall: None,
             max_evaluations: None,
+            low_rank_solve: LowRankSolve::ShermanMorrison,
         }
     }
 }
@@ -423,6 +451,26 @@ mod tests {
             for (a, b) in sol.x.iter().zip(expected) {
                 assert!((a - b).abs() < 1e-3, "{}: x = {:?}", s.name(), sol.x);
             }
+        }
+    }
+
+    /// Both ways of solving the L-BFGS augmented system reach HS071's optimum: the option
+    /// reaches Ipopt (an unknown value would fail the solve) and changes only the linear
+    /// algebra, not the problem.
+    #[test]
+    fn hs071_known_optimum_with_either_low_rank_solve() {
+        for low_rank_solve in [LowRankSolve::ShermanMorrison, LowRankSolve::Extended] {
+            let settings = SolverSettings {
+                low_rank_solve,
+                ..SolverSettings::default()
+            };
+            let sol = IpoptSolver.solve(&Hs071, &[1.0, 5.0, 5.0, 1.0], &settings);
+            assert!(sol.converged(), "{low_rank_solve:?}: {:?}", sol.status);
+            assert!(
+                (sol.objective - 17.014_017_289_1).abs() < 1e-6,
+                "{low_rank_solve:?}: f = {}",
+                sol.objective
+            );
         }
     }
 
