@@ -320,7 +320,7 @@ pub fn refuse_fallback_degrees(scenario: &Scenario, command: &str) -> Result<()>
     }
     anyhow::bail!(
         "parametrisation.fallback_degrees (--fallback-degrees) is planned by the sequential method \
-         of `movegrasp plan` and `movegrasp reproduce`; `{command}` plans parametrisation.degrees \
-         alone: remove the fallback layouts"
+         of `movegrasp plan`, `reproduce` and `tradeoff`; `{command}` plans \
+         parametrisation.degrees alone: remove the fallback layouts"
     )
 }

@@ -70,8 +70,14 @@ pub struct TradeoffPoint {
     pub sg_mps: Option<f64>,
     pub sc_mps: Option<f64>,
     pub rho: Option<f64>,
-    /// Planner CPU time of the solves (the summary's `solve_time_s`).
+    /// Planner CPU time of the solves (the summary's `solve_time_s`; with fallback degree
+    /// layouts, the sum over the layouts planned).
     pub solve_time_s: Option<f64>,
+    /// Each degree layout's attempt at this gamma, when the scenario lists fallback layouts
+    /// (`parametrisation.fallback_degrees`): the plan comes from the layout that
+    /// `parametrisation.degree_choice` picks, as with `movegrasp plan`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub degree_attempts: Option<Vec<plan::degree_fallback::DegreeAttempt>>,
     /// Wall time of this point, planning and writing.
     pub elapsed_s: f64,
     /// The plan's trajectory file, relative to the output directory.
@@ -107,7 +113,6 @@ struct Report<'a> {
 pub fn run(args: TradeoffArgs) -> Result<()> {
     let started = Instant::now();
     let scenario = args.scenario.load()?;
-    crate::planner_args::refuse_fallback_degrees(&scenario, "movegrasp tradeoff")?;
     let gammas = parse_gammas(&args.gammas)?;
     let probability = args.scenario.probability(&scenario)?;
     let model_hash = match &args.scenario.model {
@@ -240,14 +245,17 @@ fn plan_point(
             }
         }
     }
-    let planned = plan_scenario(
+    let run = plan_scenario(
         scenario,
         probability.clone(),
         Method::Sequential,
         &ProgressBar::hidden(),
     )
-    .with_context(|| format!("planning at gamma {gamma}"))?
-    .planned;
+    .with_context(|| format!("planning at gamma {gamma}"))?;
+    let layouts_solve_time_s = run
+        .degree_attempts
+        .as_ref()
+        .map(|attempts| attempts.iter().map(|a| a.solve_time_s).sum::<f64>());
     let mut point = TradeoffPoint {
         input_hash,
         gamma,
@@ -260,10 +268,11 @@ fn plan_point(
         sc_mps: None,
         rho: None,
         solve_time_s: None,
+        degree_attempts: run.degree_attempts,
         elapsed_s: 0.0,
         trajectory: None,
     };
-    match planned {
+    match run.planned {
         Planned::Plan(file) => {
             let rel = PathBuf::from("trajectories").join(format!("{name}.traj.json"));
             write_trajectory(&out.join(&rel), &file)?;
@@ -279,7 +288,7 @@ fn plan_point(
             point.sg_mps = Some(m.sg_mps);
             point.sc_mps = Some(m.sc_mps);
             point.rho = Some(m.rho);
-            point.solve_time_s = Some(file.summary.solve_time_s);
+            point.solve_time_s = Some(layouts_solve_time_s.unwrap_or(file.summary.solve_time_s));
             point.trajectory = Some(rel);
         }
         Planned::Failed { summary, reason } => {
@@ -288,7 +297,7 @@ fn plan_point(
             } else {
                 PointStatus::Failed
             };
-            point.solve_time_s = summary.as_ref().map(|s| s.solve_time_s);
+            point.solve_time_s = layouts_solve_time_s.or(summary.as_ref().map(|s| s.solve_time_s));
             point.reason = Some(reason);
         }
     }
@@ -539,6 +548,7 @@ mod tests {
             sc_mps: None,
             rho: planned.map(|p| p.1),
             solve_time_s: None,
+            degree_attempts: None,
             elapsed_s: 0.0,
             trajectory: None,
         }

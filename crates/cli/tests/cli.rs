@@ -135,22 +135,32 @@ fn plan_names_bad_degrees() {
         "applies to the sequential method",
     );
     assert!(!std::path::Path::new(out).exists());
-    // `tradeoff` plans one layout per gamma: it refuses the fallback instead of ignoring it.
-    let dir = dir.path().join("tradeoff");
-    assert_fails_with(
-        &[
-            "tradeoff",
-            "--scenario",
-            scenario,
-            "--gammas",
-            "0.9",
-            "--fallback-degrees",
-            "8,8,8,8,8,8,5,5,5",
-            "--out",
-            dir.to_str().unwrap(),
-        ],
-        "`movegrasp tradeoff` plans parametrisation.degrees alone",
+    // `tradeoff` plans through the fallback layouts as `plan` does: it checks them as `plan`
+    // does, and takes valid ones (here every gamma is above the stand-in's best rho, so the
+    // sweep ends before any solve, with its own reason, not a refusal).
+    let sweep = dir.path().join("tradeoff");
+    let sweep = sweep.to_str().unwrap();
+    let tradeoff = |fallback: &str, needle: &str| {
+        assert_fails_with(
+            &[
+                "tradeoff",
+                "--scenario",
+                scenario,
+                "--gammas",
+                "0.99",
+                "--fallback-degrees",
+                fallback,
+                "--out",
+                sweep,
+            ],
+            needle,
+        )
+    };
+    tradeoff(
+        "8,8,8,8,8,8,5,5,12",
+        "parametrisation.fallback_degrees[0][8]",
     );
+    tradeoff("8,8,8,8,8,8,5,5,5", "no gamma of the sweep gave a plan");
 }
 
 /// `reproduce` checks its degree layouts on every run's scenario before it builds a model.
