@@ -23,9 +23,13 @@ pub struct VerifyArgs {
     /// planned motion alone (`planned`).
     #[arg(long, value_parser = ["planned-with-lift", "planned"], default_value = "planned-with-lift")]
     hold: String,
-    /// Replay from this long before T1 (s).
+    /// Replay from at least this long before T1 (s).
     #[arg(long, default_value_t = 2.0)]
     approach_lead_s: f64,
+    /// Replay from before the first instant the gripper comes within reach of a part offset
+    /// by up to this many sigma_r, if that is earlier (0 to 10).
+    #[arg(long, default_value_t = 4.0)]
+    offset_sigmas: f64,
     /// Simulator settings as a JSON object of `SimParams` fields (defaults otherwise; models are
     /// learned with the defaults).
     #[arg(long)]
@@ -45,6 +49,7 @@ pub fn run(args: VerifyArgs) -> Result<()> {
         seed: args.seed,
         replay: ReplaySettings {
             approach_lead_s: args.approach_lead_s,
+            offset_sigmas: args.offset_sigmas,
             hold: if args.hold == "planned" {
                 HoldMotion::Planned
             } else {

@@ -9,6 +9,9 @@ use serde::{Deserialize, Serialize};
 use sim::math::{Pose, Rotation, Vector};
 use sim::{ClosingProfile, PalmMotion, SimParams};
 
+use plan::part_clearance::GRIPPER_BOXES_G;
+use plan::scenario::PartKind;
+
 use crate::error::{invalid, VerifyError};
 use crate::input::PlannedGrasp;
 
@@ -30,9 +33,15 @@ pub enum HoldMotion {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ReplaySettings {
-    /// The replay starts this long before T1 (or at t = 0), so that a gripper sweeping in from
-    /// the side before closing starts meets the part in the simulation too (s). Default 2.
+    /// The replay starts at least this long before T1 (or at t = 0), so that a gripper
+    /// sweeping in from the side before closing starts meets the part in the simulation too
+    /// (s). Default 2.
     pub approach_lead_s: f64,
+    /// The replay starts earlier still, before the first instant at which the gripper comes
+    /// within reach of a part offset by up to this many sigma_r (see [`replay_start_s`]), so
+    /// that nothing the gripper does near the part goes unsimulated. Default 4 (a position
+    /// offset beyond 4 sigma_r has probability exp(-8) = 3e-4).
+    pub offset_sigmas: f64,
     /// Spacing of the FK samples handed to the simulator, which interpolates linearly between
     /// them (s). Default 0.002: the simulator's own test shows a 2 ms copy of its constant
     /// approach gives its labels.
@@ -44,6 +53,7 @@ impl Default for ReplaySettings {
     fn default() -> Self {
         Self {
             approach_lead_s: 2.0,
+            offset_sigmas: 4.0,
             step_s: 0.002,
             hold: HoldMotion::default(),
         }
@@ -58,6 +68,9 @@ impl ReplaySettings {
                 self.approach_lead_s,
                 "0 to 60 s",
             ));
+        }
+        if !(self.offset_sigmas.is_finite() && (0.0..=10.0).contains(&self.offset_sigmas)) {
+            return Err(invalid("offset_sigmas", self.offset_sigmas, "0 to 10"));
         }
         if !(self.step_s.is_finite() && (1e-4..=0.01).contains(&self.step_s)) {
             return Err(invalid("step_s", self.step_s, "0.0001 to 0.01 s"));
@@ -106,8 +119,54 @@ pub fn joint_positions_at(samples: &[TrajectorySample], t_s: f64) -> [f64; DOF] 
     })
 }
 
-/// The planned TCP poses in the nominal part frame from `approach_lead_s` before T1 to the end
-/// of the hold, and the closing profile from T1 and S_c.
+/// How far the TCP can be from the part frame's origin while the gripper still touches the
+/// part (m): the farthest corner of the simulator's pads and palm (fully open) from the TCP,
+/// plus the farthest corner of the part's bounding box from its origin, plus the position
+/// offset covered and one control-rate step of travel at 2 m/s (the samples are 10 ms apart).
+pub fn contact_reach_m(part: PartKind, offset_m: f64) -> f64 {
+    let farthest = |(c, h): ([f64; 3], [f64; 3])| {
+        (0..8)
+            .map(|corner| {
+                let p: [f64; 3] =
+                    std::array::from_fn(|k| c[k] + if corner >> k & 1 == 1 { h[k] } else { -h[k] });
+                (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt()
+            })
+            .fold(0.0, f64::max)
+    };
+    let gripper = GRIPPER_BOXES_G
+        .into_iter()
+        .map(farthest)
+        .fold(0.0, f64::max);
+    gripper + farthest(part.bounding_box_in_part_m()) + offset_m + SAMPLE_TRAVEL_M
+}
+
+/// The TCP's travel in one 100 Hz sample interval at the base's 2 m/s (m).
+const SAMPLE_TRAVEL_M: f64 = 0.02;
+
+/// Where the replay starts: `lead_from_s` (T1 - `approach_lead_s`), unless the gripper comes
+/// within `reach_m` of the part before it; then the sample before the first such instant (the
+/// first sample if the trajectory starts within reach). `tcp_distance_m[i]` is the TCP's distance
+/// to the part's origin at `sample_times_s[i]`. Why the first and not the last approach: a
+/// gripper that passes the part, leaves and comes back may knock it on the first pass.
+pub fn replay_start_s(
+    sample_times_s: &[f64],
+    tcp_distance_m: &[f64],
+    reach_m: f64,
+    lead_from_s: f64,
+) -> f64 {
+    let first_near = sample_times_s
+        .iter()
+        .zip(tcp_distance_m)
+        .take_while(|(&t, _)| t < lead_from_s)
+        .position(|(_, &d)| d <= reach_m);
+    match first_near {
+        None => lead_from_s,
+        Some(i) => sample_times_s[i.saturating_sub(1)],
+    }
+}
+
+/// The planned TCP poses in the nominal part frame from [`replay_start_s`] (at least
+/// `approach_lead_s` before T1) to the end of the hold, and the closing profile from T1 and S_c.
 pub fn build_replay(
     grasp: &PlannedGrasp,
     robot: &RobotModel,
@@ -116,7 +175,25 @@ pub fn build_replay(
 ) -> Result<Replay, VerifyError> {
     settings.validate()?;
     let hold_s = sim_params.lift_duration_s;
-    let from_s = (grasp.t1_s - settings.approach_lead_s).max(grasp.samples[0].t_s);
+    let part_inverse = grasp.scenario.part_pose_world().inverse();
+    let tcp_in_part =
+        |q: &[f64; DOF]| part_inverse * robot.tcp_pose(&JointVector::from_column_slice(q));
+    let lead_from_s = (grasp.t1_s - settings.approach_lead_s).max(grasp.samples[0].t_s);
+    let reach_m = contact_reach_m(
+        grasp.scenario.part.kind,
+        settings.offset_sigmas * grasp.scenario.uncertainty.sigma_r_m,
+    );
+    let early: Vec<_> = grasp
+        .samples
+        .iter()
+        .take_while(|s| s.t_s < lead_from_s)
+        .collect();
+    let times_s: Vec<f64> = early.iter().map(|s| s.t_s).collect();
+    let distances_m: Vec<f64> = early
+        .iter()
+        .map(|s| tcp_in_part(&s.position).translation.vector.norm())
+        .collect();
+    let from_s = replay_start_s(&times_s, &distances_m, reach_m, lead_from_s);
     let to_s = grasp.t2_s + hold_s;
     if from_s >= grasp.t2_s {
         return Err(invalid(
@@ -125,7 +202,6 @@ pub fn build_replay(
             "a grasp time after the first sample",
         ));
     }
-    let part_inverse = grasp.scenario.part_pose_world().inverse();
     let steps = ((to_s - from_s) / settings.step_s).ceil() as usize;
     let mut times_s = Vec::with_capacity(steps + 1);
     let mut poses = Vec::with_capacity(steps + 1);
@@ -134,8 +210,7 @@ pub fn build_replay(
         if times_s.last().is_some_and(|&l: &f64| t - grasp.t2_s <= l) {
             continue;
         }
-        let q = JointVector::from_column_slice(&joint_positions_at(&grasp.samples, t));
-        let mut tcp = part_inverse * robot.tcp_pose(&q);
+        let mut tcp = tcp_in_part(&joint_positions_at(&grasp.samples, t));
         if settings.hold == HoldMotion::PlannedWithLift && t > grasp.t2_s {
             tcp.translation.vector.z +=
                 sim_params.lift_speed_mps * (t - grasp.t2_s).min(sim_params.lift_duration_s);
@@ -185,6 +260,44 @@ mod tests {
             velocity,
             gripper_opening_m: 0.085,
         }
+    }
+
+    /// The reach is the farthest gripper corner (the palm's, (30, 50.5, -61) mm from the TCP)
+    /// plus the farthest part corner (P1: (20, 20, 80) mm from its origin), the offset and one
+    /// sample's travel.
+    #[test]
+    fn contact_reach_adds_the_farthest_corners_the_offset_and_a_sample() {
+        let palm = (0.030f64.powi(2) + 0.0505f64.powi(2) + 0.061f64.powi(2)).sqrt();
+        let p1 = (0.020f64.powi(2) + 0.020f64.powi(2) + 0.080f64.powi(2)).sqrt();
+        let reach = contact_reach_m(PartKind::P1, 0.028);
+        assert!(
+            (reach - (palm + p1 + 0.028 + 0.02)).abs() < 1e-12,
+            "{reach}"
+        );
+        assert!(contact_reach_m(PartKind::P2, 0.0) > contact_reach_m(PartKind::P1, 0.0));
+    }
+
+    /// The replay starts at T1 - lead unless the gripper is within reach earlier, and then
+    /// before its first approach, also when it left again.
+    #[test]
+    fn replay_starts_before_the_first_approach_within_reach() {
+        let times: Vec<f64> = (0..=500).map(|k| k as f64 * 0.01).collect();
+        let far = vec![1.0; times.len()];
+        assert_eq!(replay_start_s(&times, &far, 0.2, 3.0), 3.0);
+        let mut passes = far.clone();
+        for d in &mut passes[100..=150] {
+            *d = 0.15;
+        }
+        assert_eq!(replay_start_s(&times, &passes, 0.2, 3.0), times[99]);
+        assert_eq!(replay_start_s(&times, &passes, 0.1, 3.0), 3.0);
+        let mut from_start = far.clone();
+        from_start[0] = 0.05;
+        assert_eq!(replay_start_s(&times, &from_start, 0.2, 3.0), 0.0);
+        let mut late = far;
+        for d in &mut late[300..] {
+            *d = 0.05;
+        }
+        assert_eq!(replay_start_s(&times, &late, 0.2, 3.0), 3.0);
     }
 
     #[test]

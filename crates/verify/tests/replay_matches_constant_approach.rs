@@ -39,14 +39,21 @@ fn along(tau: f64, sg: f64, hold_advance_m: Option<f64>) -> (f64, f64) {
     }
 }
 
-/// The straight-drive plan for a scenario at (S_g, S_c).
-fn straight_drive(scenario: &Scenario, robot: &RobotModel, sg: f64, sc: f64) -> PlannedGrasp {
+/// A base position behind the grasp from which the arm reaches it, and that configuration (all
+/// nine DOFs); n_g and the horizontal direction to its left.
+struct Reach {
+    base_xy: [f64; 2],
+    q: [f64; 9],
+    n_g: Vector3<f64>,
+    left: Vector3<f64>,
+}
+
+fn reach(scenario: &Scenario, robot: &RobotModel) -> Reach {
     let grasp_pose = scenario.grasp_pose_world();
     let yaw = scenario.part.yaw_rad;
     let n_g = Vector3::new(yaw.cos(), yaw.sin(), 0.0);
     let left = Vector3::new(-yaw.sin(), yaw.cos(), 0.0);
     let target = grasp_pose.translation.vector;
-    // A base pose behind the grasp from which the arm reaches it.
     let (base_xy, arm) = [0.6, 0.5, 0.7, 0.4]
         .iter()
         .flat_map(|back| [0.0, 0.15, -0.15].map(|side| (*back, side)))
@@ -63,19 +70,32 @@ fn straight_drive(scenario: &Scenario, robot: &RobotModel, sg: f64, sc: f64) -> 
                 .map(|q| ([xy.x, xy.y], q))
         })
         .expect("a base pose from which the arm reaches the grasp");
-    let hold_advance_m = GraspStrategy::builtin(builtin_part(scenario.part.kind)).hold_advance_m;
-    let steps = (T_S * RATE_HZ).round() as usize;
-    let samples = (0..=steps)
+    Reach {
+        base_xy,
+        q: arm.as_slice().try_into().unwrap(),
+        n_g,
+        left,
+    }
+}
+
+/// Samples at 100 Hz over [0, `t_s`] of the arm frozen as in `q`, on a base at heading `yaw`
+/// whose position and velocity in the plane are `base(t)`.
+fn frozen_arm_samples(
+    q: [f64; 9],
+    yaw: f64,
+    t_s: f64,
+    base: impl Fn(f64) -> ([f64; 2], [f64; 2]),
+) -> Vec<TrajectorySample> {
+    let steps = (t_s * RATE_HZ).round() as usize;
+    (0..=steps)
         .map(|k| {
             let t = k as f64 / RATE_HZ;
-            let (s, v) = along(t - T2_S, sg, hold_advance_m);
-            let mut position: [f64; 9] = arm.as_slice().try_into().unwrap();
-            let mut velocity = [0.0; 9];
-            position[0] = base_xy[0] + n_g.x * s;
-            position[1] = base_xy[1] + n_g.y * s;
+            let (xy, v) = base(t);
+            let mut position = q;
+            position[..2].copy_from_slice(&xy);
             position[2] = yaw;
-            velocity[0] = n_g.x * v;
-            velocity[1] = n_g.y * v;
+            let mut velocity = [0.0; 9];
+            velocity[..2].copy_from_slice(&v);
             TrajectorySample {
                 t_s: t,
                 position,
@@ -83,7 +103,23 @@ fn straight_drive(scenario: &Scenario, robot: &RobotModel, sg: f64, sc: f64) -> 
                 gripper_opening_m: 0.085,
             }
         })
-        .collect();
+        .collect()
+}
+
+/// The straight-drive plan for a scenario at (S_g, S_c).
+fn straight_drive(scenario: &Scenario, robot: &RobotModel, sg: f64, sc: f64) -> PlannedGrasp {
+    let Reach {
+        base_xy, q, n_g, ..
+    } = reach(scenario, robot);
+    let yaw = scenario.part.yaw_rad;
+    let hold_advance_m = GraspStrategy::builtin(builtin_part(scenario.part.kind)).hold_advance_m;
+    let samples = frozen_arm_samples(q, yaw, T_S, |t| {
+        let (s, v) = along(t - T2_S, sg, hold_advance_m);
+        (
+            [base_xy[0] + n_g.x * s, base_xy[1] + n_g.y * s],
+            [n_g.x * v, n_g.y * v],
+        )
+    });
     let width = scenario.part.kind.width_at_grasp_m();
     PlannedGrasp {
         name: scenario.name.clone(),
@@ -215,4 +251,79 @@ fn the_planners_hold_follows_the_simulated_palm() {
             }
         }
     }
+}
+
+/// A gripper that sweeps sideways through the part 4.5 s before T1, leaves and then comes in
+/// straight is replayed from before the sweep (the gripper is within reach of the part there),
+/// and the sweep knocks the nominal part; the same plan from 2 s on, the approach alone,
+/// grasps it. Until session 21 the replay started at T1 - 2 s whatever came before.
+#[test]
+fn an_early_pass_through_the_part_is_replayed_and_knocks_it() {
+    let scenario = scenario("case1.toml");
+    let robot = RobotModel::builtin();
+    let Reach {
+        base_xy,
+        q,
+        n_g,
+        left,
+    } = reach(&scenario, &robot);
+    let (sg, sc) = (0.15, 0.1);
+    let t2_s = 6.0;
+    let start = -sg * (t2_s - 2.0);
+    // Along n_g and to the left of the grasp pose, and their rates: [0, 1] s across the
+    // grasp pose from 0.4 m left to 0.4 m right, [1, 2] s back out to `start` behind it,
+    // then straight in at S_g.
+    let path = |t: f64| -> ([f64; 2], [f64; 2]) {
+        if t < 1.0 {
+            ([0.0, 0.4 - 0.8 * t], [0.0, -0.8])
+        } else if t < 2.0 {
+            ([start * (t - 1.0), -0.4 * (2.0 - t)], [start, 0.4])
+        } else {
+            ([sg * (t - t2_s), 0.0], [sg, 0.0])
+        }
+    };
+    let base = |t: f64| {
+        let ([s, l], [ds, dl]) = path(t);
+        let xy = |a: f64, b: f64, c: [f64; 2]| {
+            [c[0] + n_g.x * a + left.x * b, c[1] + n_g.y * a + left.y * b]
+        };
+        (xy(s, l, base_xy), xy(ds, dl, [0.0, 0.0]))
+    };
+    let samples = frozen_arm_samples(q, scenario.part.yaw_rad, t2_s + 1.0, base);
+    let width = scenario.part.kind.width_at_grasp_m();
+    let t1_s = t2_s - (0.085 - width) / sc;
+    let grasp = |samples: Vec<TrajectorySample>| PlannedGrasp {
+        name: scenario.name.clone(),
+        scenario: scenario.clone(),
+        samples,
+        t1_s,
+        t2_s,
+        sg_mps: sg,
+        sc_mps: sc,
+        rho: 0.5,
+    };
+    let params = SimParams::default();
+    let simulator = GraspSimulator::builtin(builtin_part(scenario.part.kind), params).unwrap();
+    let label = |grasp: &PlannedGrasp| {
+        let replay = build_replay(grasp, &robot, &ReplaySettings::default(), &params).unwrap();
+        let outcome = simulator
+            .rollout_motion(
+                &replay.motion,
+                &replay.closing,
+                PartOffset::new(0.0, 0.0, 0.0),
+            )
+            .unwrap()
+            .outcome;
+        (replay.from_s, outcome)
+    };
+    let (from_s, outcome) = label(&grasp(samples.clone()));
+    assert!(
+        from_s < 0.5,
+        "the replay starts at {from_s} s, after the sweep began"
+    );
+    assert_eq!(outcome, OutcomeKind::Knocked);
+    let approach_only: Vec<_> = samples.into_iter().filter(|s| s.t_s >= 2.0).collect();
+    let (from_s, outcome) = label(&grasp(approach_only));
+    assert!((from_s - (t1_s - 2.0)).abs() < 1e-9, "{from_s}");
+    assert_eq!(outcome, OutcomeKind::Success);
 }
