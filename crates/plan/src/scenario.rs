@@ -628,9 +628,9 @@ impl Scenario {
 
     /// How Ipopt solves its L-BFGS augmented system: `solver.ipopt_limited_memory_aug_solver`,
     /// else the extended system with the flat parametrisation and Sherman-Morrison with the
-    /// paper's. On the six flat cases the extended system took a third less time per
-    /// iteration (no low-rank back-solves), and the planner 1.8 x less time over the six with
-    /// every plan within 0.01 s of its T and verified; on the paper's polynomials it lengthened
+    /// paper's. On the six flat cases the extended system took about a third less time per
+    /// Ipopt iteration (no low-rank back-solves), and the planner 1.62 x less time over the six
+    /// with every plan within 0.03 s of its T and verified; on the paper's polynomials it lengthened
     /// T on cases 1 and 2 and left case 3 without a plan (crate README, "Planning time",
     /// session 21).
     pub fn ipopt_limited_memory_aug_solver(&self) -> LowRankSolve {

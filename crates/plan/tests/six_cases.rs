@@ -4,7 +4,7 @@
 //! independent check on all six cases"). The flat base is non-holonomic to rounding on that
 //! grid, and no plan is faster than the base's shortest route through the grasping area.
 //!
-//! Twelve full plans (about 2-4 CPU-minutes in the test profile), two at a time.
+//! Twelve full plans (about 5 CPU-minutes in the test profile), two at a time.
 
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
