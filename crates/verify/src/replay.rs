@@ -122,7 +122,7 @@ pub fn joint_positions_at(samples: &[TrajectorySample], t_s: f64) -> [f64; DOF] 
 /// How far the TCP can be from the part frame's origin while the gripper still touches the
 /// part (m): the farthest corner of the simulator's pads and palm (fully open) from the TCP,
 /// plus the farthest corner of the part's bounding box from its origin, plus the position
-/// offset covered and one control-rate step of travel at 2 m/s (the samples are 10 ms apart).
+/// offset covered.
 pub fn contact_reach_m(part: PartKind, offset_m: f64) -> f64 {
     let farthest = |(c, h): ([f64; 3], [f64; 3])| {
         (0..8)
@@ -137,11 +137,8 @@ pub fn contact_reach_m(part: PartKind, offset_m: f64) -> f64 {
         .into_iter()
         .map(farthest)
         .fold(0.0, f64::max);
-    gripper + farthest(part.bounding_box_in_part_m()) + offset_m + SAMPLE_TRAVEL_M
+    gripper + farthest(part.bounding_box_in_part_m()) + offset_m
 }
-
-/// The TCP's travel in one 100 Hz sample interval at the base's 2 m/s (m).
-const SAMPLE_TRAVEL_M: f64 = 0.02;
 
 /// Where the replay starts: `lead_from_s` (T1 - `approach_lead_s`), unless the gripper comes
 /// within `reach_m` of the part before it; then the sample before the first such instant (the
@@ -189,11 +186,18 @@ pub fn build_replay(
         .take_while(|s| s.t_s < lead_from_s)
         .collect();
     let times_s: Vec<f64> = early.iter().map(|s| s.t_s).collect();
-    let distances_m: Vec<f64> = early
+    let tcp_m: Vec<_> = early
         .iter()
-        .map(|s| tcp_in_part(&s.position).translation.vector.norm())
+        .map(|s| tcp_in_part(&s.position).translation.vector)
         .collect();
-    let from_s = replay_start_s(&times_s, &distances_m, reach_m, lead_from_s);
+    let distances_m: Vec<f64> = tcp_m.iter().map(|p| p.norm()).collect();
+    // Between two samples the TCP comes no closer than the nearer of them minus the travel
+    // between them: the largest such travel widens the reach.
+    let travel_m = tcp_m
+        .windows(2)
+        .map(|w| (w[1] - w[0]).norm())
+        .fold(0.0, f64::max);
+    let from_s = replay_start_s(&times_s, &distances_m, reach_m + travel_m, lead_from_s);
     let to_s = grasp.t2_s + hold_s;
     if from_s >= grasp.t2_s {
         return Err(invalid(
@@ -263,17 +267,13 @@ mod tests {
     }
 
     /// The reach is the farthest gripper corner (the palm's, (30, 50.5, -61) mm from the TCP)
-    /// plus the farthest part corner (P1: (20, 20, 80) mm from its origin), the offset and one
-    /// sample's travel.
+    /// plus the farthest part corner (P1: (20, 20, 80) mm from its origin) and the offset.
     #[test]
-    fn contact_reach_adds_the_farthest_corners_the_offset_and_a_sample() {
+    fn contact_reach_adds_the_farthest_corners_and_the_offset() {
         let palm = (0.030f64.powi(2) + 0.0505f64.powi(2) + 0.061f64.powi(2)).sqrt();
         let p1 = (0.020f64.powi(2) + 0.020f64.powi(2) + 0.080f64.powi(2)).sqrt();
         let reach = contact_reach_m(PartKind::P1, 0.028);
-        assert!(
-            (reach - (palm + p1 + 0.028 + 0.02)).abs() < 1e-12,
-            "{reach}"
-        );
+        assert!((reach - (palm + p1 + 0.028)).abs() < 1e-12, "{reach}");
         assert!(contact_reach_m(PartKind::P2, 0.0) > contact_reach_m(PartKind::P1, 0.0));
     }
 
