@@ -12,6 +12,7 @@ use plan::kinematics::Kinematics;
 use plan::output::{
     write_atomically, PlanSummary, SampledTrajectory, TrajectoryFile, TRAJECTORY_FILE_VERSION,
 };
+use plan::planner::StageRecord;
 use plan::probability::SuccessProbability;
 use plan::{PlanError, PlanOutcome, PlanningProblem, Scenario};
 
@@ -205,22 +206,53 @@ pub fn best_run(runs: &[PlanOutcome]) -> Result<PlanOutcome> {
 }
 
 /// Why a plan failed, in a few words: the first stage that did not converge, or the groups the
-/// independent check failed.
+/// independent check failed; and when sequences failed before the last one
+/// (`retried_stages`), how each of them ended, in order.
 pub fn failure_reason(summary: &PlanSummary) -> String {
-    if let Some(stage) = summary.stages.iter().find(|s| !s.converged) {
+    let last = sequence_failure(&summary.stages, &summary.failed_groups);
+    let earlier: Vec<String> = sequences(&summary.retried_stages)
+        .into_iter()
+        .map(|stages| sequence_failure(stages, &[]))
+        .collect();
+    if earlier.is_empty() {
+        last
+    } else {
+        format!("{last} (before it: {})", earlier.join("; "))
+    }
+}
+
+/// How one sequence ended. `failed_groups` is known for the last sequence only (the summary's
+/// check is the last one's).
+fn sequence_failure(stages: &[StageRecord], failed_groups: &[String]) -> String {
+    if let Some(stage) = stages.iter().find(|s| !s.converged) {
         let status = stage
             .attempts
             .last()
             .map_or("no attempt".to_string(), |a| format!("{:?}", a.status));
         return format!("stage {} ({}) failed: {status}", stage.stage, stage.name);
     }
-    if !summary.failed_groups.is_empty() {
-        return format!(
-            "independent check failed for {}",
-            summary.failed_groups.join(", ")
-        );
+    if !failed_groups.is_empty() {
+        return format!("independent check failed for {}", failed_groups.join(", "));
     }
-    "no plan".to_string()
+    if stages.is_empty() {
+        "no plan".to_string()
+    } else {
+        "every stage converged, the independent check failed".to_string()
+    }
+}
+
+/// The records of consecutive sequences, split where the stage number stops rising (each
+/// sequence starts again at stage 1).
+fn sequences(stages: &[StageRecord]) -> Vec<&[StageRecord]> {
+    let mut out = Vec::new();
+    let mut start = 0;
+    for k in 1..=stages.len() {
+        if k == stages.len() || stages[k].stage <= stages[k - 1].stage {
+            out.push(&stages[start..k]);
+            start = k;
+        }
+    }
+    out
 }
 
 /// Writes the trajectory file and its CSV (same stem) atomically.
@@ -263,4 +295,59 @@ pub fn binary_fingerprint() -> &'static str {
                 format!("unreadable binary: {e}, {:?}", std::time::SystemTime::now())
             })
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A stage record as a summary file holds it: `stage`, whether it converged and the status
+    /// of its last attempt.
+    fn record(stage: usize, converged: bool, status: &str) -> StageRecord {
+        serde_json::from_value(serde_json::json!({
+            "stage": stage,
+            "name": format!("S{stage}"),
+            "groups": [],
+            "converged": converged,
+            "attempts": [{"backend": "ipopt", "status": status, "iterations": 500,
+                          "solve_time_s": 1.0, "T_s": 10.0, "max_violation": 0.1}],
+            "group_violations": [],
+            "solve_time_s": 1.0,
+        }))
+        .unwrap()
+    }
+
+    #[test]
+    fn the_reason_names_every_failed_sequence_in_order() {
+        let converged = |n| (1..=n).map(|k| record(k, true, "converged"));
+        // First sequence: stage 5 at Ipopt's limit; second: all five converged (its check
+        // failed); last: stage 3 at its limit.
+        let mut retried: Vec<_> = converged(4).collect();
+        retried.push(record(5, false, "iteration_limit"));
+        retried.extend(converged(5));
+        let mut last: Vec<_> = converged(2).collect();
+        last.push(record(3, false, "iteration_limit"));
+        assert_eq!(sequences(&retried).len(), 2);
+        assert_eq!(
+            sequence_failure(&last, &[]),
+            "stage 3 (S3) failed: IterationLimit"
+        );
+        let earlier: Vec<_> = sequences(&retried)
+            .into_iter()
+            .map(|s| sequence_failure(s, &[]))
+            .collect();
+        assert_eq!(
+            earlier,
+            [
+                "stage 5 (S5) failed: IterationLimit",
+                "every stage converged, the independent check failed"
+            ]
+        );
+        let checked: Vec<_> = converged(5).collect();
+        assert_eq!(
+            sequence_failure(&checked, &["collision".to_string()]),
+            "independent check failed for collision"
+        );
+        assert!(sequences(&[]).is_empty());
+    }
 }

@@ -126,17 +126,7 @@ pub fn run(args: PlanArgs) -> Result<()> {
         }
     }
     if !outcome.succeeded {
-        bail!(
-            "no plan: {}",
-            if summary.failed_groups.is_empty() {
-                "a stage did not converge".to_string()
-            } else {
-                format!(
-                    "independent check failed for {}",
-                    summary.failed_groups.join(", ")
-                )
-            }
-        );
+        bail!("no plan: {}", crate::pipeline::failure_reason(&summary));
     }
     Ok(())
 }
