@@ -15,8 +15,9 @@
 //! Why the nominal box and not one widened by the pose uncertainty: over 346 saved plans of
 //! sessions 17-20 (each with its verification), the nominal box fails three, all at raised
 //! degrees: that one, and two (session 18, base at degree 7) whose pads cut 24 and 9 mm into
-//! the part 2.8 and 4.7 s before T1, before the window `movegrasp verify` replays (from
-//! T1 - 2 s), so their verifications (0.991, 0.992) never saw it. Widened by 2 sigma_r, it also
+//! the part 2.8 and 4.7 s before T1, before the window `movegrasp verify` then replayed (from
+//! T1 - 2 s), so their verifications (0.991, 0.992) never saw it (since session 21 the replay
+//! starts before such passes and they verify 0.000). Widened by 2 sigma_r, it also
 //! failed three plans whose pads passed 4-13 mm from the nominal box and which verified 0.992
 //! to 0.995.
 

@@ -180,16 +180,12 @@ pub fn build_replay(
         grasp.scenario.part.kind,
         settings.offset_sigmas * grasp.scenario.uncertainty.sigma_r_m,
     );
-    let early: Vec<_> = grasp
+    let (times_s, tcp_m): (Vec<f64>, Vec<_>) = grasp
         .samples
         .iter()
         .take_while(|s| s.t_s < lead_from_s)
-        .collect();
-    let times_s: Vec<f64> = early.iter().map(|s| s.t_s).collect();
-    let tcp_m: Vec<_> = early
-        .iter()
-        .map(|s| tcp_in_part(&s.position).translation.vector)
-        .collect();
+        .map(|s| (s.t_s, tcp_in_part(&s.position).translation.vector))
+        .unzip();
     let distances_m: Vec<f64> = tcp_m.iter().map(|p| p.norm()).collect();
     // Between two samples the TCP comes no closer than the nearer of them minus the travel
     // between them: the largest such travel widens the reach.
