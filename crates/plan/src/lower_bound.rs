@@ -65,12 +65,15 @@ impl BaseMotion {
     }
 }
 
-/// The bound for a planning problem: its grasping area, start, goal disk and the base's speed
-/// and acceleration limits.
+/// The bound for a planning problem, computed when the problem was built.
 pub fn for_problem(problem: &crate::PlanningProblem) -> RouteBound {
-    let sc = &problem.scenario;
+    problem.route_bound
+}
+
+/// The bound for a scenario's start, goal disk and base limits through its grasping area.
+pub fn for_scenario(sc: &crate::Scenario, area: &GraspingArea) -> RouteBound {
     shortest_route(
-        &problem.grasp_area,
+        area,
         sc.start.base_xy_m,
         sc.goal.base_xy_m,
         sc.goal.position_tolerance_m,
@@ -106,7 +109,10 @@ pub fn shortest_route(
     let dyaw = std::f64::consts::TAU / yaws as f64;
     // Largest distance of any point of the sector (and heading) from its nearest grid point.
     let cell = 0.5 * (dr * dr + (r_out * da).powi(2)).sqrt() + 0.5 * offset * dyaw;
-    let dist = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).hypot(a[1] - b[1]);
+    // Every problem computes this bound when it is built (7.2M route lengths): the headings'
+    // sines and cosines come from a table and the distances from a plain square root.
+    let dist = |a: [f64; 2], b: [f64; 2]| ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt();
+    let headings: Vec<(f64, f64)> = (0..yaws).map(|k| (dyaw * k as f64).sin_cos()).collect();
     let mut best = (f64::INFINITY, [0.0; 3]);
     for i in 0..=RADIAL {
         let r = r_in + dr * i as f64;
@@ -116,9 +122,8 @@ pub fn shortest_route(
                 area.center_m[0] + r * bearing.cos(),
                 area.center_m[1] + r * bearing.sin(),
             ];
-            for k in 0..yaws {
+            for (k, &(s, c)) in headings.iter().enumerate() {
                 let yaw = dyaw * k as f64;
-                let (s, c) = yaw.sin_cos();
                 let b = [m[0] - (c * ox - s * oy), m[1] - (s * ox + c * oy)];
                 let length = dist(start_xy_m, b) + (dist(b, goal_xy_m) - goal_tolerance_m).max(0.0);
                 if length < best.0 {

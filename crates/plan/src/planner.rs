@@ -33,7 +33,8 @@ use crate::free_segments::{refine_free_segments, SegmentRecord};
 use crate::groups::*;
 use crate::kinematics::Kinematics;
 use crate::nlp::{
-    IpoptSolver, NlpProblem, NlpSolver, SlsqpSolver, SolveStatus, SolverSettings, StallRule,
+    InfeasibleStallRule, IpoptSolver, NlpProblem, NlpSolver, SlsqpSolver, SolveStatus,
+    SolverSettings, StallRule,
 };
 use crate::output::{base_motion_metrics, PlanMetrics};
 use crate::parametrisation::{
@@ -290,6 +291,8 @@ pub struct PlanningProblem {
     pub kinematics: Kinematics,
     pub probability: Arc<dyn SuccessProbability>,
     pub grasp_area: Arc<robot::GraspingArea>,
+    /// The least T of any trajectory (`lower_bound`): every plan's T is compared with it.
+    pub route_bound: crate::lower_bound::RouteBound,
     pub groups: GroupCatalogue,
     pub bounds: VariableBounds,
     pub start: [f64; DOF],
@@ -485,6 +488,14 @@ impl PlanningProblem {
             }
             Err(e) => return Err(PlanError::Robot(e.to_string())),
         };
+        // A T bound below the least time of any route is infeasible whatever the solver does.
+        let route = crate::lower_bound::for_scenario(&scenario, &grasp_area);
+        if route.duration_s > limits.max_duration_s {
+            return Err(PlanError::Infeasible(format!(
+                "limits.max_duration_s = {} s is below the least time the base needs to pass through the grasping area and reach the goal: {:.3} s for the shortest route of {:.3} m at base_speed_mps = {}",
+                limits.max_duration_s, route.duration_s, route.length_m, limits.base_speed_mps
+            )));
+        }
         let closing = scenario.closing_distance_m();
         let g = &scenario.goal;
         // The grasp twist rows of [T1, T2]; the hold after T2 imposes the same rows with the
@@ -668,6 +679,7 @@ impl PlanningProblem {
             kinematics,
             probability,
             grasp_area,
+            route_bound: route,
             groups,
             bounds,
             start,
@@ -718,6 +730,12 @@ impl PlanningProblem {
             max_time_s: s.max_time_per_stage_s,
             stall: (s.stall_iterations > 0).then_some(StallRule {
                 iterations: s.stall_iterations,
+            }),
+            // Above the polish threshold: what the rule cuts short would have gone to the
+            // fallback from the stage's seed anyway.
+            infeasible_stall: (s.infeasible_stall_iterations > 0).then_some(InfeasibleStallRule {
+                iterations: s.infeasible_stall_iterations,
+                above_violation: NEAR_FEASIBLE,
             }),
             max_evaluations: None,
             low_rank_solve: self.scenario.ipopt_limited_memory_aug_solver(),

@@ -377,6 +377,14 @@ pub struct SolverSpec {
     /// run to `max_iterations`). Ipopt with L-BFGS often wanders near the optimum until its
     /// limit (crate README, "Planning time").
     pub stall_iterations: usize,
+    /// Ipopt iterations in which a solve whose iterates have never come within the polish
+    /// threshold (violation 1e-3) does not halve its violation, after which it ends as
+    /// `no_feasible_progress` and the fallback starts SLSQP from the stage's seed, as it would
+    /// after the iteration limit (0: off). Ipopt sometimes runs T to its bound and then spends
+    /// its budget with the violation at 1-10. 150: the solves of the twelve shipped runs that
+    /// reached the feasible region spent at most 126 iterations without halving it before
+    /// they did (crate README, "Planning time", session 22).
+    pub infeasible_stall_iterations: usize,
     /// Stages (1-5) whose first solve is SLSQP's whatever `backend` says (`backend` is then the
     /// fallback). Absent: the parametrisation's default, [`Scenario::slsqp_first_stages`].
     pub slsqp_first_stages: Option<Vec<usize>>,
@@ -397,6 +405,7 @@ impl Default for SolverSpec {
             constraint_tolerance: 1e-6,
             max_time_per_stage_s: 600.0,
             stall_iterations: 50,
+            infeasible_stall_iterations: 150,
             slsqp_first_stages: None,
             ipopt_limited_memory_aug_solver: None,
             seed: 0,
@@ -978,6 +987,13 @@ impl Scenario {
             return Err(invalid(
                 "solver.stall_iterations",
                 s.stall_iterations,
+                "0..=100000 (0: off)",
+            ));
+        }
+        if s.infeasible_stall_iterations > 100_000 {
+            return Err(invalid(
+                "solver.infeasible_stall_iterations",
+                s.infeasible_stall_iterations,
                 "0..=100000 (0: off)",
             ));
         }

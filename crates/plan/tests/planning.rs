@@ -6,6 +6,7 @@ use std::sync::Arc;
 
 use plan::check::check_trajectory;
 use plan::kinematics::Kinematics;
+use plan::nlp::SolveStatus;
 use plan::probability::{HoldSpeed, LogisticStandIn, SuccessProbability, TrustedRanges};
 use plan::scenario::ArmCollisionScope;
 use plan::trajectory::JointTrajectory;
@@ -86,6 +87,13 @@ fn every_case_file_parses_and_bad_fields_are_named() {
     bad.discretisation.grasp_samples = Some(2);
     assert!(
         matches!(bad.validate(), Err(PlanError::InvalidField { field, value, .. }) if field == "discretisation.grasp_samples" && value == "2")
+    );
+    // The infeasible stall rule: 150 iterations unless the scenario says otherwise (0: off).
+    assert_eq!(case(1).solver.infeasible_stall_iterations, 150);
+    let mut bad = case(1);
+    bad.solver.infeasible_stall_iterations = 100_001;
+    assert!(
+        matches!(bad.validate(), Err(PlanError::InvalidField { field, value, .. }) if field == "solver.infeasible_stall_iterations" && value == "100001")
     );
     for (stages, value) in [(vec![4, 6], "6"), (vec![0], "0")] {
         let mut bad = case(1);
@@ -307,6 +315,31 @@ fn a_part_out_of_reach_is_infeasible() {
         Err(PlanError::Infeasible(reason)) => assert!(reason.contains("out of reach"), "{reason}"),
         other => panic!("expected out of reach, got {other:?}"),
     }
+}
+
+/// A bound on T below the least time of the shortest route through the grasping area is
+/// refused before any solve, naming the field and the route's time; one just above it is
+/// accepted (the bound is a lower bound, not a plan).
+#[test]
+fn a_duration_limit_below_the_route_bound_is_infeasible() {
+    let bound = plan::lower_bound::for_problem(&problem(case(2)).unwrap()).duration_s;
+    assert!(bound > 4.0 && bound < 5.0, "{bound}");
+    let mut s = case(2);
+    s.limits.max_duration_s = 0.99 * bound;
+    match problem(s) {
+        Err(PlanError::Infeasible(reason)) => {
+            assert!(
+                reason.contains("limits.max_duration_s")
+                    && reason.contains(&format!("{bound:.3} s")),
+                "{reason}"
+            )
+        }
+        Err(e) => panic!("expected infeasible, got {e}"),
+        Ok(_) => panic!("expected infeasible, got a problem"),
+    }
+    let mut s = case(2);
+    s.limits.max_duration_s = 1.01 * bound;
+    assert!(problem(s).is_ok());
 }
 
 /// Stages 1-4 of case 1 in the paper's order: each converges, each result satisfies that
@@ -899,4 +932,54 @@ fn flat_stages_keep_the_base_clear_of_the_table_from_stage_one() {
         .filter(|r| r.kind != "self" && r.pair.starts_with("base_link"))
         .collect();
     assert!(base_runs.is_empty(), "{base_runs:?}");
+}
+
+/// A stage 1 that cannot be met in practice: paper case 2 with T at most 5 s, just above the
+/// route's lower bound (4.6-4.8 s). Ipopt drives T to that bound and stays far from
+/// feasible from every seed. With the rule each Ipopt solve stops well before its iteration
+/// limit; the fallback then starts SLSQP from the stage's seed as it does after the limit, so
+/// every SLSQP attempt and the stage's end point are the same to the last bit.
+#[test]
+fn the_infeasible_stall_rule_cuts_hopeless_ipopt_solves_and_changes_nothing_else() {
+    let stage_one = |iterations: usize| {
+        let mut s = case(2);
+        s.limits.max_duration_s = 5.0;
+        s.solver.infeasible_stall_iterations = iterations;
+        let outcome = problem(s)
+            .unwrap()
+            .solve_sequential_until(Stage::BasePath)
+            .unwrap();
+        outcome.stages[0].clone()
+    };
+    let with_rule = stage_one(150);
+    let without = stage_one(0);
+    assert!(!with_rule.converged && !without.converged);
+    let limit = case(2).solver.max_iterations;
+    assert_eq!(with_rule.attempts.len(), without.attempts.len());
+    let mut cut = 0;
+    for (a, b) in with_rule.attempts.iter().zip(&without.attempts) {
+        assert_eq!(a.backend, b.backend);
+        if a.backend == "ipopt" {
+            assert_eq!(b.status, SolveStatus::IterationLimit);
+            assert_eq!(b.iterations, limit);
+            assert!(b.max_violation > 1e-3, "{}", b.max_violation);
+            assert_eq!(a.status, SolveStatus::NoFeasibleProgress);
+            assert!(
+                a.iterations >= 150 && a.iterations < limit,
+                "{}",
+                a.iterations
+            );
+            cut += 1;
+        } else {
+            assert_eq!((&a.status, a.iterations), (&b.status, b.iterations));
+            assert_eq!(a.duration_s, b.duration_s);
+            assert_eq!(a.max_violation, b.max_violation);
+        }
+    }
+    assert!(cut >= 1);
+    let (a, b) = (
+        with_rule.trajectory.as_ref().unwrap(),
+        without.trajectory.as_ref().unwrap(),
+    );
+    assert_eq!(a.coefficients, b.coefficients);
 }

@@ -10,7 +10,8 @@ use ipopt::{BasicProblem, ConstrainedProblem, Index, Ipopt, Number, SolveStatus 
 
 use super::focus::{Focus, FOCUS_MARGIN};
 use super::{
-    finish, Bounds, NlpProblem, NlpSolution, NlpSolver, SolveStatus, SolverSettings, StallWatch,
+    finish, Bounds, InfeasibleStallWatch, NlpProblem, NlpSolution, NlpSolver, SolveStatus,
+    SolverSettings, StallWatch,
 };
 
 #[derive(Debug, Clone, Copy, Default)]
@@ -50,6 +51,9 @@ struct Adapter<'a> {
     iteration_offset: usize,
     iterations: Cell<usize>,
     stall: Cell<Option<StallWatch>>,
+    infeasible_stall: Cell<Option<InfeasibleStallWatch>>,
+    /// The callback stopped the run for the infeasible stall rule (not the feasible one).
+    stopped_infeasible: Cell<bool>,
     /// The point of the last Jacobian evaluation: Ipopt evaluates the Jacobian only at accepted
     /// iterates (its optimality test needs it before the intermediate callback), so in the
     /// callback this is the current iterate.
@@ -213,6 +217,7 @@ impl NlpSolver for IpoptSolver {
         let mut stall = settings
             .stall
             .map(|rule| StallWatch::new(rule, settings.constraint_tolerance));
+        let mut infeasible_stall = settings.infeasible_stall.map(InfeasibleStallWatch::new);
         let mut best_feasible = None;
         let mut refocus = 0;
         loop {
@@ -228,6 +233,7 @@ impl NlpSolver for IpoptSolver {
                 focus,
                 iteration_offset: iterations,
                 stall,
+                infeasible_stall,
                 best_feasible: best_feasible.take(),
                 budget,
             };
@@ -247,6 +253,7 @@ impl NlpSolver for IpoptSolver {
             };
             iterations += run.iterations;
             stall = run.stall;
+            infeasible_stall = run.infeasible_stall;
             best_feasible = run.best_feasible;
             let claimed = if run.left_focus {
                 let out_of_time = started.elapsed().as_secs_f64() >= settings.max_time_s;
@@ -300,6 +307,7 @@ struct RunStart<'a> {
     /// Iterations of the solve's earlier runs.
     iteration_offset: usize,
     stall: Option<StallWatch>,
+    infeasible_stall: Option<InfeasibleStallWatch>,
     best_feasible: Option<BestIterate>,
     budget: Budget,
 }
@@ -309,6 +317,7 @@ struct Run {
     status: SolveStatus,
     iterations: usize,
     stall: Option<StallWatch>,
+    infeasible_stall: Option<InfeasibleStallWatch>,
     best_feasible: Option<BestIterate>,
     /// Ended (or would have been wrong to trust) because the iterate left the focus.
     left_focus: bool,
@@ -326,6 +335,7 @@ fn run_once(
         focus,
         iteration_offset,
         stall,
+        infeasible_stall,
         best_feasible,
         budget,
     } = start;
@@ -348,6 +358,8 @@ fn run_once(
         iteration_offset,
         iterations: Cell::new(0),
         stall: Cell::new(stall),
+        infeasible_stall: Cell::new(infeasible_stall),
+        stopped_infeasible: Cell::new(false),
         last_jacobian_x: RefCell::new(vec![f64::NAN; problem.num_variables()]),
         last_constraints: RefCell::new((
             vec![f64::NAN; problem.num_variables()],
@@ -392,18 +404,27 @@ fn run_once(
     ipopt.set_intermediate_callback(Some(|p: &mut Adapter, data| {
         let iteration = p.iteration_offset + data.iter_count.max(0) as usize;
         p.iterations.set(data.iter_count.max(0) as usize);
+        if p.left_focus.get() {
+            return false;
+        }
+        let violation = p.record_if_feasible();
         tracing::trace!(
             iteration,
             objective = data.obj_value,
+            violation,
             inf_pr = data.inf_pr,
             inf_du = data.inf_du,
             mu = data.mu,
             "ipopt iterate"
         );
-        if p.left_focus.get() {
-            return false;
+        if let Some(mut watch) = p.infeasible_stall.get() {
+            let stalled = watch.stalled(iteration, violation);
+            p.infeasible_stall.set(Some(watch));
+            if stalled {
+                p.stopped_infeasible.set(true);
+                return false;
+            }
         }
-        let violation = p.record_if_feasible();
         let Some(mut watch) = p.stall.get() else {
             return true;
         };
@@ -417,7 +438,10 @@ fn run_once(
     let status = match result.status {
         Ips::SolveSucceeded | Ips::SolvedToAcceptableLevel => SolveStatus::Converged,
         Ips::MaximumIterationsExceeded => SolveStatus::IterationLimit,
-        // The adapter stops a solve for the stall rule or for leaving the focus (below).
+        // The adapter stops a solve for a stall rule or for leaving the focus (below).
+        Ips::UserRequestedStop if adapter.stopped_infeasible.get() => {
+            SolveStatus::NoFeasibleProgress
+        }
         Ips::UserRequestedStop => SolveStatus::Stalled,
         Ips::MaximumCpuTimeExceeded => SolveStatus::TimeLimit,
         Ips::InfeasibleProblemDetected => SolveStatus::Infeasible,
@@ -429,6 +453,7 @@ fn run_once(
         status,
         iterations: adapter.iterations.get(),
         stall: adapter.stall.get(),
+        infeasible_stall: adapter.infeasible_stall.get(),
         best_feasible,
         left_focus: adapter.left_focus.get(),
     };

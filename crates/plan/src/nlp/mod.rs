@@ -47,6 +47,10 @@ pub struct SolverSettings {
     /// once its feasible iterates have not lowered the objective for this many iterations
     /// (`None`: run to the iteration limit).
     pub stall: Option<StallRule>,
+    /// Ipopt only: end the solve as [`SolveStatus::NoFeasibleProgress`] once its iterates,
+    /// never near the feasible region, have stopped approaching it (`None`: run on).
+    #[serde(default)]
+    pub infeasible_stall: Option<InfeasibleStallRule>,
     /// SLSQP only: the function evaluations it may use (`None`: 3 x `max_iterations`, as it
     /// needs several per iteration).
     #[serde(default)]
@@ -88,6 +92,7 @@ impl Default for SolverSettings {
             objective_tolerance: 1e-8,
             max_time_s: 30.0,
             stall: None,
+            infeasible_stall: None,
             max_evaluations: None,
             low_rank_solve: LowRankSolve::ShermanMorrison,
         }
@@ -153,6 +158,75 @@ impl StallWatch {
     }
 }
 
+/// When an interior-point solve has stopped approaching the feasible region. Ipopt with the
+/// L-BFGS Hessian sometimes drives T to its upper bound within ~30 iterations and then spends
+/// the rest of its budget with the violation between 1 and 10 (the paper parametrisation's
+/// stage 1 on four of the six cases: 500 iterations, 4-8 s, before SLSQP solves the stage from
+/// its seed in under a second). Such a solve usually ends where it ends anyway, at a point too
+/// far from feasible for the caller to use, and stopping it early changes nothing but the
+/// time; the exception measured is a solve that came near only in its last iterations (paper
+/// case 6's stage 5: within 4e-4 at its 490th; plan crate README, "Planning time", session
+/// 22).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+pub struct InfeasibleStallRule {
+    /// Iterations in which the measured violation does not fall below half of its level, the
+    /// lowest violation at which it last did.
+    pub iterations: usize,
+    /// The rule holds only while every iterate's violation has stayed above this: a solve that
+    /// has come this near may end usefully (the caller polishes such a point), so it runs on.
+    pub above_violation: f64,
+}
+
+impl InfeasibleStallRule {
+    /// What counts as approaching: the violation halves. Solves that do reach the feasible
+    /// region may first creep for a while (flat stage 3: 2.49 -> 2.46 over ~70 iterations,
+    /// then feasible in ~50); a finer factor does not tell them apart better (measured with
+    /// 0.7, 0.9 and 0.99: the longest creep is ~105 iterations in every measure).
+    const PROGRESS_FACTOR: f64 = 0.5;
+}
+
+/// The progress record a solve keeps for its [`InfeasibleStallRule`].
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct InfeasibleStallWatch {
+    rule: InfeasibleStallRule,
+    level: f64,
+    level_iteration: Option<usize>,
+    came_near: bool,
+}
+
+impl InfeasibleStallWatch {
+    pub(crate) fn new(rule: InfeasibleStallRule) -> Self {
+        Self {
+            rule,
+            level: f64::INFINITY,
+            level_iteration: None,
+            came_near: false,
+        }
+    }
+
+    /// Records one accepted iterate's measured violation; true when the solve should stop.
+    pub(crate) fn stalled(&mut self, iteration: usize, violation: f64) -> bool {
+        if violation <= self.rule.above_violation {
+            self.came_near = true;
+        }
+        if self.came_near {
+            return false;
+        }
+        // A NaN violation is neither near nor progress.
+        if self.level_iteration.is_none()
+            || violation < InfeasibleStallRule::PROGRESS_FACTOR * self.level
+        {
+            if violation.is_finite() {
+                self.level = violation;
+                self.level_iteration = Some(iteration);
+            }
+            return false;
+        }
+        self.level_iteration
+            .is_some_and(|l| iteration >= l + self.rule.iterations)
+    }
+}
+
 /// How a solve ended. Only `Converged` is a solution.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -165,6 +239,8 @@ pub enum SolveStatus {
     IterationLimit,
     /// Stopped by its [`StallRule`]: feasible iterates, no progress in the objective.
     Stalled,
+    /// Stopped by its [`InfeasibleStallRule`]: never near feasible, no longer approaching it.
+    NoFeasibleProgress,
     TimeLimit,
     /// The backend declared the problem locally infeasible.
     Infeasible,
@@ -574,6 +650,103 @@ mod tests {
             assert!(sol.converged(), "{:?}", sol.status);
             assert!((sol.objective - 17.0140172891).abs() < 1e-6);
         }
+    }
+
+    /// The infeasible watch stops only after `iterations` iterates without the violation
+    /// halving, restarts its count when it halves, and never stops a solve that has come
+    /// within `above_violation`.
+    #[test]
+    fn infeasible_watch_stops_only_where_the_violation_has_stopped_halving() {
+        let rule = InfeasibleStallRule {
+            iterations: 3,
+            above_violation: 1e-3,
+        };
+        let mut w = InfeasibleStallWatch::new(rule);
+        // Halving at every iterate: never a stop.
+        assert!((0..30).all(|k| !w.stalled(k, 1e6 * 0.4f64.powi(k as i32))));
+        let mut w = InfeasibleStallWatch::new(rule);
+        assert!(!w.stalled(0, 8.0));
+        assert!(!w.stalled(1, 5.0), "not halved, but within the window");
+        assert!(!w.stalled(2, 3.9), "halved: the window restarts at 2");
+        assert!(!w.stalled(4, 2.5));
+        assert!(w.stalled(5, 2.0), "2.0 is not below half of 3.9");
+        // Once near (<= 1e-3), never a stop, however flat the violation afterwards.
+        let mut w = InfeasibleStallWatch::new(rule);
+        assert!(!w.stalled(0, 1e-3));
+        assert!((1..50).all(|k| !w.stalled(k, 5.0)));
+        // NaN neither counts as progress nor as near.
+        let mut w = InfeasibleStallWatch::new(rule);
+        assert!(!w.stalled(0, 4.0));
+        assert!(!w.stalled(1, f64::NAN));
+        assert!(!w.stalled(2, f64::NAN));
+        assert!(w.stalled(3, f64::NAN));
+    }
+
+    /// min x s.t. x^2 <= -1 has no feasible point: Ipopt's iterates stay at violation >= 1.
+    struct NoFeasiblePoint;
+
+    impl NlpProblem for NoFeasiblePoint {
+        fn num_variables(&self) -> usize {
+            1
+        }
+        fn variable_bounds(&self, l: &mut [f64], u: &mut [f64]) {
+            l[0] = -10.0;
+            u[0] = 10.0;
+        }
+        fn objective(&self, x: &[f64]) -> f64 {
+            x[0]
+        }
+        fn objective_gradient(&self, _x: &[f64], g: &mut [f64]) {
+            g[0] = 1.0;
+        }
+        fn num_constraints(&self) -> usize {
+            1
+        }
+        fn constraint_bounds(&self, l: &mut [f64], u: &mut [f64]) {
+            l[0] = f64::NEG_INFINITY;
+            u[0] = -1.0;
+        }
+        fn constraints(&self, x: &[f64], g: &mut [f64]) {
+            g[0] = x[0] * x[0];
+        }
+        fn jacobian_structure(&self) -> Vec<(usize, usize)> {
+            vec![(0, 0)]
+        }
+        fn jacobian_values(&self, x: &[f64], v: &mut [f64]) {
+            v[0] = 2.0 * x[0];
+        }
+    }
+
+    /// Through Ipopt: the rule ends a solve that cannot approach feasibility after its window,
+    /// as `NoFeasibleProgress` and at a point far from feasible, and leaves HS071, whose
+    /// violation falls from 12 at the start to 0, to converge as it does without the rule.
+    #[test]
+    fn ipopt_ends_a_solve_that_stopped_approaching_feasibility_and_only_then() {
+        let rule = Some(InfeasibleStallRule {
+            iterations: 4,
+            above_violation: 1e-3,
+        });
+        let settings = SolverSettings {
+            infeasible_stall: rule,
+            ..Default::default()
+        };
+        let sol = IpoptSolver.solve(&NoFeasiblePoint, &[3.0], &settings);
+        assert_eq!(sol.status, SolveStatus::NoFeasibleProgress);
+        assert!(sol.max_violation >= 1.0, "{}", sol.max_violation);
+        assert!(
+            sol.iterations >= 4 && sol.iterations < 20,
+            "{}",
+            sol.iterations
+        );
+        let without = IpoptSolver.solve(&NoFeasiblePoint, &[3.0], &SolverSettings::default());
+        assert_ne!(without.status, SolveStatus::NoFeasibleProgress);
+        assert!(!without.converged(), "{:?}", without.status);
+        let x0 = [1.0, 5.0, 5.0, 1.0];
+        let with_rule = IpoptSolver.solve(&Hs071, &x0, &settings);
+        let plain = IpoptSolver.solve(&Hs071, &x0, &SolverSettings::default());
+        assert!(with_rule.converged(), "{:?}", with_rule.status);
+        assert_eq!(with_rule.x, plain.x);
+        assert_eq!(with_rule.iterations, plain.iterations);
     }
 
     /// HS071 with every point Ipopt evaluates its Jacobian at recorded.
