@@ -381,9 +381,9 @@ pub struct SolverSpec {
     /// threshold (violation 1e-3) does not halve its violation, after which it ends as
     /// `no_feasible_progress` and the fallback starts SLSQP from the stage's seed, as it would
     /// after the iteration limit (0: off). Ipopt sometimes runs T to its bound and then spends
-    /// its budget with the violation at 1-10. 150: the solves of the twelve shipped runs that
-    /// reached the feasible region spent at most 126 iterations without halving it before
-    /// they did (crate README, "Planning time", session 22).
+    /// its budget with the violation at 1-10. 150: of the solves of the twelve shipped runs
+    /// that reached the feasible region, all but one spent at most 105 iterations without
+    /// halving their violation before they did (crate README, "Planning time", session 22).
     pub infeasible_stall_iterations: usize,
     /// Stages (1-5) whose first solve is SLSQP's whatever `backend` says (`backend` is then the
     /// fallback). Absent: the parametrisation's default, [`Scenario::slsqp_first_stages`].
