@@ -10,8 +10,9 @@ use robot::BoxObstacle;
 use serde::{Deserialize, Serialize};
 
 use crate::parametrisation::PolynomialTrajectory;
+use crate::part_clearance::gripper_points_g;
 use crate::scenario::RefinementSpec;
-use crate::stomp::{refine, ArmSegment, SegmentReport, StompError, StompProblem};
+use crate::stomp::{refine, ArmSegment, GripperKeepOut, SegmentReport, StompError, StompProblem};
 use crate::trajectory::SplicedTrajectory;
 
 /// Which free segment.
@@ -41,6 +42,12 @@ pub struct SegmentRecord {
 /// Segments shorter than this are left to the polynomial (too few timesteps to move).
 const MIN_SEGMENT_S: f64 = 0.05;
 
+/// Spacing of the gripper points STOMP keeps off the part (m): 80 points on the pads and palm,
+/// coarse beside the check's 5.5 mm, because STOMP evaluates them at every timestep of every
+/// rollout; the margin (`gripper_clearance_margin_m`, 20 mm) is wider than the gaps between
+/// them.
+const KEEP_OUT_POINT_SPACING_M: f64 = 0.025;
+
 /// STOMP on both free segments of `polynomial`; the spliced trajectory and the per-segment
 /// records. The approach ends `lead_s` before T1 (the lead-in's length at the plan's S_g)
 /// and the depart starts `depart_after_t2_s` after T2: the lead-in rows fix the gripper's
@@ -52,7 +59,10 @@ const MIN_SEGMENT_S: f64 = 0.05;
 /// approach uses `settings.seed`, the depart `settings.seed + 1`. On the approach `part` is one
 /// more obstacle: the fingers close around it only after the lead-in, and an approach that
 /// STOMP bent over it (paper case 6 at degrees 9,9,9,7,7,7,5,5,5) knocked the part in 876 of
-/// 1000 rollouts ([`crate::part_clearance`]).
+/// 1000 rollouts ([`crate::part_clearance`]). The spheres do not cover the pads, so the open
+/// gripper's own points are kept off it too: an approach whose pads STOMP brought within 0.3 mm
+/// of the part (paper case 4 at 9,9,9,7,6,6,5,5,5) knocked it in 147 of 1000; with the
+/// keep-out that case plans at T = 16.52 s instead of 19.01 and verifies 0.996.
 pub fn refine_free_segments(
     polynomial: &PolynomialTrajectory,
     problem: &StompProblem,
@@ -65,6 +75,7 @@ pub fn refine_free_segments(
     let timing = polynomial.timing;
     let mut spliced = SplicedTrajectory::plain(polynomial.clone());
     let mut records = Vec::new();
+    let gripper_points = gripper_points_g(KEEP_OUT_POINT_SPACING_M);
     for (segment, a, b, seed_offset) in [
         (FreeSegment::Approach, 0.0, timing.t1_s - lead_s, 0),
         (
@@ -102,6 +113,10 @@ pub fn refine_free_segments(
                 with_part = problem.obstacles.iter().chain([part]).cloned().collect();
                 approach = StompProblem {
                     obstacles: &with_part,
+                    gripper_keep_out: Some(GripperKeepOut {
+                        part,
+                        points_tcp: &gripper_points,
+                    }),
                     ..*problem
                 };
                 &approach

@@ -48,10 +48,10 @@ pub const GRIPPER_BOXES_G: [([f64; 3], [f64; 3]); 3] = [
 /// Largest spacing of the surface points on the gripper's boxes (m).
 const POINT_SPACING_M: f64 = 0.0055;
 
-/// Points on the faces of a box with half extents `h` centred at `c`, at most
-/// [`POINT_SPACING_M`] apart along each edge.
-fn surface_points(c: [f64; 3], h: [f64; 3]) -> Vec<Vector3<f64>> {
-    let steps: [usize; 3] = std::array::from_fn(|k| (2.0 * h[k] / POINT_SPACING_M).ceil() as usize);
+/// Points on the faces of a box with half extents `h` centred at `c`, at most `spacing_m`
+/// apart along each edge.
+fn surface_points(c: [f64; 3], h: [f64; 3], spacing_m: f64) -> Vec<Vector3<f64>> {
+    let steps: [usize; 3] = std::array::from_fn(|k| (2.0 * h[k] / spacing_m).ceil() as usize);
     let at = |k: usize, i: usize| c[k] - h[k] + 2.0 * h[k] * i as f64 / steps[k] as f64;
     let mut points = Vec::new();
     for i in 0..=steps[0] {
@@ -68,11 +68,11 @@ fn surface_points(c: [f64; 3], h: [f64; 3]) -> Vec<Vector3<f64>> {
     points
 }
 
-/// The gripper's surface points in G.
-fn gripper_points_g() -> Vec<Vector3<f64>> {
+/// The gripper's surface points in G, at most `spacing_m` apart along each edge.
+pub fn gripper_points_g(spacing_m: f64) -> Vec<Vector3<f64>> {
     GRIPPER_BOXES_G
         .iter()
-        .flat_map(|&(c, h)| surface_points(c, h))
+        .flat_map(|&(c, h)| surface_points(c, h, spacing_m))
         .collect()
 }
 
@@ -88,7 +88,7 @@ pub fn part_clearance_check(
     let part = part.prepared();
     let timing = trajectory.timing();
     let end = timing.t1_s - lead.length_s(timing.sg_mps).0;
-    let points = gripper_points_g();
+    let points = gripper_points_g(POINT_SPACING_M);
     let mut deepest = 0.0f64;
     if end > 0.0 {
         let steps = (end * rate_hz).ceil().max(1.0) as usize;
@@ -120,7 +120,7 @@ mod tests {
 
     #[test]
     fn surface_points_cover_every_face_within_the_spacing() {
-        let points = gripper_points_g();
+        let points = gripper_points_g(POINT_SPACING_M);
         for &(c, h) in &GRIPPER_BOXES_G {
             // Every point of the +x face is within half a spacing diagonal of a sample.
             for a in 0..=10 {

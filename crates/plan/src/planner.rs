@@ -1507,6 +1507,7 @@ impl PlanningProblem {
             joint_limits_rad: self
                 .arm_planning_limits_rad
                 .map(|(lo, hi)| (lo + 0.02, hi - 0.02)),
+            gripper_keep_out: None,
         }
     }
 

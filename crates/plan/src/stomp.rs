@@ -42,6 +42,11 @@ pub struct StompWeights {
     pub obstacle: f64,
     /// Per metre of summed self-collision shortfall below the clearance margin. Default 1000.
     pub self_collision: f64,
+    /// Per metre of the open gripper's shortfall from its keep-out margin (the nearest of its
+    /// points, at each timestep and between timesteps). Default 10000: at the obstacle weight
+    /// (1000) STOMP kept that plan's pads within 0.5 mm of the part, paying the cost rather
+    /// than bending the descent (verified 0.854).
+    pub gripper: f64,
     /// Per rad^2 of squared distance into the last `joint_limit_band_rad` before a limit.
     /// Default 100.
     pub joint_limit: f64,
@@ -62,6 +67,7 @@ impl Default for StompWeights {
         Self {
             obstacle: 1000.0,
             self_collision: 1000.0,
+            gripper: 10000.0,
             joint_limit: 100.0,
             rate_excess: 100.0,
             smoothness: 1e-3,
@@ -90,6 +96,13 @@ pub struct StompSettings {
     pub patience: usize,
     /// Spheres closer than this to an obstacle are penalised (m). Default 0.05.
     pub clearance_margin_m: f64,
+    /// The open gripper's points closer than this to the problem's
+    /// [`StompProblem::gripper_keep_out`] box are penalised (m). Default 0.02: the pads of the
+    /// shipped plans stay 40-123 mm from the part before the lead-in (so their STOMP results
+    /// do not change), while one plan at raised degrees whose STOMP approach brought the pads
+    /// within 0.3 mm of the part 1 s before T1 knocked it in 147 of 1000 rollouts (plan crate
+    /// README, "STOMP on the approach and depart segments").
+    pub gripper_clearance_margin_m: f64,
     /// Spheres of two bodies closer than this are penalised (m). Default 0: the sphere model
     /// of the UR5's compact wrist keeps some pairs within 1-2 cm in ordinary poses.
     pub self_clearance_margin_m: f64,
@@ -114,6 +127,7 @@ impl Default for StompSettings {
             convergence_tolerance: 1e-4,
             patience: 8,
             clearance_margin_m: 0.05,
+            gripper_clearance_margin_m: 0.02,
             self_clearance_margin_m: 0.0,
             joint_limit_band_rad: 0.2,
             straight_start: true,
@@ -126,7 +140,7 @@ impl Default for StompSettings {
 impl StompSettings {
     /// Checks every field, naming the one out of range.
     pub fn validate(&self) -> Result<(), StompError> {
-        let checks: [(&'static str, f64, bool, &'static str); 13] = [
+        let checks: [(&'static str, f64, bool, &'static str); 15] = [
             (
                 "rollouts",
                 self.rollouts as f64,
@@ -171,6 +185,12 @@ impl StompSettings {
                 ">= 0",
             ),
             (
+                "gripper_clearance_margin_m",
+                self.gripper_clearance_margin_m,
+                self.gripper_clearance_margin_m >= 0.0,
+                ">= 0",
+            ),
+            (
                 "self_clearance_margin_m",
                 self.self_clearance_margin_m,
                 self.self_clearance_margin_m >= 0.0,
@@ -186,6 +206,12 @@ impl StompSettings {
                 "weights.obstacle",
                 self.weights.obstacle,
                 self.weights.obstacle >= 0.0,
+                ">= 0",
+            ),
+            (
+                "weights.gripper",
+                self.weights.gripper,
+                self.weights.gripper >= 0.0,
                 ">= 0",
             ),
             (
@@ -259,6 +285,16 @@ pub struct StompProblem<'a> {
     /// Range per arm joint (rad) whose last `joint_limit_band_rad` is penalised: the model's
     /// limits, or the planner's tighter planning ranges.
     pub joint_limits_rad: [(f64, f64); ARM_DOF],
+    /// A box the open gripper keeps `gripper_clearance_margin_m` from (the part, on the
+    /// approach): the collision spheres do not cover the pads.
+    pub gripper_keep_out: Option<GripperKeepOut<'a>>,
+}
+
+/// The open gripper against a box: points on its pads and palm in the TCP frame.
+#[derive(Clone, Copy, Debug)]
+pub struct GripperKeepOut<'a> {
+    pub part: &'a BoxObstacle,
+    pub points_tcp: &'a [Vector3<f64>],
 }
 
 impl<'a> StompProblem<'a> {
@@ -559,6 +595,8 @@ struct Scratch<'a> {
     data: KinematicsData<f64>,
     limits: [(f64, f64); ARM_DOF],
     obstacles: Vec<PreparedObstacle>,
+    /// The keep-out box, the gripper's points and the farthest of them from the TCP.
+    keep_out: Option<(PreparedObstacle, &'a [Vector3<f64>], f64)>,
     centers: Vec<Vector3<f64>>,
     /// Weighted obstacle shortfall of the base's spheres per timestep.
     base_collision: Vec<f64>,
@@ -578,6 +616,10 @@ impl<'a> Scratch<'a> {
                 .iter()
                 .map(BoxObstacle::prepared)
                 .collect(),
+            keep_out: problem.gripper_keep_out.map(|k| {
+                let reach = k.points_tcp.iter().map(|p| p.norm()).fold(0.0, f64::max);
+                (k.part.prepared(), k.points_tcp, reach)
+            }),
             centers: Vec::new(),
             base_collision: vec![0.0; n],
             fixed_collision: vec![f64::NAN; n],
@@ -630,7 +672,63 @@ impl<'a> Scratch<'a> {
             ARM_START..usize::MAX,
         );
         let own = collision.self_shortfall(&self.data, &self.centers, s.self_clearance_margin_m);
-        self.base_collision[i] + s.weights.obstacle * arm_obstacle + s.weights.self_collision * own
+        let gripper = self.keep_out.as_ref().map_or(0.0, |(part, points, _)| {
+            (s.gripper_clearance_margin_m - nearest_gripper_point(part, points, &self.data.tcp))
+                .max(0.0)
+        });
+        self.base_collision[i]
+            + s.weights.obstacle * arm_obstacle
+            + s.weights.gripper * gripper
+            + s.weights.self_collision * own
+    }
+
+    /// The gripper's largest shortfall from its keep-out margin between timesteps `i` and
+    /// `i + 1`, on configurations interpolated linearly between them at most half a margin of
+    /// TCP travel apart. The base carries the gripper at up to 2 m/s, 0.1-0.2 m between
+    /// timesteps, so the pads can pass through the part between two timesteps that both keep
+    /// clear of it (measured: paper case 4 at 9,9,9,7,6,6,5,5,5 passed 0.5 mm from the part
+    /// with the timesteps alone checked). Intervals whose TCP stays farther from the box than
+    /// the gripper's reach, the margin and twice the travel are skipped.
+    fn gripper_shortfall_between(
+        &mut self,
+        segment: &ArmSegment,
+        i: usize,
+        arm: &[[f64; ARM_DOF]],
+        s: &StompSettings,
+    ) -> f64 {
+        let Some((part, points, reach)) = self.keep_out.clone() else {
+            return 0.0;
+        };
+        let margin = s.gripper_clearance_margin_m;
+        let model = self.problem.model;
+        let mut tcp_at = |base: &[f64; 3], q: &[f64; ARM_DOF]| {
+            model.joint_frames(&Self::configuration(base, q), &mut self.data);
+            self.data.tcp
+        };
+        let ends = [
+            tcp_at(&segment.base[i], &arm[i]),
+            tcp_at(&segment.base[i + 1], &arm[i + 1]),
+        ];
+        let travel = (ends[1].translation - ends[0].translation).norm();
+        let far = reach + margin + 2.0 * travel;
+        if ends
+            .iter()
+            .all(|tcp| part.signed_distance(&tcp.translation) > far)
+        {
+            return 0.0;
+        }
+        let pieces = (travel / (0.5 * margin.max(1e-3))).ceil().clamp(1.0, 64.0) as usize;
+        let mut worst = 0.0f64;
+        for k in 1..pieces {
+            let w = k as f64 / pieces as f64;
+            let lerp = |a: f64, b: f64| a + w * (b - a);
+            let base: [f64; 3] =
+                std::array::from_fn(|j| lerp(segment.base[i][j], segment.base[i + 1][j]));
+            let q: [f64; ARM_DOF] = std::array::from_fn(|j| lerp(arm[i][j], arm[i + 1][j]));
+            let tcp = tcp_at(&base, &q);
+            worst = worst.max(margin - nearest_gripper_point(&part, points, &tcp));
+        }
+        worst
     }
 
     /// Cost of every timestep of `arm` (the fixed ends included, for the total).
@@ -650,6 +748,9 @@ impl<'a> Scratch<'a> {
             } else {
                 self.collision_cost(segment, i, &arm[i], s)
             };
+            if i + 1 < n {
+                cost += w.gripper * self.gripper_shortfall_between(segment, i, arm, s);
+            }
             for j in 0..ARM_DOF {
                 let (lo, hi) = self.limits[j];
                 let into_band = (lo + s.joint_limit_band_rad - arm[i][j])
@@ -679,6 +780,18 @@ impl<'a> Scratch<'a> {
         self.timestep_costs(segment, arm, s, &mut costs);
         costs.iter().sum::<f64>() * segment.dt_s
     }
+}
+
+/// Signed distance from `part` of the nearest of the gripper's `points` (TCP frame) at `tcp`.
+fn nearest_gripper_point(
+    part: &PreparedObstacle,
+    points: &[Vector3<f64>],
+    tcp: &robot::Frame<f64>,
+) -> f64 {
+    points
+        .iter()
+        .map(|p| part.signed_distance(&tcp.transform_point(p)))
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// Blend lengths of the straight start, as fractions of the free span: each is tried and the

@@ -45,6 +45,7 @@ fn problem<'a>(f: &'a Fixture, obstacles: &'a [BoxObstacle]) -> StompProblem<'a>
         obstacles,
         rate_limits: [PI; ARM_DOF],
         joint_limits_rad: StompProblem::model_limits(&f.model),
+        gripper_keep_out: None,
     }
 }
 
@@ -191,4 +192,137 @@ fn refined_joints_stay_inside_their_limits() {
         }
         assert_ends_identical(&bad, &refined);
     }
+}
+
+/// The collision spheres do not cover the pads: a small box where a pad passes is invisible
+/// to them, and STOMP leaves the sweep through it. With the box as the gripper's keep-out the
+/// refined sweep keeps the open gripper's pads and palm off it (distances measured on the
+/// check's 5.5 mm points, not the 25 mm ones STOMP uses).
+#[test]
+fn the_open_gripper_keeps_off_its_keep_out_box() {
+    use plan::part_clearance::gripper_points_g;
+    use plan::stomp::GripperKeepOut;
+    let f = fixture();
+    let seg = segment(
+        [-1.0, -1.57, 1.57, -1.57, -1.57, 0.0],
+        [1.0, -1.57, 1.57, -1.57, -1.57, 0.0],
+        60,
+        0.05,
+        0.0,
+    );
+    let tcp_at = |arm: &[f64; ARM_DOF]| {
+        let mut data = f.model.data();
+        let mut q = JointVector::zeros();
+        q.fixed_rows_mut::<ARM_DOF>(3).copy_from_slice(arm);
+        f.model.forward_kinematics(&q, &mut data);
+        data.tcp
+    };
+    // A 20 mm cube on one pad where the sweep passes at q1 = 0.
+    let p = tcp_at(&seg.arm[30]).transform_point(&nalgebra::Vector3::new(0.0, 0.0465, 0.0));
+    let part = BoxObstacle {
+        name: "part".into(),
+        center_m: [p.x, p.y, p.z],
+        yaw_rad: 0.0,
+        half_extents_m: [0.01, 0.01, 0.01],
+    };
+    let prepared = part.prepared();
+    let fine = gripper_points_g(0.0055);
+    let nearest = |arm: &[[f64; ARM_DOF]]| {
+        let mut d = f64::INFINITY;
+        for a in arm {
+            let tcp = tcp_at(a);
+            for g in &fine {
+                d = d.min(prepared.signed_distance(&tcp.transform_point(g)));
+            }
+        }
+        d
+    };
+    let coarse = gripper_points_g(0.025);
+    let settings = StompSettings::default();
+    let (plain, _) = refine(&seg, &problem(&f, &[]), &settings).unwrap();
+    let kept = StompProblem {
+        gripper_keep_out: Some(GripperKeepOut {
+            part: &part,
+            points_tcp: &coarse,
+        }),
+        ..problem(&f, &[])
+    };
+    let (refined, _) = refine(&seg, &kept, &settings).unwrap();
+    let through = nearest(&plain.arm);
+    assert!(through < 0.0, "{through}");
+    let clear = nearest(&refined.arm);
+    assert!(clear > 0.5 * settings.gripper_clearance_margin_m, "{clear}");
+    assert_ends_identical(&seg, &refined);
+}
+
+/// The base carries the gripper 0.1-0.2 m between STOMP's timesteps, so a pad can pass
+/// through the part between two timesteps that both keep clear of it. Here the base drives at
+/// 2 m/s, 0.3 m between timesteps, with the arm held still, and a 20 mm cube sits on a pad's
+/// path halfway between two timesteps, more than the margin from every one: STOMP still moves
+/// the gripper off it.
+#[test]
+fn the_keep_out_holds_between_timesteps_too() {
+    use plan::part_clearance::gripper_points_g;
+    use plan::stomp::GripperKeepOut;
+    let f = fixture();
+    let n = 30;
+    let mut seg = segment(START, START, n, 0.15, 0.0);
+    seg.base = (0..n).map(|i| [0.3 * i as f64 - 4.35, 0.0, 0.0]).collect();
+    let tcp_at = |base: &[f64; 3], arm: &[f64; ARM_DOF]| {
+        let mut data = f.model.data();
+        let mut q = JointVector::zeros();
+        q.fixed_rows_mut::<3>(0).copy_from_slice(base);
+        q.fixed_rows_mut::<ARM_DOF>(3).copy_from_slice(arm);
+        f.model.forward_kinematics(&q, &mut data);
+        data.tcp
+    };
+    let halfway = [0.5 * (seg.base[14][0] + seg.base[15][0]), 0.0, 0.0];
+    let p = tcp_at(&halfway, &START).transform_point(&nalgebra::Vector3::new(0.0, 0.0465, 0.0));
+    let part = BoxObstacle {
+        name: "part".into(),
+        center_m: [p.x, p.y, p.z],
+        yaw_rad: 0.0,
+        half_extents_m: [0.01, 0.01, 0.01],
+    };
+    let prepared = part.prepared();
+    let fine = gripper_points_g(0.0055);
+    let nearest_at = |base: &[f64; 3], arm: &[f64; ARM_DOF]| {
+        let tcp = tcp_at(base, arm);
+        fine.iter()
+            .map(|g| prepared.signed_distance(&tcp.transform_point(g)))
+            .fold(f64::INFINITY, f64::min)
+    };
+    // Along the path, 40 configurations per interval.
+    let nearest_along = |arm: &[[f64; ARM_DOF]]| {
+        let mut d = f64::INFINITY;
+        for i in 0..n - 1 {
+            for k in 0..40 {
+                let s = k as f64 / 40.0;
+                let lerp = |a: f64, b: f64| a + s * (b - a);
+                let base = std::array::from_fn(|j| lerp(seg.base[i][j], seg.base[i + 1][j]));
+                let q = std::array::from_fn(|j| lerp(arm[i][j], arm[i + 1][j]));
+                d = d.min(nearest_at(&base, &q));
+            }
+        }
+        d
+    };
+    let settings = StompSettings::default();
+    let margin = settings.gripper_clearance_margin_m;
+    let at_timesteps = (0..n)
+        .map(|i| nearest_at(&seg.base[i], &seg.arm[i]))
+        .fold(f64::INFINITY, f64::min);
+    assert!(at_timesteps > margin, "{at_timesteps}");
+    assert!(nearest_along(&seg.arm) < 0.0);
+    let coarse = gripper_points_g(0.025);
+    let kept = StompProblem {
+        gripper_keep_out: Some(GripperKeepOut {
+            part: &part,
+            points_tcp: &coarse,
+        }),
+        ..problem(&f, &[])
+    };
+    let (refined, _) = refine(&seg, &kept, &settings).unwrap();
+    let clear = nearest_along(&refined.arm);
+    assert!(clear > 0.5 * margin, "{clear}");
+    assert_ends_identical(&seg, &refined);
 }
