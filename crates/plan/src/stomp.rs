@@ -602,6 +602,9 @@ struct Scratch<'a> {
     base_collision: Vec<f64>,
     /// Whole collision cost of the fixed timesteps (the others are NaN, never read).
     fixed_collision: Vec<f64>,
+    /// TCP frame per timestep at the arm last costed there: [`Self::timestep_costs`] costs
+    /// every free timestep of a rollout before the keep-out's intervals read these.
+    tcp: Vec<robot::Frame<f64>>,
 }
 
 impl<'a> Scratch<'a> {
@@ -623,6 +626,7 @@ impl<'a> Scratch<'a> {
             centers: Vec::new(),
             base_collision: vec![0.0; n],
             fixed_collision: vec![f64::NAN; n],
+            tcp: vec![robot::Frame::identity(); n],
         };
         for i in 0..n {
             let q = Self::configuration(&segment.base[i], &segment.arm[i]);
@@ -672,9 +676,14 @@ impl<'a> Scratch<'a> {
             ARM_START..usize::MAX,
         );
         let own = collision.self_shortfall(&self.data, &self.centers, s.self_clearance_margin_m);
-        let gripper = self.keep_out.as_ref().map_or(0.0, |(part, points, _)| {
-            (s.gripper_clearance_margin_m - nearest_gripper_point(part, points, &self.data.tcp))
-                .max(0.0)
+        self.tcp[i] = self.data.tcp;
+        let margin = s.gripper_clearance_margin_m;
+        let gripper = self.keep_out.as_ref().map_or(0.0, |(part, points, reach)| {
+            let tcp = &self.data.tcp;
+            if part.signed_distance(&tcp.translation) > reach + margin {
+                return 0.0;
+            }
+            (margin - nearest_gripper_point(part, points, tcp)).max(0.0)
         });
         self.base_collision[i]
             + s.weights.obstacle * arm_obstacle
@@ -683,12 +692,12 @@ impl<'a> Scratch<'a> {
     }
 
     /// The gripper's largest shortfall from its keep-out margin between timesteps `i` and
-    /// `i + 1`, on configurations interpolated linearly between them at most half a margin of
-    /// TCP travel apart. The base carries the gripper at up to 2 m/s, 0.1-0.2 m between
-    /// timesteps, so the pads can pass through the part between two timesteps that both keep
-    /// clear of it (measured: paper case 4 at 9,9,9,7,6,6,5,5,5 passed 0.5 mm from the part
-    /// with the timesteps alone checked). Intervals whose TCP stays farther from the box than
-    /// the gripper's reach, the margin and twice the travel are skipped.
+    /// `i + 1`, on configurations interpolated linearly between them at most a margin of TCP
+    /// travel apart (so a point between them stays at least half the margin clear). The base
+    /// carries the gripper at up to 2 m/s, 0.1-0.2 m between timesteps, so the pads can pass
+    /// through the part between two timesteps that both keep clear of it. Intervals whose
+    /// ends' TCPs are both farther from the box than the gripper's reach, the margin and the
+    /// travel are skipped, and so is the point set wherever the TCP itself is that far.
     fn gripper_shortfall_between(
         &mut self,
         segment: &ArmSegment,
@@ -700,24 +709,18 @@ impl<'a> Scratch<'a> {
             return 0.0;
         };
         let margin = s.gripper_clearance_margin_m;
-        let model = self.problem.model;
-        let mut tcp_at = |base: &[f64; 3], q: &[f64; ARM_DOF]| {
-            model.joint_frames(&Self::configuration(base, q), &mut self.data);
-            self.data.tcp
-        };
-        let ends = [
-            tcp_at(&segment.base[i], &arm[i]),
-            tcp_at(&segment.base[i + 1], &arm[i + 1]),
-        ];
+        let ends = [self.tcp[i], self.tcp[i + 1]];
         let travel = (ends[1].translation - ends[0].translation).norm();
-        let far = reach + margin + 2.0 * travel;
+        // Every configuration between the ends has its TCP within `travel` of one of them
+        // (the joint interpolation bends the TCP's path little over one interval).
+        let far = reach + margin + travel;
         if ends
             .iter()
             .all(|tcp| part.signed_distance(&tcp.translation) > far)
         {
             return 0.0;
         }
-        let pieces = (travel / (0.5 * margin.max(1e-3))).ceil().clamp(1.0, 64.0) as usize;
+        let pieces = (travel / margin.max(1e-3)).ceil().clamp(1.0, 64.0) as usize;
         let mut worst = 0.0f64;
         for k in 1..pieces {
             let w = k as f64 / pieces as f64;
@@ -725,7 +728,13 @@ impl<'a> Scratch<'a> {
             let base: [f64; 3] =
                 std::array::from_fn(|j| lerp(segment.base[i][j], segment.base[i + 1][j]));
             let q: [f64; ARM_DOF] = std::array::from_fn(|j| lerp(arm[i][j], arm[i + 1][j]));
-            let tcp = tcp_at(&base, &q);
+            self.problem
+                .model
+                .joint_frames(&Self::configuration(&base, &q), &mut self.data);
+            let tcp = self.data.tcp;
+            if part.signed_distance(&tcp.translation) > reach + margin {
+                continue;
+            }
             worst = worst.max(margin - nearest_gripper_point(&part, points, &tcp));
         }
         worst
@@ -748,9 +757,6 @@ impl<'a> Scratch<'a> {
             } else {
                 self.collision_cost(segment, i, &arm[i], s)
             };
-            if i + 1 < n {
-                cost += w.gripper * self.gripper_shortfall_between(segment, i, arm, s);
-            }
             for j in 0..ARM_DOF {
                 let (lo, hi) = self.limits[j];
                 let into_band = (lo + s.joint_limit_band_rad - arm[i][j])
@@ -766,6 +772,12 @@ impl<'a> Scratch<'a> {
                 }
             }
             out[i] = cost;
+        }
+        // After every timestep's TCP is known.
+        if self.keep_out.is_some() {
+            for i in 0..n.saturating_sub(1) {
+                out[i] += w.gripper * self.gripper_shortfall_between(segment, i, arm, s);
+            }
         }
     }
 
