@@ -90,31 +90,70 @@ fn oscillating_motion_gets_cheaper_and_shorter_with_identical_ends() {
     }
 }
 
-#[test]
-fn a_segment_through_an_obstacle_comes_out_collision_free() {
-    let f = fixture();
-    let seg = segment(
+/// The arm swung about q1 from -1 to 1 rad over 3 s, 60 timesteps.
+fn q1_sweep() -> ArmSegment {
+    segment(
         [-1.0, -1.57, 1.57, -1.57, -1.57, 0.0],
         [1.0, -1.57, 1.57, -1.57, -1.57, 0.0],
         60,
         0.05,
         0.0,
-    );
-    // A box around the wrist where it passes at q1 = 0.
+    )
+}
+
+/// The TCP frame with the base at `base` and the arm at `arm`.
+fn tcp_at(f: &Fixture, base: &[f64; 3], arm: &[f64; ARM_DOF]) -> robot::Frame<f64> {
     let mut data = f.model.data();
     let mut q = JointVector::zeros();
-    q.fixed_rows_mut::<ARM_DOF>(3).copy_from_slice(&seg.arm[30]);
+    q.fixed_rows_mut::<3>(0).copy_from_slice(base);
+    q.fixed_rows_mut::<ARM_DOF>(3).copy_from_slice(arm);
     f.model.forward_kinematics(&q, &mut data);
-    // Centred on the gripper body, 0.115 m behind the TCP.
-    let p = data
-        .tcp
-        .transform_point(&nalgebra::Vector3::new(0.0, 0.0, -0.115));
-    let obstacles = [BoxObstacle {
-        name: "post".into(),
+    data.tcp
+}
+
+/// A cube of half extent `half_m` centred at `point` of the TCP frame `tcp`.
+fn cube_at(name: &str, tcp: &robot::Frame<f64>, point: [f64; 3], half_m: f64) -> BoxObstacle {
+    let p = tcp.transform_point(&nalgebra::Vector3::from(point));
+    BoxObstacle {
+        name: name.into(),
         center_m: [p.x, p.y, p.z],
         yaw_rad: 0.0,
-        half_extents_m: [0.04, 0.04, 0.04],
-    }];
+        half_extents_m: [half_m; 3],
+    }
+}
+
+/// Signed distance from `part` of the nearest of the open gripper's 5.5 mm points (the
+/// check's) with the TCP at `tcp`.
+fn gripper_distance(part: &BoxObstacle, tcp: &robot::Frame<f64>) -> f64 {
+    let prepared = part.prepared();
+    plan::part_clearance::gripper_points_g(0.0055)
+        .iter()
+        .map(|g| prepared.signed_distance(&tcp.transform_point(g)))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// STOMP's problem with `part` as the gripper's keep-out, on STOMP's own 25 mm points.
+fn with_keep_out<'a>(
+    f: &'a Fixture,
+    part: &'a BoxObstacle,
+    points: &'a [nalgebra::Vector3<f64>],
+) -> StompProblem<'a> {
+    StompProblem {
+        gripper_keep_out: Some(plan::stomp::GripperKeepOut {
+            part,
+            points_tcp: points,
+        }),
+        ..problem(f, &[])
+    }
+}
+
+#[test]
+fn a_segment_through_an_obstacle_comes_out_collision_free() {
+    let f = fixture();
+    let seg = q1_sweep();
+    // A box around the gripper body, 0.115 m behind the TCP, where it passes at q1 = 0.
+    let tcp = tcp_at(&f, &[0.0; 3], &seg.arm[30]);
+    let obstacles = [cube_at("post", &tcp, [0.0, 0.0, -0.115], 0.04)];
     let (refined, report) =
         refine(&seg, &problem(&f, &obstacles), &StompSettings::default()).unwrap();
     assert!(report.clearance_before_m < 0.0, "{report:?}");
@@ -200,54 +239,24 @@ fn refined_joints_stay_inside_their_limits() {
 /// check's 5.5 mm points, not the 25 mm ones STOMP uses).
 #[test]
 fn the_open_gripper_keeps_off_its_keep_out_box() {
-    use plan::part_clearance::gripper_points_g;
-    use plan::stomp::GripperKeepOut;
     let f = fixture();
-    let seg = segment(
-        [-1.0, -1.57, 1.57, -1.57, -1.57, 0.0],
-        [1.0, -1.57, 1.57, -1.57, -1.57, 0.0],
-        60,
-        0.05,
-        0.0,
-    );
-    let tcp_at = |arm: &[f64; ARM_DOF]| {
-        let mut data = f.model.data();
-        let mut q = JointVector::zeros();
-        q.fixed_rows_mut::<ARM_DOF>(3).copy_from_slice(arm);
-        f.model.forward_kinematics(&q, &mut data);
-        data.tcp
-    };
+    let seg = q1_sweep();
     // A 20 mm cube on one pad where the sweep passes at q1 = 0.
-    let p = tcp_at(&seg.arm[30]).transform_point(&nalgebra::Vector3::new(0.0, 0.0465, 0.0));
-    let part = BoxObstacle {
-        name: "part".into(),
-        center_m: [p.x, p.y, p.z],
-        yaw_rad: 0.0,
-        half_extents_m: [0.01, 0.01, 0.01],
-    };
-    let prepared = part.prepared();
-    let fine = gripper_points_g(0.0055);
+    let part = cube_at(
+        "part",
+        &tcp_at(&f, &[0.0; 3], &seg.arm[30]),
+        [0.0, 0.0465, 0.0],
+        0.01,
+    );
     let nearest = |arm: &[[f64; ARM_DOF]]| {
-        let mut d = f64::INFINITY;
-        for a in arm {
-            let tcp = tcp_at(a);
-            for g in &fine {
-                d = d.min(prepared.signed_distance(&tcp.transform_point(g)));
-            }
-        }
-        d
+        arm.iter()
+            .map(|a| gripper_distance(&part, &tcp_at(&f, &[0.0; 3], a)))
+            .fold(f64::INFINITY, f64::min)
     };
-    let coarse = gripper_points_g(0.025);
+    let points = plan::part_clearance::gripper_points_g(0.025);
     let settings = StompSettings::default();
     let (plain, _) = refine(&seg, &problem(&f, &[]), &settings).unwrap();
-    let kept = StompProblem {
-        gripper_keep_out: Some(GripperKeepOut {
-            part: &part,
-            points_tcp: &coarse,
-        }),
-        ..problem(&f, &[])
-    };
-    let (refined, _) = refine(&seg, &kept, &settings).unwrap();
+    let (refined, _) = refine(&seg, &with_keep_out(&f, &part, &points), &settings).unwrap();
     let through = nearest(&plain.arm);
     assert!(through < 0.0, "{through}");
     let clear = nearest(&refined.arm);
@@ -262,36 +271,17 @@ fn the_open_gripper_keeps_off_its_keep_out_box() {
 /// the gripper off it.
 #[test]
 fn the_keep_out_holds_between_timesteps_too() {
-    use plan::part_clearance::gripper_points_g;
-    use plan::stomp::GripperKeepOut;
     let f = fixture();
     let n = 30;
     let mut seg = segment(START, START, n, 0.15, 0.0);
     seg.base = (0..n).map(|i| [0.3 * i as f64 - 4.35, 0.0, 0.0]).collect();
-    let tcp_at = |base: &[f64; 3], arm: &[f64; ARM_DOF]| {
-        let mut data = f.model.data();
-        let mut q = JointVector::zeros();
-        q.fixed_rows_mut::<3>(0).copy_from_slice(base);
-        q.fixed_rows_mut::<ARM_DOF>(3).copy_from_slice(arm);
-        f.model.forward_kinematics(&q, &mut data);
-        data.tcp
-    };
     let halfway = [0.5 * (seg.base[14][0] + seg.base[15][0]), 0.0, 0.0];
-    let p = tcp_at(&halfway, &START).transform_point(&nalgebra::Vector3::new(0.0, 0.0465, 0.0));
-    let part = BoxObstacle {
-        name: "part".into(),
-        center_m: [p.x, p.y, p.z],
-        yaw_rad: 0.0,
-        half_extents_m: [0.01, 0.01, 0.01],
-    };
-    let prepared = part.prepared();
-    let fine = gripper_points_g(0.0055);
-    let nearest_at = |base: &[f64; 3], arm: &[f64; ARM_DOF]| {
-        let tcp = tcp_at(base, arm);
-        fine.iter()
-            .map(|g| prepared.signed_distance(&tcp.transform_point(g)))
-            .fold(f64::INFINITY, f64::min)
-    };
+    let part = cube_at(
+        "part",
+        &tcp_at(&f, &halfway, &START),
+        [0.0, 0.0465, 0.0],
+        0.01,
+    );
     // Along the path, 40 configurations per interval.
     let nearest_along = |arm: &[[f64; ARM_DOF]]| {
         let mut d = f64::INFINITY;
@@ -301,7 +291,7 @@ fn the_keep_out_holds_between_timesteps_too() {
                 let lerp = |a: f64, b: f64| a + s * (b - a);
                 let base = std::array::from_fn(|j| lerp(seg.base[i][j], seg.base[i + 1][j]));
                 let q = std::array::from_fn(|j| lerp(arm[i][j], arm[i + 1][j]));
-                d = d.min(nearest_at(&base, &q));
+                d = d.min(gripper_distance(&part, &tcp_at(&f, &base, &q)));
             }
         }
         d
@@ -309,19 +299,12 @@ fn the_keep_out_holds_between_timesteps_too() {
     let settings = StompSettings::default();
     let margin = settings.gripper_clearance_margin_m;
     let at_timesteps = (0..n)
-        .map(|i| nearest_at(&seg.base[i], &seg.arm[i]))
+        .map(|i| gripper_distance(&part, &tcp_at(&f, &seg.base[i], &seg.arm[i])))
         .fold(f64::INFINITY, f64::min);
     assert!(at_timesteps > margin, "{at_timesteps}");
     assert!(nearest_along(&seg.arm) < 0.0);
-    let coarse = gripper_points_g(0.025);
-    let kept = StompProblem {
-        gripper_keep_out: Some(GripperKeepOut {
-            part: &part,
-            points_tcp: &coarse,
-        }),
-        ..problem(&f, &[])
-    };
-    let (refined, _) = refine(&seg, &kept, &settings).unwrap();
+    let points = plan::part_clearance::gripper_points_g(0.025);
+    let (refined, _) = refine(&seg, &with_keep_out(&f, &part, &points), &settings).unwrap();
     let clear = nearest_along(&refined.arm);
     assert!(clear > 0.5 * margin, "{clear}");
     assert_ends_identical(&seg, &refined);
