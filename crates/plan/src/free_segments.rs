@@ -44,8 +44,8 @@ const MIN_SEGMENT_S: f64 = 0.05;
 
 /// Spacing of the gripper points STOMP keeps off the part (m): 80 points on the pads and palm,
 /// coarse beside the check's 5.5 mm, because STOMP evaluates them at every timestep of every
-/// rollout; the margin (`gripper_clearance_margin_m`, 20 mm) is wider than the gaps between
-/// them.
+/// rollout; the margin (`gripper_clearance_margin_m`, 20 mm) is as wide as the widest gap
+/// between them (the palm's, 20 mm).
 const KEEP_OUT_POINT_SPACING_M: f64 = 0.025;
 
 /// STOMP on both free segments of `polynomial`; the spliced trajectory and the per-segment

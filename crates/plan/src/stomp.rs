@@ -725,8 +725,15 @@ impl<'a> Scratch<'a> {
         for k in 1..pieces {
             let w = k as f64 / pieces as f64;
             let lerp = |a: f64, b: f64| a + w * (b - a);
-            let base: [f64; 3] =
-                std::array::from_fn(|j| lerp(segment.base[i][j], segment.base[i + 1][j]));
+            let (from, to) = (&segment.base[i], &segment.base[i + 1]);
+            // The heading the short way round, should the samples' yaw wrap between them.
+            let turn = (to[2] - from[2] + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+                - std::f64::consts::PI;
+            let base = [
+                lerp(from[0], to[0]),
+                lerp(from[1], to[1]),
+                from[2] + w * turn,
+            ];
             let q: [f64; ARM_DOF] = std::array::from_fn(|j| lerp(arm[i][j], arm[i + 1][j]));
             self.problem
                 .model
