@@ -731,8 +731,9 @@ impl PlanningProblem {
             stall: (s.stall_iterations > 0).then_some(StallRule {
                 iterations: s.stall_iterations,
             }),
-            // Above the polish threshold: what the rule cuts short would have gone to the
-            // fallback from the stage's seed anyway.
+            // Above the polish threshold: what the rule cuts short usually would have gone to
+            // the fallback from the stage's seed anyway (paper case 6's stage 5 is the measured
+            // exception, and ends shorter for it).
             infeasible_stall: (s.infeasible_stall_iterations > 0).then_some(InfeasibleStallRule {
                 iterations: s.infeasible_stall_iterations,
                 above_violation: NEAR_FEASIBLE,
