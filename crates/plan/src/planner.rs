@@ -310,9 +310,36 @@ const MAX_SAMPLE_REFINEMENTS: usize = 4;
 /// colliding into the arm's collision rows.
 pub const MAX_STOMP_ROUNDS: usize = 1;
 
-/// STOMP runs at doubled timestep density (and tripled iteration limit) after a spliced
-/// trajectory fails the check.
-const STOMP_DENSITY_RETRIES: usize = 1;
+/// One STOMP attempt on the free segments: at doubled timestep density (and tripled
+/// iteration limit) or not, and with the depart ending at rest in the start's arm posture or
+/// at the polynomial's end.
+#[derive(Debug, Clone, Copy)]
+struct StompAttempt {
+    denser: bool,
+    depart_to_start_posture: bool,
+}
+
+impl StompAttempt {
+    /// The attempts in the order they are tried until a spliced trajectory passes the check.
+    /// STOMP keeps its end timestep, so when the polynomial's arm collides at T only attempts
+    /// that end the depart elsewhere can pass (paper cases 1, 3 and 6: the two that did not
+    /// cost ~3 s each there, measured).
+    fn schedule(collides_at_end: bool) -> &'static [StompAttempt] {
+        const fn a(denser: bool, depart_to_start_posture: bool) -> StompAttempt {
+            StompAttempt {
+                denser,
+                depart_to_start_posture,
+            }
+        }
+        const AFTER_END_COLLISION: [StompAttempt; 2] = [a(false, true), a(true, true)];
+        const OTHERWISE: [StompAttempt; 3] = [a(false, false), a(true, false), a(true, true)];
+        if collides_at_end {
+            &AFTER_END_COLLISION
+        } else {
+            &OTHERWISE
+        }
+    }
+}
 
 /// Factors by which stage 1 stretches T, T1 and T2 of its seed (the path, in normalised time,
 /// unchanged; T2 - T1 kept) when it fails from the seed itself. Stage 1 costs seconds, and its
@@ -1379,12 +1406,13 @@ impl PlanningProblem {
     /// STOMP on the free segments of a stage-5 result, when the scenario asks for it. STOMP
     /// judges the arm at its timesteps only, so the spliced trajectory must pass the
     /// independent check to be kept; when it does not, STOMP runs once more at twice the
-    /// timestep density with three times the iteration limit ([`STOMP_DENSITY_RETRIES`]; deep
-    /// self-collisions left by the polynomial need more than 200 iterations, measured on case
-    /// 1), and then once more so with the depart ending at rest in the start's arm posture
-    /// (the polynomial's arm at T can be folded into the base, and STOMP never moves its end
-    /// timesteps). A spliced trajectory that never passes is replaced by the polynomial alone,
-    /// and the STOMP record says so.
+    /// timestep density with three times the iteration limit (deep self-collisions left by
+    /// the polynomial need more than 200 iterations, measured on case 1), and then once more
+    /// so with the depart ending at rest in the start's arm posture (the polynomial's arm at T
+    /// can be folded into the base, and STOMP never moves its end timesteps); when the arm
+    /// collides at T, the depart ends in that posture from the first attempt
+    /// ([`StompAttempt::schedule`]). A spliced trajectory that never passes is replaced by the
+    /// polynomial alone, and the STOMP record says so.
     pub fn refine_after_stages(
         &self,
         polynomial: &PolynomialTrajectory,
@@ -1396,17 +1424,23 @@ impl PlanningProblem {
         }
         let started = Instant::now();
         let problem = self.stomp_problem();
-        let mut spec = spec.clone();
+        let base_spec = spec;
         let mut notes = Vec::new();
         let carry: [f64; 6] = std::array::from_fn(|j| self.start[3 + j]);
-        let mut attempt = 0;
-        loop {
-            if attempt == 1 {
+        let collides_at_end = self.collides_at_end(polynomial);
+        if collides_at_end {
+            notes.push("the polynomial's arm collides at T".to_string());
+        }
+        let schedule = StompAttempt::schedule(collides_at_end);
+        let mut last_segments = Vec::new();
+        for (index, attempt) in schedule.iter().enumerate() {
+            let mut spec = base_spec.clone();
+            if attempt.denser {
                 spec.stomp_nodes_per_s *= 2.0;
                 spec.stomp_nodes_range = spec.stomp_nodes_range.map(|n| 2 * n);
                 spec.stomp_settings.max_iterations *= 3;
             }
-            let depart_end = (attempt > STOMP_DENSITY_RETRIES).then_some(carry);
+            let depart_end = attempt.depart_to_start_posture.then_some(carry);
             match refine_free_segments(
                 polynomial,
                 &problem,
@@ -1426,7 +1460,7 @@ impl PlanningProblem {
                             segments,
                             time_s: started.elapsed().as_secs_f64(),
                             accepted: true,
-                            attempts: attempt + 1,
+                            attempts: index + 1,
                             note: (!notes.is_empty()).then(|| notes.join("; ")),
                         };
                         return (spliced, Some(run));
@@ -1449,31 +1483,45 @@ impl PlanningProblem {
                             .collect::<Vec<_>>()
                             .join(", ")
                     ));
-                    if attempt == STOMP_DENSITY_RETRIES + 1 {
-                        notes.push("the polynomial is kept".into());
-                        let run = StompRun {
-                            segments,
-                            time_s: started.elapsed().as_secs_f64(),
-                            accepted: false,
-                            attempts: attempt + 1,
-                            note: Some(notes.join("; ")),
-                        };
-                        return (plain, Some(run));
-                    }
-                    attempt += 1;
+                    last_segments = segments;
                 }
                 Err(e) => {
                     let run = StompRun {
                         segments: Vec::new(),
                         time_s: started.elapsed().as_secs_f64(),
                         accepted: false,
-                        attempts: attempt + 1,
+                        attempts: index + 1,
                         note: Some(e.to_string()),
                     };
                     return (plain, Some(run));
                 }
             }
         }
+        notes.push("the polynomial is kept".into());
+        let run = StompRun {
+            segments: last_segments,
+            time_s: started.elapsed().as_secs_f64(),
+            accepted: false,
+            attempts: schedule.len(),
+            note: Some(notes.join("; ")),
+        };
+        (plain, Some(run))
+    }
+
+    /// Whether the polynomial's configuration at T violates the collision rows as the
+    /// independent check judges them.
+    fn collides_at_end(&self, polynomial: &PolynomialTrajectory) -> bool {
+        let group = SampledGroup::new(
+            CollisionAvoidance::new(
+                self.scenario.obstacles.clone(),
+                self.scenario.limits.collision_margin_m,
+                self.kinematics.clone(),
+            ),
+            &[Interval::Depart],
+            1,
+            self.layout,
+        );
+        group.violation_at(polynomial, polynomial.timing.duration_s) > group.check_tolerance()
     }
 
     /// Instants on [0, T1] and [T2, T] where the polynomial's arm collides (the window stage
@@ -2251,14 +2299,7 @@ mod tests {
     /// closing time T2 - T1 kept.
     #[test]
     fn a_stretched_seed_keeps_the_path_and_the_closing_time() {
-        let path = concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../../assets/scenarios/case1.toml"
-        );
-        let scenario = Scenario::from_file(std::path::Path::new(path)).unwrap();
-        let kinematics = Kinematics::for_scenario(&scenario.robot).unwrap();
-        let model = Arc::new(LogisticStandIn::for_uncertainty(&scenario.uncertainty));
-        let problem = PlanningProblem::new(scenario, kinematics, model).unwrap();
+        let problem = case1_problem();
         let x = problem.initial_seed().unwrap();
         let factor = 1.5;
         let y = problem.stretched(&x, factor);
@@ -2281,6 +2322,81 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// The arm joints moving linearly in time from `from` to `to` over 10 s, the base still.
+    fn arm_sweep(problem: &PlanningProblem, from: [f64; 6], to: [f64; 6]) -> PolynomialTrajectory {
+        let layout = problem.layout();
+        let mut x = vec![0.0; layout.len()];
+        for j in 0..6 {
+            let c = layout.coefficients(3 + j);
+            x[c.start] = from[j];
+            x[c.start + 1] = to[j] - from[j];
+        }
+        x[layout.duration()] = 10.0;
+        x[layout.t1()] = 4.0;
+        x[layout.t2()] = 5.0;
+        x[layout.sg()] = 0.1;
+        PolynomialTrajectory::from_decision(layout, &x)
+    }
+
+    fn case1_problem() -> PlanningProblem {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../assets/scenarios/case1.toml"
+        );
+        let scenario = Scenario::from_file(std::path::Path::new(path)).unwrap();
+        let kinematics = Kinematics::for_scenario(&scenario.robot).unwrap();
+        let model = Arc::new(LogisticStandIn::for_uncertainty(&scenario.uncertainty));
+        PlanningProblem::new(scenario, kinematics, model).unwrap()
+    }
+
+    /// STOMP's schedule hinges on the configuration at T alone: an arm that ends folded into
+    /// the base collides at the end, the same sweep run backwards does not.
+    #[test]
+    fn an_arm_folded_at_t_collides_at_the_end_and_only_then() {
+        let problem = case1_problem();
+        let collision = SampledGroup::new(
+            CollisionAvoidance::new(
+                problem.scenario.obstacles.clone(),
+                problem.scenario.limits.collision_margin_m,
+                problem.kinematics.clone(),
+            ),
+            &[Interval::Depart],
+            1,
+            problem.layout,
+        );
+        let upright = [0.0, -1.2, 1.6, -0.4, std::f64::consts::FRAC_PI_2, 0.0];
+        let folded = [0.0, 0.9, 2.6, -0.4, std::f64::consts::FRAC_PI_2, 0.0];
+        let folding = arm_sweep(&problem, upright, folded);
+        let unfolding = arm_sweep(&problem, folded, upright);
+        assert_eq!(collision.violation_at(&folding, 0.0), 0.0);
+        assert!(collision.violation_at(&folding, 10.0) > 0.1);
+        assert!(problem.collides_at_end(&folding));
+        assert!(collision.violation_at(&unfolding, 0.0) > 0.1);
+        assert!(!problem.collides_at_end(&unfolding));
+    }
+
+    /// With the arm colliding at T, STOMP's first attempt already ends the depart in the
+    /// start's posture (the sweep fails the check elsewhere, so every attempt is recorded).
+    #[test]
+    fn stomp_ends_the_depart_in_the_start_posture_first_when_the_arm_collides_at_t() {
+        let problem = case1_problem();
+        let upright = [0.0, -1.2, 1.6, -0.4, std::f64::consts::FRAC_PI_2, 0.0];
+        let folded = [0.0, 0.9, 2.6, -0.4, std::f64::consts::FRAC_PI_2, 0.0];
+        let (_, run) = problem.refine_after_stages(&arm_sweep(&problem, upright, folded));
+        let run = run.expect("case 1 runs STOMP");
+        let note = run.note.unwrap_or_default();
+        assert!(!run.accepted, "{note}");
+        assert_eq!(run.attempts, 2, "{note}");
+        let failures: Vec<&str> = note.split("; ").collect();
+        assert_eq!(failures[0], "the polynomial's arm collides at T", "{note}");
+        assert!(
+            failures[1..3]
+                .iter()
+                .all(|f| f.contains("the depart ending in the start's arm posture")),
+            "{note}"
+        );
     }
 
     /// The S_g bound excludes only speeds where no S_c reaches gamma, and keeps the best one

@@ -223,6 +223,19 @@ impl<C: PointConstraint> SampledGroup<C> {
         out
     }
 
+    /// How far the rows are beyond their bounds at the one instant `t_s`, as the dense check
+    /// measures them there.
+    pub fn violation_at(&self, trajectory: &dyn JointTrajectory, t_s: f64) -> f64 {
+        let r = self.constraint.rows();
+        let (mut lo, mut hi) = (vec![0.0; r], vec![0.0; r]);
+        self.constraint.bounds(&mut lo, &mut hi);
+        let mut rows = PointRows::new(r);
+        let (q, qd) = trajectory.state(t_s);
+        self.constraint
+            .evaluate_values(&q, &qd, trajectory.timing().sg_mps, &mut rows);
+        bound_violation(&rows.values, &lo, &hi)
+    }
+
     fn interval_span(&self, interval: Interval, t: &Timing) -> (f64, f64) {
         interval_span(interval, t)
     }
