@@ -48,7 +48,7 @@ pub struct SolverSettings {
     /// (`None`: run to the iteration limit).
     pub stall: Option<StallRule>,
     /// Ipopt only: end the solve as [`SolveStatus::NoFeasibleProgress`] once its iterates,
-    /// never near the feasible region, have stopped approaching it (`None`: run on).
+    /// away from the feasible region, have stopped approaching it (`None`: run on).
     #[serde(default)]
     pub infeasible_stall: Option<InfeasibleStallRule>,
     /// SLSQP only: the function evaluations it may use (`None`: 3 x `max_iterations`, as it
@@ -166,14 +166,18 @@ impl StallWatch {
 /// far from feasible for the caller to use, and stopping it early changes nothing but the
 /// time; the exception measured is a solve that came near only in its last iterations (paper
 /// case 6's stage 5: within 4e-4 at its 490th; plan crate README, "Planning time", session
-/// 22).
+/// 22). A solve that met a feasible iterate and then left the feasible region for good ends
+/// the same way, at that iterate, as it would at the iteration limit.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
 pub struct InfeasibleStallRule {
     /// Iterations in which the measured violation does not fall below half of its level, the
     /// lowest violation at which it last did.
     pub iterations: usize,
-    /// The rule holds only while every iterate's violation has stayed above this: a solve that
-    /// has come this near may end usefully (the caller polishes such a point), so it runs on.
+    /// An iterate this near holds the rule off and restarts its count: a solve that is this
+    /// near may end usefully (the caller polishes such a point). One that has come near and
+    /// left again is judged from where it left: paper case 4's stage 5 met its best feasible
+    /// iterate at its 47th and then held a violation of 0.09 to its 500th, 6 s in all, where
+    /// the rule now ends it at its 198th with the same best point (session 23).
     pub above_violation: f64,
 }
 
@@ -191,7 +195,6 @@ pub(crate) struct InfeasibleStallWatch {
     rule: InfeasibleStallRule,
     level: f64,
     level_iteration: Option<usize>,
-    came_near: bool,
 }
 
 impl InfeasibleStallWatch {
@@ -200,16 +203,15 @@ impl InfeasibleStallWatch {
             rule,
             level: f64::INFINITY,
             level_iteration: None,
-            came_near: false,
         }
     }
 
     /// Records one accepted iterate's measured violation; true when the solve should stop.
     pub(crate) fn stalled(&mut self, iteration: usize, violation: f64) -> bool {
         if violation <= self.rule.above_violation {
-            self.came_near = true;
-        }
-        if self.came_near {
+            // Near: the count starts afresh from the next iterate that is not.
+            self.level = f64::INFINITY;
+            self.level_iteration = None;
             return false;
         }
         // A NaN violation is neither near nor progress.
@@ -239,7 +241,8 @@ pub enum SolveStatus {
     IterationLimit,
     /// Stopped by its [`StallRule`]: feasible iterates, no progress in the objective.
     Stalled,
-    /// Stopped by its [`InfeasibleStallRule`]: never near feasible, no longer approaching it.
+    /// Stopped by its [`InfeasibleStallRule`]: away from feasible, no longer approaching it
+    /// (the point returned is the best feasible iterate if the solve met one).
     NoFeasibleProgress,
     TimeLimit,
     /// The backend declared the problem locally infeasible.
@@ -653,8 +656,8 @@ mod tests {
     }
 
     /// The infeasible watch stops only after `iterations` iterates without the violation
-    /// halving, restarts its count when it halves, and never stops a solve that has come
-    /// within `above_violation`.
+    /// halving, restarts its count when it halves, never stops a solve while it is within
+    /// `above_violation`, and counts afresh once it has left that again.
     #[test]
     fn infeasible_watch_stops_only_where_the_violation_has_stopped_halving() {
         let rule = InfeasibleStallRule {
@@ -670,10 +673,14 @@ mod tests {
         assert!(!w.stalled(2, 3.9), "halved: the window restarts at 2");
         assert!(!w.stalled(4, 2.5));
         assert!(w.stalled(5, 2.0), "2.0 is not below half of 3.9");
-        // Once near (<= 1e-3), never a stop, however flat the violation afterwards.
+        // Near (<= 1e-3): never a stop while near, and a fresh window after leaving.
         let mut w = InfeasibleStallWatch::new(rule);
-        assert!(!w.stalled(0, 1e-3));
-        assert!((1..50).all(|k| !w.stalled(k, 5.0)));
+        assert!(!w.stalled(0, 8.0));
+        assert!(!w.stalled(1, 7.0));
+        assert!((2..40).all(|k| !w.stalled(k, 1e-3)));
+        assert!(!w.stalled(40, 5.0), "left at 40: the window starts there");
+        assert!(!w.stalled(42, 5.0));
+        assert!(w.stalled(43, 5.0), "three iterates from 40 without halving");
         // NaN neither counts as progress nor as near.
         let mut w = InfeasibleStallWatch::new(rule);
         assert!(!w.stalled(0, 4.0));
