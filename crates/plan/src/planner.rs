@@ -1511,17 +1511,26 @@ impl PlanningProblem {
     /// Whether the polynomial's configuration at T violates the collision rows as the
     /// independent check judges them.
     fn collides_at_end(&self, polynomial: &PolynomialTrajectory) -> bool {
-        let group = SampledGroup::new(
+        let group = self.arm_collision_group(&[Interval::Depart], 1);
+        group.violation_at(polynomial, polynomial.timing.duration_s) > group.check_tolerance()
+    }
+
+    /// The arm's collision rows (self and obstacles) on `intervals`, `m` samples each.
+    fn arm_collision_group(
+        &self,
+        intervals: &[Interval],
+        m: usize,
+    ) -> SampledGroup<CollisionAvoidance> {
+        SampledGroup::new(
             CollisionAvoidance::new(
                 self.scenario.obstacles.clone(),
                 self.scenario.limits.collision_margin_m,
                 self.kinematics.clone(),
             ),
-            &[Interval::Depart],
-            1,
+            intervals,
+            m,
             self.layout,
-        );
-        group.violation_at(polynomial, polynomial.timing.duration_s) > group.check_tolerance()
+        )
     }
 
     /// Instants on [0, T1] and [T2, T] where the polynomial's arm collides (the window stage
@@ -1532,15 +1541,9 @@ impl PlanningProblem {
         &self,
         polynomial: &PolynomialTrajectory,
     ) -> Vec<SampleTime> {
-        let group = SampledGroup::new(
-            CollisionAvoidance::new(
-                self.scenario.obstacles.clone(),
-                self.scenario.limits.collision_margin_m,
-                self.kinematics.clone(),
-            ),
+        let group = self.arm_collision_group(
             &[Interval::Approach, Interval::Depart],
             self.scenario.discretisation.collision_samples_per_interval,
-            self.layout,
         );
         group.dense_violation_instants(polynomial, self.scenario.discretisation.check_rate_hz)
     }
@@ -2356,16 +2359,7 @@ mod tests {
     #[test]
     fn an_arm_folded_at_t_collides_at_the_end_and_only_then() {
         let problem = case1_problem();
-        let collision = SampledGroup::new(
-            CollisionAvoidance::new(
-                problem.scenario.obstacles.clone(),
-                problem.scenario.limits.collision_margin_m,
-                problem.kinematics.clone(),
-            ),
-            &[Interval::Depart],
-            1,
-            problem.layout,
-        );
+        let collision = problem.arm_collision_group(&[Interval::Depart], 1);
         let upright = [0.0, -1.2, 1.6, -0.4, std::f64::consts::FRAC_PI_2, 0.0];
         let folded = [0.0, 0.9, 2.6, -0.4, std::f64::consts::FRAC_PI_2, 0.0];
         let folding = arm_sweep(&problem, upright, folded);
