@@ -33,6 +33,12 @@ static IPOPT_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
 /// README, "Planning time").
 const ROWS_WITHOUT_MATCHING: usize = 700;
 
+/// Ipopt reads an options file (by default `ipopt.opt` in the working directory) after the
+/// options set here, and its values win: a stray file would silently change every plan
+/// (measured: `max_iter 3` in it turned every stage into SLSQP's). Only the file this
+/// variable names is read, for diagnostics such as `file_print_level`.
+pub const IPOPT_OPTION_FILE_VARIABLE: &str = "MOVEGRASP_IPOPT_OPTION_FILE";
+
 /// Times a solve may end because its iterate left the focused structure and start again with
 /// one focused at its last iterate; after that it runs on the full structure.
 const MAX_REFOCUS: usize = 4;
@@ -371,7 +377,9 @@ fn run_once(
     };
     let large = problem.num_constraints() >= ROWS_WITHOUT_MATCHING;
     let mut ipopt = Ipopt::new(adapter).map_err(|e| format!("ipopt create: {e:?}"))?;
-    let options: [(&str, ipopt::IpoptOption); 11] = [
+    let option_file = std::env::var(IPOPT_OPTION_FILE_VARIABLE).unwrap_or_default();
+    let options: [(&str, ipopt::IpoptOption); 12] = [
+        ("option_file_name", option_file.as_str().into()),
         ("print_level", 0.into()),
         ("sb", "yes".into()),
         ("hessian_approximation", "limited-memory".into()),

@@ -7,7 +7,7 @@ mod focus;
 mod ipopt_backend;
 mod slsqp_backend;
 
-pub use ipopt_backend::IpoptSolver;
+pub use ipopt_backend::{IpoptSolver, IPOPT_OPTION_FILE_VARIABLE};
 pub use slsqp_backend::SlsqpSolver;
 
 use serde::{Deserialize, Serialize};
