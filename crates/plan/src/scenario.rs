@@ -381,10 +381,11 @@ pub struct SolverSpec {
     /// halve its violation, counted from its first iterate or from the one where it last left
     /// the threshold, after which it ends as `no_feasible_progress` and the fallback goes on as
     /// after the iteration limit: SLSQP polishes the best feasible iterate if the solve met
-    /// one, else starts from the stage's seed (0: off). Ipopt sometimes runs T to its bound and then spends
-    /// its budget with the violation at 1-10. 150: of the solves of the twelve shipped runs
-    /// that reached the feasible region, all but one spent at most 105 iterations without
-    /// halving their violation before they did (crate README, "Planning time", session 22).
+    /// one, else starts from the stage's seed (0: off). Ipopt sometimes runs T to its bound
+    /// and then spends its budget with the violation at 1-10. 150: of the solves of the twelve
+    /// shipped runs that reached the feasible region, all but one spent at most 105 iterations
+    /// without halving their violation before they did (crate README, "Planning time",
+    /// session 22).
     pub infeasible_stall_iterations: usize,
     /// Stages (1-5) whose first solve is SLSQP's whatever `backend` says (`backend` is then the
     /// fallback). Absent: the parametrisation's default, [`Scenario::slsqp_first_stages`].

@@ -679,11 +679,7 @@ impl<'a> Scratch<'a> {
         self.tcp[i] = self.data.tcp;
         let margin = s.gripper_clearance_margin_m;
         let gripper = self.keep_out.as_ref().map_or(0.0, |(part, points, reach)| {
-            let tcp = &self.data.tcp;
-            if part.signed_distance(&tcp.translation) > reach + margin {
-                return 0.0;
-            }
-            (margin - nearest_gripper_point(part, points, tcp)).max(0.0)
+            gripper_shortfall(part, points, *reach, margin, &self.data.tcp)
         });
         self.base_collision[i]
             + s.weights.obstacle * arm_obstacle
@@ -721,14 +717,14 @@ impl<'a> Scratch<'a> {
             return 0.0;
         }
         let pieces = (travel / margin.max(1e-3)).ceil().clamp(1.0, 64.0) as usize;
+        let (from, to) = (&segment.base[i], &segment.base[i + 1]);
+        // The heading the short way round, should the samples' yaw wrap between them.
+        let turn = (to[2] - from[2] + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+            - std::f64::consts::PI;
         let mut worst = 0.0f64;
         for k in 1..pieces {
             let w = k as f64 / pieces as f64;
             let lerp = |a: f64, b: f64| a + w * (b - a);
-            let (from, to) = (&segment.base[i], &segment.base[i + 1]);
-            // The heading the short way round, should the samples' yaw wrap between them.
-            let turn = (to[2] - from[2] + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
-                - std::f64::consts::PI;
             let base = [
                 lerp(from[0], to[0]),
                 lerp(from[1], to[1]),
@@ -738,11 +734,13 @@ impl<'a> Scratch<'a> {
             self.problem
                 .model
                 .joint_frames(&Self::configuration(&base, &q), &mut self.data);
-            let tcp = self.data.tcp;
-            if part.signed_distance(&tcp.translation) > reach + margin {
-                continue;
-            }
-            worst = worst.max(margin - nearest_gripper_point(&part, points, &tcp));
+            worst = worst.max(gripper_shortfall(
+                &part,
+                points,
+                reach,
+                margin,
+                &self.data.tcp,
+            ));
         }
         worst
     }
@@ -801,16 +799,24 @@ impl<'a> Scratch<'a> {
     }
 }
 
-/// Signed distance from `part` of the nearest of the gripper's `points` (TCP frame) at `tcp`.
-fn nearest_gripper_point(
+/// How far the nearest of the gripper's `points` (TCP frame, none farther than `reach` from
+/// the TCP) at `tcp` is inside `margin` of `part` (0 when clear); the points are skipped when
+/// the TCP itself is farther than `reach + margin`.
+fn gripper_shortfall(
     part: &PreparedObstacle,
     points: &[Vector3<f64>],
+    reach: f64,
+    margin: f64,
     tcp: &robot::Frame<f64>,
 ) -> f64 {
-    points
+    if part.signed_distance(&tcp.translation) > reach + margin {
+        return 0.0;
+    }
+    let nearest = points
         .iter()
         .map(|p| part.signed_distance(&tcp.transform_point(p)))
-        .fold(f64::INFINITY, f64::min)
+        .fold(f64::INFINITY, f64::min);
+    (margin - nearest).max(0.0)
 }
 
 /// Blend lengths of the straight start, as fractions of the free span: each is tried and the
