@@ -33,8 +33,8 @@ use crate::free_segments::{refine_free_segments, SegmentRecord};
 use crate::groups::*;
 use crate::kinematics::Kinematics;
 use crate::nlp::{
-    InfeasibleStallRule, IpoptSolver, NlpProblem, NlpSolver, SlsqpSolver, SolveStatus,
-    SolverSettings, StallRule,
+    DenseIpmSolver, InfeasibleStallRule, IpoptSolver, NlpProblem, NlpSolver, SlsqpSolver,
+    SolveStatus, SolverSettings, StallRule,
 };
 use crate::output::{base_motion_metrics, PlanMetrics};
 use crate::parametrisation::{
@@ -376,12 +376,13 @@ fn solver_for(backend: SolverBackend) -> Box<dyn NlpSolver> {
     match backend {
         SolverBackend::Ipopt => Box::new(IpoptSolver),
         SolverBackend::Slsqp => Box::new(SlsqpSolver),
+        SolverBackend::DenseIpm => Box::new(DenseIpmSolver),
     }
 }
 
 fn other(backend: SolverBackend) -> SolverBackend {
     match backend {
-        SolverBackend::Ipopt => SolverBackend::Slsqp,
+        SolverBackend::Ipopt | SolverBackend::DenseIpm => SolverBackend::Slsqp,
         SolverBackend::Slsqp => SolverBackend::Ipopt,
     }
 }
@@ -861,7 +862,16 @@ impl PlanningProblem {
             let second = run(second_backend, &start, &second_settings, &mut attempts);
             let second_near = second.max_violation <= NEAR_FEASIBLE;
             sol = second;
-            if !sol.converged() && second_backend == SolverBackend::Ipopt && second_near {
+            if !sol.converged() && !second_near && primary == SolverBackend::DenseIpm && stage == 1
+            {
+                // Neither the dense method nor SLSQP came near the first stage: Ipopt, with its
+                // restoration phase, from the seed (the dense method has none; paper cases 1
+                // and 3 start 1.5e4 outside the rows). Not later: from stage 5's seeds such
+                // third tries ended far from feasible in all four runs measured, 2.6-3.0 s each.
+                sol = run(SolverBackend::Ipopt, x0, &settings, &mut attempts);
+            }
+            let last = attempts.last().map(|a| a.backend.as_str());
+            if !sol.converged() && last == Some("ipopt") && sol.max_violation <= NEAR_FEASIBLE {
                 // Ipopt reached the feasible region but not its optimality test: SLSQP polishes.
                 let start = sol.x.clone();
                 sol = run(SolverBackend::Slsqp, &start, &settings, &mut attempts);

@@ -355,6 +355,8 @@ impl Default for Tolerances {
 pub enum SolverBackend {
     Ipopt,
     Slsqp,
+    /// The dense interior-point method of `nlp::dense_ipm`.
+    DenseIpm,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]

@@ -3,10 +3,12 @@
 //! Jacobian (structure once, values per call). Backends translate that to their own interface;
 //! every result is re-checked here so a status never claims more than the numbers show.
 
+mod dense_ipm;
 mod focus;
 mod ipopt_backend;
 mod slsqp_backend;
 
+pub use dense_ipm::DenseIpmSolver;
 pub use ipopt_backend::{IpoptSolver, IPOPT_OPTION_FILE_VARIABLE};
 pub use slsqp_backend::SlsqpSolver;
 
@@ -512,7 +514,11 @@ mod tests {
     use super::*;
 
     fn solvers() -> Vec<Box<dyn NlpSolver>> {
-        vec![Box::new(IpoptSolver), Box::new(SlsqpSolver)]
+        vec![
+            Box::new(IpoptSolver),
+            Box::new(SlsqpSolver),
+            Box::new(DenseIpmSolver),
+        ]
     }
 
     #[test]
