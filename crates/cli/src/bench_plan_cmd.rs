@@ -36,7 +36,7 @@ pub struct PlanBenchArgs {
     #[arg(long, default_value = "assets/scenarios")]
     scenarios: PathBuf,
     /// Primary backend (default: the scenario's).
-    #[arg(long, value_parser = ["ipopt", "slsqp"])]
+    #[arg(long, value_parser = SolverBackend::NAMES)]
     backend: Option<String>,
     /// Trajectory parametrisation (default: the scenario's).
     #[arg(long, value_parser = ["paper", "flat"])]
@@ -141,11 +141,7 @@ fn bench_case(args: &PlanBenchArgs, case: u32) -> Result<CaseFigures> {
     let mut scenario =
         Scenario::from_file(&path).with_context(|| format!("loading {}", path.display()))?;
     if let Some(b) = &args.backend {
-        scenario.solver.backend = if b == "slsqp" {
-            SolverBackend::Slsqp
-        } else {
-            SolverBackend::Ipopt
-        };
+        scenario.solver.backend = SolverBackend::from_name(b);
     }
     if let Some(p) = &args.parametrisation {
         scenario.parametrisation.kind = if p == "flat" {

@@ -30,7 +30,7 @@ pub struct ScenarioArgs {
     #[arg(long, requires = "model")]
     pub surface_cache: Option<PathBuf>,
     /// Override the scenario's solver backend.
-    #[arg(long, value_parser = ["ipopt", "slsqp"])]
+    #[arg(long, value_parser = SolverBackend::NAMES)]
     pub backend: Option<String>,
     /// Disable the retry of a failed stage with the other backend.
     #[arg(long)]
@@ -202,11 +202,7 @@ impl ScenarioArgs {
         let mut scenario = Scenario::from_file(&self.scenario)
             .with_context(|| format!("loading scenario {}", self.scenario.display()))?;
         if let Some(b) = &self.backend {
-            scenario.solver.backend = if b == "slsqp" {
-                SolverBackend::Slsqp
-            } else {
-                SolverBackend::Ipopt
-            };
+            scenario.solver.backend = SolverBackend::from_name(b);
         }
         if self.no_fallback {
             scenario.solver.fallback = false;

@@ -788,7 +788,7 @@ impl PlanningProblem {
         if self.scenario.slsqp_first_stages().contains(&stage) {
             SolverBackend::Slsqp
         } else {
-            self.scenario.solver.backend
+            self.scenario.solver_backend()
         }
     }
 
@@ -1337,7 +1337,7 @@ impl PlanningProblem {
             },
         );
         self.solve_program_with(
-            self.scenario.solver.backend,
+            self.scenario.solver_backend(),
             stage,
             &format!("{name}(feasibility)"),
             program,

@@ -359,10 +359,26 @@ pub enum SolverBackend {
     DenseIpm,
 }
 
+impl SolverBackend {
+    /// The names the CLI and the scenario files use.
+    pub const NAMES: [&'static str; 3] = ["ipopt", "slsqp", "dense_ipm"];
+
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "ipopt" => Some(Self::Ipopt),
+            "slsqp" => Some(Self::Slsqp),
+            "dense_ipm" => Some(Self::DenseIpm),
+            _ => None,
+        }
+    }
+}
+
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct SolverSpec {
-    pub backend: SolverBackend,
+    /// The backend of every stage's first solve. Absent: the parametrisation's default,
+    /// [`Scenario::solver_backend`].
+    pub backend: Option<SolverBackend>,
     /// Retry a failed stage with the other backend (counted in the per-stage records).
     pub fallback: bool,
     /// The budget of every solve (Ipopt iterations; SLSQP gets 3x this many evaluations):
@@ -403,7 +419,7 @@ pub struct SolverSpec {
 impl Default for SolverSpec {
     fn default() -> Self {
         Self {
-            backend: SolverBackend::Ipopt,
+            backend: None,
             fallback: true,
             max_iterations: 1000,
             constraint_tolerance: 1e-6,
@@ -622,6 +638,20 @@ impl Scenario {
 
     pub fn to_toml_string(&self) -> String {
         toml::to_string_pretty(self).expect("a scenario always serialises")
+    }
+
+    /// The backend of every stage's first solve: `solver.backend`, else the dense
+    /// interior-point method with the paper's polynomials and Ipopt with the flat
+    /// parametrisation. On the six paper cases the dense method planned every case at the same
+    /// or a shorter T than Ipopt first (cases 4 and 5: 37.56 and 33.01 s against 37.66 and
+    /// 37.17) in 0.6 x the planner time (median 6.5 s against 10.8); on the flat cases it lost
+    /// cases 3 and 5 and took longer (crate README, "Planning time", session 24).
+    pub fn solver_backend(&self) -> SolverBackend {
+        match (self.solver.backend, self.parametrisation.kind) {
+            (Some(backend), _) => backend,
+            (None, ParametrisationKind::Paper) => SolverBackend::DenseIpm,
+            (None, ParametrisationKind::Flat) => SolverBackend::Ipopt,
+        }
     }
 
     /// The stages whose first solve is SLSQP's: `solver.slsqp_first_stages`, else stage 4 with

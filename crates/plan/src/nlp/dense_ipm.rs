@@ -1019,22 +1019,6 @@ impl<'a> Ipm<'a> {
         let c = self.residual(it);
         let dir = self.direction(it, d, system, &c, mu);
         let (alpha_max, alpha_dual) = self.max_steps(it, &dir, tau);
-        if tracing::enabled!(tracing::Level::TRACE) && alpha_max < 0.1 {
-            for j in 0..sc.n {
-                let a = sc.x_side[j].max_step(it.x[j], dir.dx[j], tau);
-                if a <= alpha_max * 1.0000001 {
-                    tracing::trace!(j, x = it.x[j], dx = dir.dx[j], zl = it.z[j].lower, zu = it.z[j].upper, lower = ?sc.x_side[j].lower, upper = ?sc.x_side[j].upper, "dense_ipm limiting variable");
-                }
-            }
-            for r in 0..sc.m {
-                if !self.is_equality(r) {
-                    let a = sc.row_side[r].max_step(it.s[r], dir.ds[r], tau);
-                    if a <= alpha_max * 1.0000001 {
-                        tracing::trace!(r, s = it.s[r], ds = dir.ds[r], g = it.g[r], vl = it.v[r].lower, vu = it.v[r].upper, lower = ?sc.row_side[r].lower, upper = ?sc.row_side[r].upper, "dense_ipm limiting row");
-                    }
-                }
-            }
-        }
         let theta = self.theta(it);
         let phi = self.barrier_objective(it, mu);
         let mut slope = 0.0;
@@ -1316,4 +1300,128 @@ fn update_bfgs(
     }
     b.ger(-1.0 / sbs, &bs, &bs, 1.0);
     b.ger(1.0 / sr, &r, &r, 1.0);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// min x + y inside a regular polygon of `sides` facets at distance 1 from the origin, one
+    /// row per facet: many inequality rows and few variables, as the planner's programs.
+    struct Polygon {
+        sides: usize,
+    }
+
+    impl Polygon {
+        fn normal(&self, k: usize) -> (f64, f64) {
+            let angle = 2.0 * std::f64::consts::PI * k as f64 / self.sides as f64;
+            (angle.cos(), angle.sin())
+        }
+    }
+
+    impl NlpProblem for Polygon {
+        fn num_variables(&self) -> usize {
+            2
+        }
+        fn variable_bounds(&self, l: &mut [f64], u: &mut [f64]) {
+            l.fill(-10.0);
+            u.fill(10.0);
+        }
+        fn objective(&self, x: &[f64]) -> f64 {
+            x[0] + x[1]
+        }
+        fn objective_gradient(&self, _x: &[f64], g: &mut [f64]) {
+            g.fill(1.0);
+        }
+        fn num_constraints(&self) -> usize {
+            self.sides
+        }
+        fn constraint_bounds(&self, l: &mut [f64], u: &mut [f64]) {
+            l.fill(f64::NEG_INFINITY);
+            u.fill(1.0);
+        }
+        fn constraints(&self, x: &[f64], g: &mut [f64]) {
+            for (k, v) in g.iter_mut().enumerate() {
+                let (a, b) = self.normal(k);
+                *v = a * x[0] + b * x[1];
+            }
+        }
+        fn jacobian_structure(&self) -> Vec<(usize, usize)> {
+            (0..self.sides).flat_map(|k| [(k, 0), (k, 1)]).collect()
+        }
+        fn jacobian_values(&self, _x: &[f64], v: &mut [f64]) {
+            for k in 0..self.sides {
+                let (a, b) = self.normal(k);
+                v[2 * k] = a;
+                v[2 * k + 1] = b;
+            }
+        }
+    }
+
+    /// From a start that violates half of the 400 rows by up to 6, the elastic rows take the
+    /// violation and the solve ends at the known vertex, (-1/sqrt 2, -1/sqrt 2), where the
+    /// facet of normal 225 degrees touches.
+    #[test]
+    fn many_rows_from_far_outside_reach_the_known_optimum() {
+        let polygon = Polygon { sides: 400 };
+        let sol = DenseIpmSolver.solve(&polygon, &[5.0, 5.0], &SolverSettings::default());
+        assert!(sol.converged(), "{:?}", sol.status);
+        let corner = -std::f64::consts::FRAC_1_SQRT_2;
+        assert!((sol.x[0] - corner).abs() < 1e-5, "{:?}", sol.x);
+        assert!((sol.x[1] - corner).abs() < 1e-5, "{:?}", sol.x);
+        assert!(sol.max_violation <= 1e-6, "{}", sol.max_violation);
+        assert!(sol.iterations < 100, "{}", sol.iterations);
+    }
+
+    /// The reduced system's direction solves the full primal-dual Newton system it stands
+    /// for: on a row with a slack and an elastic variable, the linearised row, the slack's and
+    /// the elastic variable's stationarity hold to rounding.
+    #[test]
+    fn the_eliminated_direction_satisfies_the_full_newton_equations() {
+        let polygon = Polygon { sides: 12 };
+        let settings = SolverSettings::default();
+        let mut ipm = Ipm::new(&polygon, &[2.0, 0.5], &settings);
+        let it = ipm.start().unwrap();
+        assert!(ipm.elastic.iter().any(|&e| e != 0.0));
+        let mut scaled = Scaled::new(&polygon, &[2.0, 0.5]);
+        let d = scaled.derivatives_at(it.x.as_slice()).unwrap();
+        let b = DMatrix::identity(2, 2) * 3.0;
+        let mu = 0.05;
+        let system = ipm.reduced_system(&it, &d, &b, mu).unwrap();
+        let c = ipm.residual(&it);
+        let dir = ipm.direction(&it, &d, &system, &c, mu);
+        // (B + Sigma_x) dx + J^T dy = -(grad f + J^T y) - barrier gradient.
+        let mut lhs = &b * &dir.dx + scaled.transpose_times(&d.jacobian, &dir.dy);
+        let mut rhs = -(scaled.transpose_times(&d.jacobian, &it.y) + &d.gradient);
+        for j in 0..2 {
+            let side = scaled.x_side[j];
+            lhs[j] += it.z[j].sigma(side, it.x[j]) * dir.dx[j];
+            rhs[j] -= side.barrier_gradient(it.x[j], mu);
+        }
+        assert!((lhs - rhs).amax() < 1e-9);
+        for r in 0..polygon.sides {
+            let side = scaled.row_side[r];
+            let sign = ipm.elastic[r];
+            // J dx - ds - sign de = -c.
+            let linear = scaled.row_times(&d.jacobian, r, &dir.dx) - dir.ds[r] - sign * dir.de[r];
+            assert!(
+                (linear + c[r]).abs() < 1e-9,
+                "row {r}: {linear} vs {}",
+                -c[r]
+            );
+            // Sigma_s ds - dy = y - barrier gradient of s.
+            let slack = it.v[r].sigma(side, it.s[r]) * dir.ds[r] - dir.dy[r];
+            let expected = it.y[r] - side.barrier_gradient(it.s[r], mu);
+            assert!((slack - expected).abs() < 1e-9, "row {r}");
+            if sign != 0.0 {
+                // Sigma_e de - sign dy = -(rho - sign y - mu / e).
+                let elastic = it.w[r] / it.e[r] * dir.de[r] - sign * dir.dy[r];
+                let expected = -(ELASTIC_PENALTY - sign * it.y[r] - mu / it.e[r]);
+                assert!(
+                    (elastic - expected).abs() < 1e-6 * expected.abs().max(1.0),
+                    "row {r}"
+                );
+            }
+        }
+    }
 }
