@@ -8,7 +8,7 @@ use plan::check::check_trajectory;
 use plan::kinematics::Kinematics;
 use plan::nlp::SolveStatus;
 use plan::probability::{HoldSpeed, LogisticStandIn, SuccessProbability, TrustedRanges};
-use plan::scenario::ArmCollisionScope;
+use plan::scenario::{ArmCollisionScope, SolverBackend};
 use plan::trajectory::JointTrajectory;
 use plan::{PlanError, PlanningProblem, Scenario, Stage};
 
@@ -354,6 +354,7 @@ fn stages_run_in_order_and_each_satisfies_its_groups() {
     let mut s = case(1);
     s.refinement.depart_posture = false;
     s.solver.slsqp_first_stages = Some(vec![4]);
+    s.solver.backend = Some(SolverBackend::Ipopt);
     let p = problem(s).unwrap();
     let outcome = p.solve_sequential_until(Stage::Uncertainty).unwrap();
     let order: Vec<usize> = outcome.stages.iter().map(|s| s.stage).collect();
@@ -460,8 +461,22 @@ fn case1_plan_passes_the_independent_check() {
         let at = t.t1_s + (t.t2_s - t.t1_s) * k as f64 / 50.0;
         assert_eq!(JointTrajectory::state(trajectory, at), polynomial.state(at));
     }
-    for at in [0.0, t.duration_s] {
-        assert_eq!(JointTrajectory::state(trajectory, at), polynomial.state(at));
+    assert_eq!(
+        JointTrajectory::state(trajectory, 0.0),
+        polynomial.state(0.0)
+    );
+    // At T the base is the polynomial's; so is the arm, or STOMP ended the depart in the
+    // start's arm posture at rest (when the polynomial's arm collides at T, or its other
+    // attempts failed).
+    let (end, polynomial_end) = (
+        JointTrajectory::state(trajectory, t.duration_s),
+        polynomial.state(t.duration_s),
+    );
+    assert_eq!(end.0[..3], polynomial_end.0[..3]);
+    assert_eq!(end.1[..3], polynomial_end.1[..3]);
+    if end != polynomial_end {
+        assert_eq!(end.0[3..], p.start[3..], "{:?}", outcome.stomp);
+        assert!(end.1[3..].iter().all(|v| *v == 0.0), "{:?}", end.1);
     }
     let report = check_trajectory(&p.groups.all(), trajectory, 1000.0);
     for g in &report.groups {
@@ -945,6 +960,8 @@ fn the_infeasible_stall_rule_cuts_hopeless_ipopt_solves_and_changes_nothing_else
         let mut s = case(2);
         s.limits.max_duration_s = 5.0;
         s.solver.infeasible_stall_iterations = iterations;
+        // The rule under test is Ipopt's (the dense method's own use of it: nlp tests).
+        s.solver.backend = Some(SolverBackend::Ipopt);
         let outcome = problem(s)
             .unwrap()
             .solve_sequential_until(Stage::BasePath)
