@@ -911,7 +911,7 @@ impl PlanningProblem {
         let started = Instant::now();
         let outcome = self.solve_sequential_once()?;
         if outcome.succeeded || !self.scenario.refinement.depart_posture {
-            return Ok(outcome);
+            return Ok(self.with_check(outcome));
         }
         let mut scenario = self.scenario.clone();
         scenario.refinement.depart_posture = false;
@@ -922,6 +922,7 @@ impl PlanningProblem {
         failed.extend(outcome.stages);
         failed.append(&mut second.retried_stages);
         second.retried_stages = failed;
+        let mut second = without.with_check(second);
         second.solve_time_s = started.elapsed().as_secs_f64();
         Ok(second)
     }
@@ -980,7 +981,8 @@ impl PlanningProblem {
     ) -> Result<PlanOutcome, PlanError> {
         let started = Instant::now();
         let stage1 = self.base_path_stage()?;
-        self.sequence(last, reseed_arm, true, stage1, started)
+        let outcome = self.sequence(last, reseed_arm, true, stage1, started)?;
+        Ok(self.with_check(outcome))
     }
 
     /// Stage 1 from the first seed, with its retries from other seeds when it fails
@@ -1577,7 +1579,8 @@ impl PlanningProblem {
     pub fn solve_all_at_once(&self, x0: &[f64]) -> PlanOutcome {
         let started = Instant::now();
         let (record, x) = self.solve_groups(0, "all_at_once", self.groups.all(), x0);
-        self.finish("no_sequencing", vec![record], &x, None, started)
+        let outcome = self.finish("no_sequencing", vec![record], &x, None, started);
+        self.with_check(outcome)
     }
 
     /// The outcome of a sequence: `final_trajectory` (the spliced one, when STOMP ran) is what
@@ -1600,15 +1603,14 @@ impl PlanningProblem {
         let trajectory = PolynomialTrajectory::from_decision(&self.layout, x);
         let final_trajectory =
             final_trajectory.unwrap_or_else(|| SplicedTrajectory::plain(trajectory.clone()));
-        let (check, metrics) =
-            if trajectory.timing.duration_s > 0.0 && x.iter().all(|v| v.is_finite()) {
-                (
-                    Some(self.check(&final_trajectory)),
-                    Some(self.metrics(&final_trajectory)),
-                )
-            } else {
-                (None, None)
-            };
+        // An outcome whose stages did not all converge is no plan, and most are replaced by a
+        // later sequence or stage-5 variant: its check (0.3-0.5 s at 1 kHz) waits until it is
+        // returned ([`PlanningProblem::with_check`]).
+        let (check, metrics) = if all_converged {
+            self.check_and_metrics(&trajectory, &final_trajectory)
+        } else {
+            (None, None)
+        };
         let succeeded = all_converged && check.as_ref().is_some_and(|c| c.passed);
         if let (true, Some(c)) = (all_converged, &check) {
             if !c.passed {
@@ -1636,6 +1638,38 @@ impl PlanningProblem {
             grasp_window: None,
             all_intervals_stage: None,
         }
+    }
+
+    /// The independent check and the metrics of a trajectory whose timing is usable.
+    fn check_and_metrics(
+        &self,
+        polynomial: &PolynomialTrajectory,
+        trajectory: &SplicedTrajectory,
+    ) -> (Option<CheckReport>, Option<PlanMetrics>) {
+        let t = &polynomial.timing;
+        let usable = t.duration_s > 0.0
+            && [t.duration_s, t.t1_s, t.t2_s, t.sg_mps]
+                .iter()
+                .chain(polynomial.coefficients.iter().flatten())
+                .all(|v| v.is_finite());
+        if usable {
+            (Some(self.check(trajectory)), Some(self.metrics(trajectory)))
+        } else {
+            (None, None)
+        }
+    }
+
+    /// `outcome` with its check and metrics, computed now if [`PlanningProblem::finish`] left
+    /// them for later.
+    fn with_check(&self, mut outcome: PlanOutcome) -> PlanOutcome {
+        if outcome.check.is_none() {
+            if let (Some(polynomial), Some(trajectory)) =
+                (&outcome.trajectory, &outcome.final_trajectory)
+            {
+                (outcome.check, outcome.metrics) = self.check_and_metrics(polynomial, trajectory);
+            }
+        }
+        outcome
     }
 
     /// The independent dense check of every group, of the positions' continuity

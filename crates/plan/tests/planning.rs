@@ -966,6 +966,9 @@ fn the_infeasible_stall_rule_cuts_hopeless_ipopt_solves_and_changes_nothing_else
             .unwrap()
             .solve_sequential_until(Stage::BasePath)
             .unwrap();
+        // No plan, and the outcome still carries the independent check that says why.
+        assert!(!outcome.succeeded);
+        assert!(outcome.check.as_ref().is_some_and(|c| !c.passed));
         outcome.stages[0].clone()
     };
     let with_rule = stage_one(150);
