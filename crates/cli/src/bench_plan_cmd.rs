@@ -20,6 +20,7 @@ use serde::Serialize;
 
 use crate::bench_stomp::thread_cpu_time_s;
 use crate::planner_args::degree_layout;
+use crate::success_model::{surface_cache_file, LearnedSurface};
 
 #[derive(clap::Args)]
 pub struct PlanBenchArgs {
@@ -49,6 +50,18 @@ pub struct PlanBenchArgs {
     /// --degrees` (default: the scenario's; validated with it).
     #[arg(long, value_delimiter = ',')]
     degrees: Option<Vec<usize>>,
+    /// Folder of learned models named by part (`P1.json`, `P2.json`, `P3.json`, from
+    /// `movegrasp learn`); each case plans with its part's (default: the analytic stand-in).
+    #[arg(long)]
+    models: Option<PathBuf>,
+    /// Directory that keeps the rho_sigma surfaces fitted from `--models` (as `plan
+    /// --surface-cache`).
+    #[arg(long, requires = "models")]
+    surface_cache: Option<PathBuf>,
+    /// Also plan every case with this primary backend, right after the case's own runs in
+    /// the same process, and report the ratio of the planning CPU times.
+    #[arg(long, value_parser = SolverBackend::NAMES)]
+    baseline_backend: Option<String>,
 }
 
 #[derive(Serialize)]
@@ -98,6 +111,10 @@ struct CaseFigures {
     stage5_arm_collisions: ArmCollisionScope,
     /// The all-intervals stage 5 tried first when the grasp window then gave the plan.
     all_intervals_stage: Option<StageFigures>,
+    /// The same case with `--baseline-backend`.
+    baseline: Option<Box<CaseFigures>>,
+    /// The baseline's median planning CPU time over this one's.
+    baseline_cpu_ratio: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -109,6 +126,8 @@ struct PlanBenchReport {
     median_planning_time_s: f64,
     /// Median over the cases of their median planning CPU time.
     median_planning_cpu_s: f64,
+    /// The same medians with `--baseline-backend`.
+    baseline_median_planning_cpu_s: Option<f64>,
 }
 
 fn median(values: &[f64]) -> f64 {
@@ -136,11 +155,23 @@ fn stage_figures(records: &[StageRecord]) -> Vec<StageFigures> {
         .collect()
 }
 
-fn bench_case(args: &PlanBenchArgs, case: u32) -> Result<CaseFigures> {
+/// The case with `backend` (else `--backend`, else the scenario's), and with
+/// `--baseline-backend` after it when that is given.
+fn bench_case_with_baseline(args: &PlanBenchArgs, case: u32) -> Result<CaseFigures> {
+    let mut figures = bench_case(args, case, args.backend.as_deref())?;
+    if let Some(baseline) = &args.baseline_backend {
+        let base = bench_case(args, case, Some(baseline))?;
+        figures.baseline_cpu_ratio = Some(base.planning_cpu_s / figures.planning_cpu_s);
+        figures.baseline = Some(Box::new(base));
+    }
+    Ok(figures)
+}
+
+fn bench_case(args: &PlanBenchArgs, case: u32, backend: Option<&str>) -> Result<CaseFigures> {
     let path = args.scenarios.join(format!("case{case}.toml"));
     let mut scenario =
         Scenario::from_file(&path).with_context(|| format!("loading {}", path.display()))?;
-    if let Some(b) = &args.backend {
+    if let Some(b) = backend {
         scenario.solver.backend = SolverBackend::from_name(b);
     }
     if let Some(p) = &args.parametrisation {
@@ -162,8 +193,32 @@ fn bench_case(args: &PlanBenchArgs, case: u32) -> Result<CaseFigures> {
     }
     let kinematics = Kinematics::for_scenario(&scenario.robot)
         .context("loading the robot (scenario field robot)")?;
-    let probability: Arc<dyn SuccessProbability> =
-        Arc::new(LogisticStandIn::for_uncertainty(&scenario.uncertainty));
+    let u = &scenario.uncertainty;
+    let probability: Arc<dyn SuccessProbability> = match &args.models {
+        None => Arc::new(LogisticStandIn::for_uncertainty(u)),
+        Some(dir) => {
+            let model = dir.join(format!("{:?}.json", scenario.part.kind));
+            let cache = match &args.surface_cache {
+                Some(cache) => Some(surface_cache_file(
+                    cache,
+                    &model,
+                    u.sigma_r_m,
+                    u.sigma_phi_rad,
+                )?),
+                None => None,
+            };
+            Arc::new(
+                LearnedSurface::load_cached(
+                    &model,
+                    scenario.part.kind,
+                    u.sigma_r_m,
+                    u.sigma_phi_rad,
+                    cache.as_deref(),
+                )
+                .with_context(|| format!("case {case}: model {}", model.display()))?,
+            )
+        }
+    };
     let problem = PlanningProblem::new(scenario, kinematics, probability)
         .with_context(|| format!("case {case}: building the planning problem"))?;
     let mut runs = Vec::new();
@@ -221,6 +276,8 @@ fn bench_case(args: &PlanBenchArgs, case: u32) -> Result<CaseFigures> {
             .and_then(|w| stage_figures(std::slice::from_ref(&w.stage)).pop()),
         stage5_arm_collisions: outcome.stage5_arm_collisions,
         all_intervals_stage: stage_figures(outcome.all_intervals_stage.as_slice()).pop(),
+        baseline: None,
+        baseline_cpu_ratio: None,
     })
 }
 
@@ -239,7 +296,7 @@ pub fn run(args: PlanBenchArgs) -> Result<()> {
     let cases = pool.install(|| {
         args.cases
             .iter()
-            .map(|&c| bench_case(&args, c))
+            .map(|&c| bench_case_with_baseline(&args, c))
             .collect::<Result<Vec<_>>>()
     })?;
     let report = PlanBenchReport {
@@ -249,6 +306,14 @@ pub fn run(args: PlanBenchArgs) -> Result<()> {
             &cases.iter().map(|c| c.planning_time_s).collect::<Vec<_>>(),
         ),
         median_planning_cpu_s: median(&cases.iter().map(|c| c.planning_cpu_s).collect::<Vec<_>>()),
+        baseline_median_planning_cpu_s: args.baseline_backend.as_ref().map(|_| {
+            median(
+                &cases
+                    .iter()
+                    .filter_map(|c| c.baseline.as_ref().map(|b| b.planning_cpu_s))
+                    .collect::<Vec<_>>(),
+            )
+        }),
         cases,
     };
     if args.json {
@@ -303,5 +368,18 @@ pub fn run(args: PlanBenchArgs) -> Result<()> {
         "median planning time over the cases: {:.3} s wall, {:.3} s CPU",
         report.median_planning_time_s, report.median_planning_cpu_s
     );
+    if let Some(base) = report.baseline_median_planning_cpu_s {
+        for c in &report.cases {
+            if let (Some(b), Some(ratio)) = (&c.baseline, c.baseline_cpu_ratio) {
+                println!(
+                    "case {}: baseline T {} s, {:.3} s CPU ({ratio:.2} x)",
+                    c.case,
+                    b.duration_s.map_or("-".into(), |t| format!("{t:.2}")),
+                    b.planning_cpu_s
+                );
+            }
+        }
+        println!("baseline median planning CPU time: {base:.3} s");
+    }
     Ok(())
 }
