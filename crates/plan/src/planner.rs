@@ -846,7 +846,15 @@ impl PlanningProblem {
             sol
         };
         let mut sol = run(primary, x0, &settings, &mut attempts);
-        if !sol.converged() && self.scenario.solver.fallback {
+        // A dense stage 5 that ends far from feasible is not tried again by SLSQP from stage
+        // 4's point: the other stage-5 variant or sequence follows. Of five such second tries
+        // on the paper cases four failed (1.8-2.3 s each) and one planned case 4 at T = 37.56
+        // s, where the grasp window then plans it at 29.71 s (crate README, "Planning time",
+        // session 24).
+        let hopeless = primary == SolverBackend::DenseIpm
+            && stage == Stage::Collision.number()
+            && sol.max_violation > NEAR_FEASIBLE;
+        if !sol.converged() && self.scenario.solver.fallback && !hopeless {
             // The other backend: from this result when it is nearly feasible (a polish), else
             // from the stage's seed. SLSQP from the seed gets one evaluation per iteration of
             // the budget instead of three: such second tries converged within 454 evaluations
