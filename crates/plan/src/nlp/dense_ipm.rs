@@ -616,7 +616,10 @@ impl<'a> Ipm<'a> {
     ) -> Option<ReducedSystem> {
         let sc = &self.scaled;
         let (n, m) = (sc.n, sc.m);
+        // B's lower triangle (its rank-one updates leave it symmetric only to rounding) on
+        // both sides; the rows' terms are accumulated into the upper one below.
         let mut h = b.clone();
+        h.fill_upper_triangle_with_lower_triangle();
         let mut rhs = -(sc.transpose_times(&d.jacobian, &it.y) + &d.gradient);
         let mut sigma_x = vec![0.0; n];
         for j in 0..n {
@@ -659,18 +662,21 @@ impl<'a> Ipm<'a> {
             if sr == 0.0 {
                 continue;
             }
-            // Lower triangle of sigma J_r J_r^T.
-            for a in range.clone() {
-                let (ca, va) = (sc.rows.column[a], sr * d.jacobian[a]);
-                for k in range.clone() {
-                    let ck = sc.rows.column[k];
-                    if ck <= ca {
-                        h[(ca, ck)] += va * d.jacobian[k];
-                    }
+            // sigma J_r J_r^T into the upper triangle, column by column (contiguous in the
+            // column-major storage; a row's columns are sorted, so entries k <= a are those
+            // with column ck <= ca).
+            let columns = &sc.rows.column[range.clone()];
+            let values = &d.jacobian[range];
+            let storage = h.as_mut_slice();
+            for (p, (&ca, &ja)) in columns.iter().zip(values).enumerate() {
+                let va = sr * ja;
+                let column = &mut storage[ca * n..ca * n + n];
+                for (&ck, &jk) in columns[..=p].iter().zip(&values[..=p]) {
+                    column[ck] += va * jk;
                 }
             }
         }
-        h.fill_upper_triangle_with_lower_triangle();
+        h.fill_lower_triangle_with_upper_triangle();
         let cholesky = regularised_cholesky(h)?;
         let equality = if equalities.is_empty() {
             None
