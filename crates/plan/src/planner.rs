@@ -272,6 +272,25 @@ pub struct GraspWindowAttempt {
     pub stomp_rounds: usize,
 }
 
+/// What STOMP's refinement returns: the trajectory to emit, its record, and the independent
+/// check of that trajectory when the refinement computed it (a spliced one that passed), so it
+/// is not computed twice.
+pub struct Refined {
+    pub trajectory: SplicedTrajectory,
+    pub run: Option<StompRun>,
+    pub check: Option<CheckReport>,
+}
+
+impl Refined {
+    fn unchecked(trajectory: SplicedTrajectory, run: Option<StompRun>) -> Self {
+        Self {
+            trajectory,
+            run,
+            check: None,
+        }
+    }
+}
+
 /// STOMP after the five stages.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct StompRun {
@@ -1123,15 +1142,12 @@ impl PlanningProblem {
             self.solve_collision_stage(ArmCollisionScope::AllIntervals, x4, &[], None);
         stages.push(record);
         let converged = stages.last().is_some_and(|r| r.converged);
-        let mut spliced = None;
-        let mut stomp = None;
-        if converged {
+        let refined = converged.then(|| {
             let polynomial = PolynomialTrajectory::from_decision(&self.layout, &x5);
-            let (s, r) = self.refine_after_stages(&polynomial);
-            spliced = Some(s);
-            stomp = r;
-        }
-        let mut outcome = self.finish(method, stages, &x5, spliced, started);
+            self.refine_after_stages(&polynomial)
+        });
+        let stomp = refined.as_ref().and_then(|r| r.run.clone());
+        let mut outcome = self.finish(method, stages, &x5, refined, started);
         outcome.stomp = stomp;
         outcome.stage5_arm_collisions = ArmCollisionScope::AllIntervals;
         outcome
@@ -1162,10 +1178,11 @@ impl PlanningProblem {
                 }));
             }
             let polynomial = PolynomialTrajectory::from_decision(&self.layout, &x5);
-            let (spliced, stomp) = self.refine_after_stages(&polynomial);
+            let refined = self.refine_after_stages(&polynomial);
+            let stomp = refined.run.clone();
             let mut with_window = stages.to_vec();
             with_window.push(record.clone());
-            let mut outcome = self.finish(method, with_window, &x5, Some(spliced), started);
+            let mut outcome = self.finish(method, with_window, &x5, Some(refined), started);
             outcome.stomp = stomp;
             outcome.stage5_arm_collisions = ArmCollisionScope::GraspWindow;
             if outcome.succeeded {
@@ -1433,14 +1450,11 @@ impl PlanningProblem {
     /// collides at T, the depart ends in that posture from the first attempt
     /// ([`StompAttempt::schedule`]). A spliced trajectory that never passes is replaced by the
     /// polynomial alone, and the STOMP record says so.
-    pub fn refine_after_stages(
-        &self,
-        polynomial: &PolynomialTrajectory,
-    ) -> (SplicedTrajectory, Option<StompRun>) {
+    pub fn refine_after_stages(&self, polynomial: &PolynomialTrajectory) -> Refined {
         let plain = SplicedTrajectory::plain(polynomial.clone());
         let spec = &self.scenario.refinement;
         if !spec.stomp {
-            return (plain, None);
+            return Refined::unchecked(plain, None);
         }
         let started = Instant::now();
         let problem = self.stomp_problem();
@@ -1476,6 +1490,7 @@ impl PlanningProblem {
                 Ok((spliced, segments)) => {
                     let check = self.check(&spliced);
                     if check.passed {
+                        let checked = Some(check);
                         let run = StompRun {
                             segments,
                             time_s: started.elapsed().as_secs_f64(),
@@ -1483,7 +1498,11 @@ impl PlanningProblem {
                             attempts: index + 1,
                             note: (!notes.is_empty()).then(|| notes.join("; ")),
                         };
-                        return (spliced, Some(run));
+                        return Refined {
+                            trajectory: spliced,
+                            run: Some(run),
+                            check: checked,
+                        };
                     }
                     notes.push(format!(
                         "at {} timesteps/s and {} iterations{} the spliced trajectory failed \
@@ -1513,7 +1532,7 @@ impl PlanningProblem {
                         attempts: index + 1,
                         note: Some(e.to_string()),
                     };
-                    return (plain, Some(run));
+                    return Refined::unchecked(plain, Some(run));
                 }
             }
         }
@@ -1525,7 +1544,7 @@ impl PlanningProblem {
             attempts: schedule.len(),
             note: Some(notes.join("; ")),
         };
-        (plain, Some(run))
+        Refined::unchecked(plain, Some(run))
     }
 
     /// Whether the polynomial's configuration at T violates the collision rows as the
@@ -1598,7 +1617,7 @@ impl PlanningProblem {
         method: &str,
         stages: Vec<StageRecord>,
         x: &[f64],
-        final_trajectory: Option<SplicedTrajectory>,
+        refined: Option<Refined>,
         started: Instant,
     ) -> PlanOutcome {
         let all_converged = stages.len()
@@ -1609,13 +1628,19 @@ impl PlanningProblem {
             }
             && stages.iter().all(|s| s.converged);
         let trajectory = PolynomialTrajectory::from_decision(&self.layout, x);
-        let final_trajectory =
-            final_trajectory.unwrap_or_else(|| SplicedTrajectory::plain(trajectory.clone()));
+        let (final_trajectory, known_check) = match refined {
+            Some(r) => (r.trajectory, r.check),
+            None => (SplicedTrajectory::plain(trajectory.clone()), None),
+        };
         // An outcome whose stages did not all converge is no plan, and most are replaced by a
         // later sequence or stage-5 variant: its check (0.3-0.5 s at 1 kHz) waits until it is
         // returned ([`PlanningProblem::with_check`]).
         let (check, metrics) = if all_converged {
-            self.check_and_metrics(&trajectory, &final_trajectory)
+            match known_check {
+                // The refinement checked this very trajectory.
+                Some(check) => (Some(check), Some(self.metrics(&final_trajectory))),
+                None => self.check_and_metrics(&trajectory, &final_trajectory),
+            }
         } else {
             (None, None)
         };
@@ -2430,7 +2455,9 @@ mod tests {
         let problem = case1_problem();
         let upright = [0.0, -1.2, 1.6, -0.4, std::f64::consts::FRAC_PI_2, 0.0];
         let folded = [0.0, 0.9, 2.6, -0.4, std::f64::consts::FRAC_PI_2, 0.0];
-        let (_, run) = problem.refine_after_stages(&arm_sweep(&problem, upright, folded));
+        let run = problem
+            .refine_after_stages(&arm_sweep(&problem, upright, folded))
+            .run;
         let run = run.expect("case 1 runs STOMP");
         let note = run.note.unwrap_or_default();
         assert!(!run.accepted, "{note}");
