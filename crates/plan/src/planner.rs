@@ -934,7 +934,47 @@ impl PlanningProblem {
     /// scenario with the posture off); the outcome then carries every failed sequence's stages
     /// in `retried_stages`, in order. The posture lowered T where it planned but lost plans
     /// elsewhere (crate README, "The depart posture").
+    ///
+    /// When the backend is the paper parametrisation's default dense method and all of that
+    /// gives no plan, everything runs again with Ipopt first
+    /// ([`PlanningProblem::retries_with_ipopt`]); the failed stages are again in
+    /// `retried_stages`.
     pub fn solve_sequential(&self) -> Result<PlanOutcome, PlanError> {
+        let started = Instant::now();
+        let outcome = self.solve_sequential_postures()?;
+        if outcome.succeeded || !self.retries_with_ipopt() {
+            return Ok(outcome);
+        }
+        // The dense method first (the paper parametrisation's default) gave no plan: the
+        // whole refinement again with Ipopt first, whose restoration phase reaches feasible
+        // points the dense method cannot (at raised degrees, `--degrees 9,9,9,9,9,9,5,5,5`,
+        // it planned cases 1, 3 and 6 and not 2, 4 and 5, which Ipopt first plans: crate
+        // README, "Planning time", session 24).
+        let mut scenario = self.scenario.clone();
+        scenario.solver.backend = Some(SolverBackend::Ipopt);
+        let with_ipopt =
+            PlanningProblem::new(scenario, self.kinematics.clone(), self.probability.clone())?;
+        let mut second = with_ipopt.solve_sequential_postures()?;
+        let mut failed = outcome.retried_stages;
+        failed.extend(outcome.stages);
+        failed.append(&mut second.retried_stages);
+        second.retried_stages = failed;
+        second.solve_time_s = started.elapsed().as_secs_f64();
+        Ok(second)
+    }
+
+    /// Whether a refinement without a plan runs again with Ipopt first: when the backend is
+    /// the parametrisation's default dense method (not one the scenario names) and the
+    /// scenario allows fallbacks.
+    fn retries_with_ipopt(&self) -> bool {
+        self.scenario.solver.backend.is_none()
+            && self.scenario.solver.fallback
+            && self.scenario.solver_backend() == SolverBackend::DenseIpm
+    }
+
+    /// [`PlanningProblem::solve_sequential`] with the scenario's backend: the two sequences,
+    /// and again without the depart posture when they give no plan.
+    fn solve_sequential_postures(&self) -> Result<PlanOutcome, PlanError> {
         let started = Instant::now();
         let outcome = self.solve_sequential_once()?;
         if outcome.succeeded || !self.scenario.refinement.depart_posture {
