@@ -391,6 +391,15 @@ const SEED_SCAN_RATE_HZ: f64 = 20.0;
 /// instead of the stage's seed.
 const NEAR_FEASIBLE: f64 = 1e-3;
 
+/// Whether a refinement without a plan runs again with Ipopt first: when the backend is the
+/// parametrisation's default dense method (not one the scenario names) and the scenario allows
+/// fallbacks.
+fn retries_with_ipopt(scenario: &Scenario) -> bool {
+    scenario.solver.backend.is_none()
+        && scenario.solver.fallback
+        && scenario.solver_backend() == SolverBackend::DenseIpm
+}
+
 fn solver_for(backend: SolverBackend) -> Box<dyn NlpSolver> {
     match backend {
         SolverBackend::Ipopt => Box::new(IpoptSolver),
@@ -937,12 +946,12 @@ impl PlanningProblem {
     ///
     /// When the backend is the paper parametrisation's default dense method and all of that
     /// gives no plan, everything runs again with Ipopt first
-    /// ([`PlanningProblem::retries_with_ipopt`]); the failed stages are again in
+    /// ([`retries_with_ipopt`]); the failed stages are again in
     /// `retried_stages`.
     pub fn solve_sequential(&self) -> Result<PlanOutcome, PlanError> {
         let started = Instant::now();
         let outcome = self.solve_sequential_postures()?;
-        if outcome.succeeded || !self.retries_with_ipopt() {
+        if outcome.succeeded || !retries_with_ipopt(&self.scenario) {
             return Ok(outcome);
         }
         // The dense method first (the paper parametrisation's default) gave no plan: the
@@ -961,15 +970,6 @@ impl PlanningProblem {
         second.retried_stages = failed;
         second.solve_time_s = started.elapsed().as_secs_f64();
         Ok(second)
-    }
-
-    /// Whether a refinement without a plan runs again with Ipopt first: when the backend is
-    /// the parametrisation's default dense method (not one the scenario names) and the
-    /// scenario allows fallbacks.
-    fn retries_with_ipopt(&self) -> bool {
-        self.scenario.solver.backend.is_none()
-            && self.scenario.solver.fallback
-            && self.scenario.solver_backend() == SolverBackend::DenseIpm
     }
 
     /// [`PlanningProblem::solve_sequential`] with the scenario's backend: the two sequences,
@@ -2469,6 +2469,30 @@ mod tests {
         let kinematics = Kinematics::for_scenario(&scenario.robot).unwrap();
         let model = Arc::new(LogisticStandIn::for_uncertainty(&scenario.uncertainty));
         PlanningProblem::new(scenario, kinematics, model).unwrap()
+    }
+
+    /// The shipped paper cases plan with the dense method first and retry with Ipopt; a
+    /// backend the scenario names, the flat parametrisation (Ipopt first already) or a
+    /// scenario without fallbacks do not retry.
+    #[test]
+    fn only_the_default_dense_method_retries_with_ipopt() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../assets/scenarios/case1.toml"
+        );
+        let shipped = Scenario::from_file(std::path::Path::new(path)).unwrap();
+        assert_eq!(shipped.solver_backend(), SolverBackend::DenseIpm);
+        assert!(retries_with_ipopt(&shipped));
+        let mut named = shipped.clone();
+        named.solver.backend = Some(SolverBackend::DenseIpm);
+        assert!(!retries_with_ipopt(&named));
+        let mut flat = shipped.clone();
+        flat.parametrisation.kind = crate::scenario::ParametrisationKind::Flat;
+        assert_eq!(flat.solver_backend(), SolverBackend::Ipopt);
+        assert!(!retries_with_ipopt(&flat));
+        let mut strict = shipped;
+        strict.solver.fallback = false;
+        assert!(!retries_with_ipopt(&strict));
     }
 
     /// STOMP's schedule hinges on the configuration at T alone: an arm that ends folded into
