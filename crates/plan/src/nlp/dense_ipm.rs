@@ -10,12 +10,16 @@
 //!
 //! The method follows Ipopt's (Wächter and Biegler 2006) where it can: slacks for the rows,
 //! a log barrier on every finite bound, the primal-dual bound multipliers, the
-//! fraction-to-the-boundary rule, the monotone barrier update, gradient-based scaling, and
-//! Ipopt's scaled optimality error with its "acceptable" second test. It departs where dense
-//! quasi-Newton makes it simpler: a damped BFGS matrix of the Lagrangian's Hessian (Powell's
-//! damping keeps it positive definite) instead of L-BFGS, an exact l1-penalty merit function
-//! with Armijo backtracking instead of the filter, and no feasibility restoration: a line
-//! search that cannot progress ends the solve, whose caller has a fallback.
+//! fraction-to-the-boundary rule, the monotone barrier update, gradient-based scaling,
+//! Ipopt's scaled optimality error with its "acceptable" second test, and its filter line
+//! search with second-order corrections. It departs where dense quasi-Newton makes it
+//! simpler: a damped BFGS matrix of the Lagrangian's Hessian (Powell's damping keeps it
+//! positive definite) instead of L-BFGS, and no feasibility restoration: a line search that
+//! cannot progress ends the solve, whose caller has a fallback. Instead, the rows violated at
+//! the start point get elastic variables (an l1 penalty, as in Ipopt's restoration problem),
+//! which take the violation so that the slacks need not cross their bands in one step: the
+//! grasp rows stage 3 adds are violated by 0.3 where their band is 0.02 wide, and without the
+//! elastic variables every step there was 1e-4 to 1e-2 of the Newton step.
 
 use std::time::Instant;
 
