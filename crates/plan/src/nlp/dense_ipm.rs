@@ -82,6 +82,17 @@ impl NlpSolver for DenseIpmSolver {
         settings: &SolverSettings,
     ) -> NlpSolution {
         let started = Instant::now();
+        if let Some(why) = unsupported_bounds(problem) {
+            return finish(
+                problem,
+                x0.to_vec(),
+                SolveStatus::Failed(why),
+                0,
+                settings,
+                started,
+                self.name(),
+            );
+        }
         let mut ipm = Ipm::new(problem, x0, settings);
         let (x, status, iterations) = ipm.run(started);
         finish(
@@ -94,6 +105,20 @@ impl NlpSolver for DenseIpmSolver {
             self.name(),
         )
     }
+}
+
+/// Why the method cannot take the problem's variable bounds, if it cannot: a barrier needs
+/// an interior, so a variable fixed by equal bounds (or with crossed ones) is refused rather
+/// than divided by zero.
+fn unsupported_bounds(problem: &dyn NlpProblem) -> Option<String> {
+    let n = problem.num_variables();
+    let (mut lower, mut upper) = (vec![0.0; n], vec![0.0; n]);
+    problem.variable_bounds(&mut lower, &mut upper);
+    let j = (0..n).find(|&j| lower[j].partial_cmp(&upper[j]) != Some(std::cmp::Ordering::Less))?;
+    Some(format!(
+        "dense_ipm: variable {j} has bounds [{}, {}] with no interior",
+        lower[j], upper[j]
+    ))
 }
 
 /// The Jacobian's structure by rows, with each entry's place in the problem's value order.
@@ -1381,6 +1406,43 @@ mod tests {
         assert!((sol.x[1] - corner).abs() < 1e-5, "{:?}", sol.x);
         assert!(sol.max_violation <= 1e-6, "{}", sol.max_violation);
         assert!(sol.iterations < 100, "{}", sol.iterations);
+    }
+
+    /// A variable fixed by equal bounds has no interior for the barrier: refused with a
+    /// status that names it, never a division by zero.
+    #[test]
+    fn a_variable_without_interior_is_refused_by_name() {
+        struct Fixed;
+        impl NlpProblem for Fixed {
+            fn num_variables(&self) -> usize {
+                2
+            }
+            fn variable_bounds(&self, l: &mut [f64], u: &mut [f64]) {
+                l.copy_from_slice(&[-1.0, 0.5]);
+                u.copy_from_slice(&[1.0, 0.5]);
+            }
+            fn objective(&self, x: &[f64]) -> f64 {
+                x[0] * x[0] + x[1]
+            }
+            fn objective_gradient(&self, x: &[f64], g: &mut [f64]) {
+                g.copy_from_slice(&[2.0 * x[0], 1.0]);
+            }
+            fn num_constraints(&self) -> usize {
+                0
+            }
+            fn constraint_bounds(&self, _l: &mut [f64], _u: &mut [f64]) {}
+            fn constraints(&self, _x: &[f64], _g: &mut [f64]) {}
+            fn jacobian_structure(&self) -> Vec<(usize, usize)> {
+                Vec::new()
+            }
+            fn jacobian_values(&self, _x: &[f64], _v: &mut [f64]) {}
+        }
+        let sol = DenseIpmSolver.solve(&Fixed, &[0.3, 0.5], &SolverSettings::default());
+        match &sol.status {
+            SolveStatus::Failed(why) => assert!(why.contains("variable 1"), "{why}"),
+            other => panic!("{other:?}"),
+        }
+        assert!(!sol.converged());
     }
 
     /// The reduced system's direction solves the full primal-dual Newton system it stands
