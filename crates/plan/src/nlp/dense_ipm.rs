@@ -67,6 +67,11 @@ const EQUALITY_REGULARISATION: f64 = 1e-10;
 /// Objective weight of the elastic variables (scaled units): an exact penalty once it exceeds
 /// the rows' multipliers, as in Ipopt's restoration phase.
 const ELASTIC_PENALTY: f64 = 1000.0;
+/// A solve whose feasible iterates stall (`SolverSettings::stall`) while mu is above this
+/// moves to the next barrier problem instead of ending: the barrier's optimum is then far from
+/// the NLP's (paper case 2's stage 5 stalled at mu = 0.1 and T = 33.29 s, the NLP's optimum
+/// 27.57 s, which SLSQP's polish then took 0.9 s to reach; now the solve gets there itself).
+const STALL_MU: f64 = 1e-3;
 /// Bound multipliers are kept within this factor of mu / distance (Ipopt's `kappa_Sigma`).
 const KAPPA_SIGMA: f64 = 1e10;
 
@@ -899,7 +904,17 @@ impl<'a> Ipm<'a> {
                 .as_mut()
                 .is_some_and(|w| w.stalled(iteration, objective, violation))
             {
-                return self.ending(&it, best, SolveStatus::Stalled, iteration);
+                if mu > STALL_MU {
+                    // Stalled on a barrier problem whose optimum lies far from the NLP's: on to
+                    // the next barrier problem, with a fresh watch.
+                    mu = (tol / 10.0).max((KAPPA_MU * mu).min(mu.powf(THETA_MU)));
+                    filter = Filter::new(theta0);
+                    stall = settings
+                        .stall
+                        .map(|rule| StallWatch::new(rule, settings.constraint_tolerance));
+                } else {
+                    return self.ending(&it, best, SolveStatus::Stalled, iteration);
+                }
             }
             if iteration >= settings.max_iterations {
                 return self.ending(&it, best, SolveStatus::IterationLimit, iteration);
