@@ -390,15 +390,15 @@ pub struct SolverSpec {
     /// budget takes: a solve stopped by it depends on the machine's load, and its record says
     /// `time_limit`.
     pub max_time_per_stage_s: f64,
-    /// Ipopt iterations in which no feasible iterate lowers T, after which a solve ends as
-    /// stalled at its best feasible iterate and the fallback polishes that with SLSQP (0: off,
-    /// run to `max_iterations`). Ipopt with L-BFGS often wanders near the optimum until its
-    /// limit (crate README, "Planning time").
+    /// Ipopt (or dense-method) iterations in which no feasible iterate lowers T, after which a
+    /// solve ends as stalled at its best feasible iterate and the fallback polishes that with
+    /// SLSQP (0: off, run to `max_iterations`). Ipopt with L-BFGS often wanders near the
+    /// optimum until its limit (crate README, "Planning time").
     pub stall_iterations: usize,
-    /// Ipopt iterations in which a solve outside the polish threshold (violation 1e-3) does not
-    /// halve its violation, counted from its first iterate or from the one where it last left
-    /// the threshold, after which it ends as `no_feasible_progress` and the fallback goes on as
-    /// after the iteration limit: SLSQP polishes the best feasible iterate if the solve met
+    /// Ipopt (or dense-method) iterations in which a solve outside the polish threshold
+    /// (violation 1e-3) does not halve its violation, counted from its first iterate or from
+    /// the one where it last left the threshold, after which it ends as `no_feasible_progress`
+    /// and the fallback goes on as after the iteration limit: SLSQP polishes the best feasible iterate if the solve met
     /// one, else starts from the stage's seed (0: off). Ipopt sometimes runs T to its bound
     /// and then spends its budget with the violation at 1-10. 150: of the solves of the twelve
     /// shipped runs that reached the feasible region, all but one spent at most 105 iterations

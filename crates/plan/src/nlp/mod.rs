@@ -42,15 +42,19 @@ pub struct SolverSettings {
     pub max_iterations: usize,
     /// Largest bound or row violation accepted as feasible.
     pub constraint_tolerance: f64,
-    /// Relative objective tolerance (Ipopt `tol`, SLSQP `ftol_rel`).
+    /// Relative objective tolerance (Ipopt `tol` and the dense method's scaled optimality
+    /// error, SLSQP `ftol_rel`).
     pub objective_tolerance: f64,
     pub max_time_s: f64,
-    /// Ipopt only: end the solve as [`SolveStatus::Stalled`], at its best feasible iterate,
-    /// once its feasible iterates have not lowered the objective for this many iterations
-    /// (`None`: run to the iteration limit).
+    /// Interior-point backends (Ipopt, the dense method): end the solve as
+    /// [`SolveStatus::Stalled`], at its best feasible iterate, once its feasible iterates have
+    /// not lowered the objective for this many iterations (`None`: run to the iteration
+    /// limit). The dense method moves to its next barrier problem instead while its barrier
+    /// parameter is large (`dense_ipm`).
     pub stall: Option<StallRule>,
-    /// Ipopt only: end the solve as [`SolveStatus::NoFeasibleProgress`] once its iterates,
-    /// away from the feasible region, have stopped approaching it (`None`: run on).
+    /// Interior-point backends (Ipopt, the dense method): end the solve as
+    /// [`SolveStatus::NoFeasibleProgress`] once its iterates, away from the feasible region,
+    /// have stopped approaching it (`None`: run on).
     #[serde(default)]
     pub infeasible_stall: Option<InfeasibleStallRule>,
     /// SLSQP only: the function evaluations it may use (`None`: 3 x `max_iterations`, as it
