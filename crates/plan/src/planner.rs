@@ -391,6 +391,18 @@ const SEED_SCAN_RATE_HZ: f64 = 20.0;
 /// instead of the stage's seed.
 const NEAR_FEASIBLE: f64 = 1e-3;
 
+/// `second`, the outcome of a refinement run again after `failed` gave no plan, carrying every
+/// stage `failed` tried (its own retried ones first) ahead of its own retried stages, and the
+/// time of both since `started`.
+fn after_failed(failed: PlanOutcome, mut second: PlanOutcome, started: Instant) -> PlanOutcome {
+    let mut stages = failed.retried_stages;
+    stages.extend(failed.stages);
+    stages.append(&mut second.retried_stages);
+    second.retried_stages = stages;
+    second.solve_time_s = started.elapsed().as_secs_f64();
+    second
+}
+
 /// Whether a refinement without a plan runs again with Ipopt first: when the backend is the
 /// parametrisation's default dense method (not one the scenario names) and the scenario allows
 /// fallbacks.
@@ -963,13 +975,8 @@ impl PlanningProblem {
         scenario.solver.backend = Some(SolverBackend::Ipopt);
         let with_ipopt =
             PlanningProblem::new(scenario, self.kinematics.clone(), self.probability.clone())?;
-        let mut second = with_ipopt.solve_sequential_postures()?;
-        let mut failed = outcome.retried_stages;
-        failed.extend(outcome.stages);
-        failed.append(&mut second.retried_stages);
-        second.retried_stages = failed;
-        second.solve_time_s = started.elapsed().as_secs_f64();
-        Ok(second)
+        let second = with_ipopt.solve_sequential_postures()?;
+        Ok(after_failed(outcome, second, started))
     }
 
     /// [`PlanningProblem::solve_sequential`] with the scenario's backend: the two sequences,
@@ -984,14 +991,8 @@ impl PlanningProblem {
         scenario.refinement.depart_posture = false;
         let without =
             PlanningProblem::new(scenario, self.kinematics.clone(), self.probability.clone())?;
-        let mut second = without.solve_sequential_once()?;
-        let mut failed = outcome.retried_stages;
-        failed.extend(outcome.stages);
-        failed.append(&mut second.retried_stages);
-        second.retried_stages = failed;
-        let mut second = without.with_check(second);
-        second.solve_time_s = started.elapsed().as_secs_f64();
-        Ok(second)
+        let second = without.solve_sequential_once()?;
+        Ok(after_failed(outcome, without.with_check(second), started))
     }
 
     /// The two sequences in the order of `refinement.first_sequence`, the second only when the

@@ -605,10 +605,11 @@ impl<'a> Ipm<'a> {
         })
     }
 
-    /// Ipopt's scaled optimality error of the barrier problem at `mu` (0: the NLP's).
-    fn optimality_error(&self, it: &Iterate, d: &Derivatives, mu: f64) -> f64 {
+    /// Ipopt's scaled optimality error of the barrier problem at `mu` (0: the NLP's), from the
+    /// gradient of the Lagrangian grad f + J^T y at the iterate.
+    fn optimality_error(&self, it: &Iterate, grad_lagrangian: &DVector<f64>, mu: f64) -> f64 {
         let sc = &self.scaled;
-        let mut dual = sc.transpose_times(&d.jacobian, &it.y) + &d.gradient;
+        let mut dual = grad_lagrangian.clone();
         let mut complementarity = 0.0f64;
         let mut multipliers = 0.0;
         for j in 0..sc.n {
@@ -639,12 +640,14 @@ impl<'a> Ipm<'a> {
         (dual_inf / s_d).max(primal_inf).max(complementarity / s_d)
     }
 
-    /// The reduced Newton system at `it` with the quasi-Newton matrix `b`; `None` if it could
-    /// not be factored even with a regularisation.
+    /// The reduced Newton system at `it` (with the gradient of its Lagrangian) and the
+    /// quasi-Newton matrix `b`; `None` if it could not be factored even with a
+    /// regularisation.
     fn reduced_system(
         &self,
         it: &Iterate,
         d: &Derivatives,
+        grad_lagrangian: &DVector<f64>,
         b: &DMatrix<f64>,
         mu: f64,
     ) -> Option<ReducedSystem> {
@@ -654,7 +657,7 @@ impl<'a> Ipm<'a> {
         // both sides; the rows' terms are accumulated into the upper one below.
         let mut h = b.clone();
         h.fill_upper_triangle_with_lower_triangle();
-        let mut rhs = -(sc.transpose_times(&d.jacobian, &it.y) + &d.gradient);
+        let mut rhs = -grad_lagrangian;
         let mut sigma_x = vec![0.0; n];
         for j in 0..n {
             sigma_x[j] = it.z[j].sigma(sc.x_side[j], it.x[j]);
@@ -882,7 +885,7 @@ impl<'a> Ipm<'a> {
                 elastic = it.e.iter().sum::<f64>(),
                 "dense_ipm iterate"
             );
-            let error = self.optimality_error(&it, &d, 0.0);
+            let error = self.optimality_error(&it, &grad_lagrangian, 0.0);
             if violation <= feasible_tol && error <= tol {
                 return self.ending(&it, None, SolveStatus::Converged, iteration);
             }
@@ -924,7 +927,9 @@ impl<'a> Ipm<'a> {
             }
             // Monotone barrier update, possibly several times at once; each new barrier
             // problem starts with an empty filter.
-            while mu > tol / 10.0 && self.optimality_error(&it, &d, mu) <= KAPPA_EPSILON * mu {
+            while mu > tol / 10.0
+                && self.optimality_error(&it, &grad_lagrangian, mu) <= KAPPA_EPSILON * mu
+            {
                 mu = (tol / 10.0).max((KAPPA_MU * mu).min(mu.powf(THETA_MU)));
                 filter = Filter::new(theta0);
             }
@@ -939,7 +944,7 @@ impl<'a> Ipm<'a> {
                     b_scaled = false;
                     filter = Filter::new(theta0);
                 }
-                let Some(system) = self.reduced_system(&it, &d, &b, mu) else {
+                let Some(system) = self.reduced_system(&it, &d, &grad_lagrangian, &b, mu) else {
                     continue;
                 };
                 next = self.line_search(&it, &d, &system, mu, &mut filter);
@@ -1474,7 +1479,10 @@ mod tests {
         let d = scaled.derivatives_at(it.x.as_slice()).unwrap();
         let b = DMatrix::identity(2, 2) * 3.0;
         let mu = 0.05;
-        let system = ipm.reduced_system(&it, &d, &b, mu).unwrap();
+        let grad_lagrangian = scaled.transpose_times(&d.jacobian, &it.y) + &d.gradient;
+        let system = ipm
+            .reduced_system(&it, &d, &grad_lagrangian, &b, mu)
+            .unwrap();
         let c = ipm.residual(&it);
         let dir = ipm.direction(&it, &d, &system, &c, mu);
         // (B + Sigma_x) dx + J^T dy = -(grad f + J^T y) - barrier gradient.
