@@ -7,7 +7,7 @@ use std::sync::{Arc, Mutex};
 use nalgebra::{Isometry3, SMatrix};
 use robot::{
     BoxObstacle, CollisionModel, DistanceBuffers, DistanceValue, JointVector, KinematicsData,
-    RobotModel, SignedDistance,
+    NearDistances, RobotModel, SignedDistance,
 };
 
 use crate::parametrisation::DOF;
@@ -29,6 +29,7 @@ pub struct Kinematics {
 struct Scratch {
     data: KinematicsData<f64>,
     distances: DistanceBuffers,
+    near: NearDistances,
 }
 
 impl Kinematics {
@@ -74,6 +75,7 @@ impl Kinematics {
         let mut scratch = taken.unwrap_or_else(|| Scratch {
             data: self.model.data::<f64>(),
             distances: DistanceBuffers::default(),
+            near: NearDistances::default(),
         });
         let r = f(&mut scratch);
         if let Ok(mut p) = self.pool.lock() {
@@ -117,6 +119,29 @@ impl Kinematics {
                 .obstacle_distances(&self.model, &qv, obstacles, data, obstacle_out);
             self.collision
                 .self_distances(&self.model, &qv, data, self_out);
+        })
+    }
+
+    /// The collision distances at `q` that may be below `threshold_m`, and counts of those
+    /// proven at or above it ([`CollisionModel::near_distances`]), handed to `f`.
+    pub fn with_near_distances<R>(
+        &self,
+        q: &[f64; DOF],
+        obstacles: &[BoxObstacle],
+        threshold_m: f64,
+        f: impl FnOnce(&NearDistances) -> R,
+    ) -> R {
+        let qv = JointVector::from_column_slice(q);
+        self.with_scratch(|s| {
+            self.collision.near_distances(
+                &self.model,
+                &qv,
+                obstacles,
+                threshold_m,
+                &mut s.data,
+                &mut s.near,
+            );
+            f(&s.near)
         })
     }
 

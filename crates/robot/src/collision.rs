@@ -128,11 +128,43 @@ pub struct DistanceValue {
 #[derive(Clone, Debug, Default)]
 pub struct DistanceBuffers {
     centers: Vec<Vector3<f64>>,
+    /// The obstacles of the last call with their headings' sines and cosines.
+    prepared: Vec<PreparedObstacle>,
     jacobians: OnceCell<Vec<PointJacobian<f64>>>,
     /// Sphere-obstacle distances, sphere-major (sphere i, obstacle k at i * obstacles + k).
     pub obstacle: Vec<DistanceValue>,
     /// Self pairs, then (box, sphere) pairs, in the order of [`CollisionModel::self_pairs`].
     pub own: Vec<DistanceValue>,
+}
+
+/// One distance of [`CollisionModel::near_distances`] and the pair it belongs to.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NearDistance {
+    pub value_m: f64,
+    /// Index of the robot sphere (of a self pair: the smaller index).
+    pub sphere: usize,
+    /// Index of the obstacle, second sphere or box, as `partner` says.
+    pub other: usize,
+    pub partner: Partner,
+}
+
+/// The distances of one configuration that may lie below a threshold, each computed as
+/// [`CollisionModel::distance_values`] computes it (the same bits), and how many more a
+/// bounding volume proves at or above the threshold without computing them. A dense check
+/// or a collision report needs the small distances only, and most pairs are far apart.
+#[derive(Clone, Debug, Default)]
+pub struct NearDistances {
+    centers: Vec<Vector3<f64>>,
+    prepared: Vec<PreparedObstacle>,
+    /// Sphere-obstacle distances; those of one obstacle come in sphere order.
+    pub obstacle: Vec<NearDistance>,
+    /// Per obstacle, how many spheres were left out as at or beyond the threshold.
+    pub obstacle_far: Vec<usize>,
+    /// Self pairs in the order of [`CollisionModel::self_pairs`], then every (box, sphere)
+    /// pair (never left out).
+    pub own: Vec<NearDistance>,
+    /// How many self pairs were left out as at or beyond the threshold.
+    pub own_far: usize,
 }
 
 #[derive(Clone, Debug)]
@@ -179,6 +211,22 @@ impl PreparedObstacle {
         let d = p - self.center_m;
         let local = Vector3::new(c * d.x + s * d.y, -s * d.x + c * d.y, d.z);
         box_distance_value(&local, &self.half_extents_m)
+    }
+
+    /// Signed distance and unit gradient (world frame): [`BoxObstacle::signed_distance`]
+    /// without computing the heading's sine and cosine again.
+    pub fn signed_distance_and_normal(&self, p: &Vector3<f64>) -> (f64, Vector3<f64>) {
+        let (s, c) = (self.sin_yaw, self.cos_yaw);
+        let d = p - self.center_m;
+        // World to box frame: rotate by -yaw about z.
+        let local = Vector3::new(c * d.x + s * d.y, -s * d.x + c * d.y, d.z);
+        let (dist, grad_local) = box_distance_local(&local, &self.half_extents_m);
+        let grad = Vector3::new(
+            c * grad_local.x - s * grad_local.y,
+            s * grad_local.x + c * grad_local.y,
+            grad_local.z,
+        );
+        (dist, grad)
     }
 }
 
@@ -233,17 +281,7 @@ impl BoxObstacle {
 
     /// Signed distance from a world point to the box and its unit gradient (world frame).
     pub fn signed_distance(&self, p: &Vector3<f64>) -> (f64, Vector3<f64>) {
-        let (s, c) = self.yaw_rad.sin_cos();
-        let d = p - Vector3::from(self.center_m);
-        // World to box frame: rotate by -yaw about z.
-        let local = Vector3::new(c * d.x + s * d.y, -s * d.x + c * d.y, d.z);
-        let (dist, grad_local) = box_distance_local(&local, &Vector3::from(self.half_extents_m));
-        let grad = Vector3::new(
-            c * grad_local.x - s * grad_local.y,
-            s * grad_local.x + c * grad_local.y,
-            grad_local.z,
-        );
-        (dist, grad)
+        self.prepared().signed_distance_and_normal(p)
     }
 
     /// Checks a user-given obstacle (scenario files) with an error naming it.
@@ -527,10 +565,14 @@ impl CollisionModel {
     /// filled).
     fn obstacle_values(&self, obstacles: &[BoxObstacle], buffers: &mut DistanceBuffers) {
         buffers.obstacle.clear();
+        buffers.prepared.clear();
+        buffers
+            .prepared
+            .extend(obstacles.iter().map(BoxObstacle::prepared));
         for (i, s) in self.spheres.iter().enumerate() {
             let c = buffers.centers[i];
-            for (k, obstacle) in obstacles.iter().enumerate() {
-                let (d, n) = obstacle.signed_distance(&c);
+            for (k, obstacle) in buffers.prepared.iter().enumerate() {
+                let (d, n) = obstacle.signed_distance_and_normal(&c);
                 buffers.obstacle.push(DistanceValue {
                     value_m: d - s.radius_m,
                     sphere: i,
@@ -595,6 +637,87 @@ impl CollisionModel {
         let centers = &mut buffers.centers;
         centers.clear();
         centers.extend((0..self.spheres.len()).map(|i| self.sphere_center(data, i)));
+    }
+
+    /// The distances at `q` that may be below `threshold_m` (m), into `out`. Spheres are
+    /// left out per obstacle by the bounding sphere of their run (a box's signed distance
+    /// changes by at most the distance moved) and self pairs per body by the body's bounding
+    /// box; what is left out is at or above the threshold up to rounding (1e-15 m), so a
+    /// caller that needs certainty keeps a margin above it.
+    pub fn near_distances(
+        &self,
+        model: &RobotModel,
+        q: &JointVector<f64>,
+        obstacles: &[BoxObstacle],
+        threshold_m: f64,
+        data: &mut KinematicsData<f64>,
+        out: &mut NearDistances,
+    ) {
+        model.joint_frames(q, data);
+        let centers = &mut out.centers;
+        centers.clear();
+        centers.extend((0..self.spheres.len()).map(|i| self.sphere_center(data, i)));
+        out.prepared.clear();
+        out.prepared
+            .extend(obstacles.iter().map(BoxObstacle::prepared));
+        out.obstacle.clear();
+        out.obstacle_far.clear();
+        out.obstacle_far.resize(obstacles.len(), 0);
+        for run in &self.runs {
+            let bound = data.joint_frames[run.joint].transform_point(&run.center_in_joint_frame);
+            for (k, o) in out.prepared.iter().enumerate() {
+                if o.signed_distance(&bound) - run.radius_m >= threshold_m {
+                    out.obstacle_far[k] += run.end - run.first;
+                    continue;
+                }
+                for i in run.first..run.end {
+                    out.obstacle.push(NearDistance {
+                        value_m: o.signed_distance_and_normal(&out.centers[i]).0
+                            - self.spheres[i].radius_m,
+                        sphere: i,
+                        other: k,
+                        partner: Partner::Obstacle,
+                    });
+                }
+            }
+        }
+        out.own.clear();
+        out.own_far = 0;
+        for (a, others) in &self.body_pairs {
+            let body = &self.bodies[*a];
+            let frame = &data.joint_frames[body.joint];
+            for &j in others {
+                let c = out.centers[j];
+                let local = frame.rotation.transpose() * (c - frame.translation);
+                let outside = (body.box_min - local)
+                    .sup(&(local - body.box_max))
+                    .sup(&Vector3::zeros());
+                if outside.norm() - self.spheres[j].radius_m >= threshold_m {
+                    out.own_far += body.spheres.len();
+                    continue;
+                }
+                for &i in &body.spheres {
+                    let (i, j) = (i.min(j), i.max(j));
+                    out.own.push(NearDistance {
+                        value_m: (out.centers[i] - out.centers[j]).norm()
+                            - self.spheres[i].radius_m
+                            - self.spheres[j].radius_m,
+                        sphere: i,
+                        other: j,
+                        partner: Partner::Sphere,
+                    });
+                }
+            }
+        }
+        out.own.sort_unstable_by_key(|d| (d.sphere, d.other));
+        for &(b, i) in &self.box_pairs {
+            out.own.push(NearDistance {
+                value_m: self.box_distance(data, b, &out.centers[i]).0 - self.spheres[i].radius_m,
+                sphere: i,
+                other: b,
+                partner: Partner::Box,
+            });
+        }
     }
 
     /// Self pairs, then box pairs, into `buffers.own` (centres already filled).

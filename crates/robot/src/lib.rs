@@ -16,7 +16,8 @@ mod model;
 
 pub use collision::{
     validate_obstacles, BoxObstacle, Clearance, CollisionBox, CollisionModel, CollisionSphere,
-    DistanceBuffers, DistanceValue, Partner, PreparedObstacle, SignedDistance,
+    DistanceBuffers, DistanceValue, NearDistance, NearDistances, Partner, PreparedObstacle,
+    SignedDistance,
 };
 pub use error::RobotError;
 pub use frame::Frame;

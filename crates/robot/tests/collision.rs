@@ -306,3 +306,92 @@ fn distance_values_and_gradients_on_demand_match_the_per_pair_formula() {
         }
     }
 }
+
+/// Every distance below the threshold comes out of `near_distances` with the bits of
+/// `distance_values`, in the same order per obstacle and for the self pairs; every one left
+/// out is at or above the threshold; none is left out without a threshold.
+#[test]
+fn near_distances_are_the_small_distances_to_the_bit() {
+    let model = RobotModel::builtin();
+    let spheres = CollisionModel::builtin(&model);
+    let obstacles = [
+        table(),
+        BoxObstacle {
+            name: "post".into(),
+            center_m: [0.2, -0.6, 0.6],
+            yaw_rad: -1.1,
+            half_extents_m: [0.05, 0.05, 0.6],
+        },
+    ];
+    let n = obstacles.len();
+    let mut data = model.data();
+    let mut buffers = robot::DistanceBuffers::default();
+    let mut near = robot::NearDistances::default();
+    let mut rng = ChaCha8Rng::seed_from_u64(31);
+    let (mut left_out, mut kept) = (0, 0);
+    for trial in 0..300 {
+        let q = random_configuration(&mut rng);
+        spheres.distance_values(&model, &q, &obstacles, &mut data, &mut buffers);
+        let threshold = if trial == 0 {
+            f64::INFINITY
+        } else {
+            rng.gen_range(-0.05..0.3)
+        };
+        spheres.near_distances(&model, &q, &obstacles, threshold, &mut data, &mut near);
+        let key = |sphere, other, partner| (sphere, other, partner);
+        for k in 0..n {
+            let all: Vec<_> = buffers.obstacle.iter().skip(k).step_by(n).collect();
+            let kept_k: Vec<_> = near.obstacle.iter().filter(|d| d.other == k).collect();
+            assert_eq!(kept_k.len() + near.obstacle_far[k], all.len());
+            let mut it = kept_k.iter().peekable();
+            for d in &all {
+                match it.peek() {
+                    Some(v)
+                        if key(v.sphere, v.other, v.partner)
+                            == key(d.sphere, d.other, d.partner) =>
+                    {
+                        assert_eq!(v.value_m, d.value_m);
+                        it.next();
+                    }
+                    _ => assert!(
+                        d.value_m >= threshold - 1e-12,
+                        "{} left out below {threshold}",
+                        d.value_m
+                    ),
+                }
+            }
+            assert!(
+                it.next().is_none(),
+                "the kept distances are in sphere order"
+            );
+        }
+        assert_eq!(near.own.len() + near.own_far, buffers.own.len());
+        let mut it = near.own.iter().peekable();
+        for d in &buffers.own {
+            match it.peek() {
+                Some(v)
+                    if key(v.sphere, v.other, v.partner) == key(d.sphere, d.other, d.partner) =>
+                {
+                    assert_eq!(v.value_m, d.value_m);
+                    it.next();
+                }
+                _ => assert!(
+                    d.value_m >= threshold - 1e-12,
+                    "{} left out below {threshold}",
+                    d.value_m
+                ),
+            }
+        }
+        assert!(
+            it.next().is_none(),
+            "the kept self pairs are in the rows' order"
+        );
+        if trial == 0 {
+            assert_eq!(near.own_far + near.obstacle_far.iter().sum::<usize>(), 0);
+        }
+        left_out += near.own_far + near.obstacle_far.iter().sum::<usize>();
+        kept += near.own.len() + near.obstacle.len();
+    }
+    // The bounds are worth having: most pairs are left out at these thresholds.
+    assert!(left_out > kept, "{left_out} left out, {kept} kept");
+}

@@ -297,9 +297,29 @@ pub(crate) fn soft_min<'a>(
     (m - sum.ln() / sharpness, grad)
 }
 
+/// A lower bound of the soft-min of [`soft_min`] over a set of distances of which `near` are
+/// known and `far` more are only known to be at least `threshold`: each far distance adds at
+/// most exp(-k threshold) to the sum of exp(-k d) whose -ln / k the soft-min is.
+fn soft_min_lower_bound(
+    near: impl Iterator<Item = f64> + Clone,
+    far: usize,
+    threshold: f64,
+    sharpness: f64,
+) -> f64 {
+    let m = near.clone().fold(threshold, f64::min);
+    let sum: f64 = near.map(|d| (-sharpness * (d - m)).exp()).sum::<f64>()
+        + far as f64 * (-sharpness * (threshold - m)).exp();
+    if sum == 0.0 {
+        // Nothing at all: the row is the empty set's, which holds.
+        return f64::INFINITY;
+    }
+    m - sum.ln() / sharpness
+}
+
 /// Self and external collisions on the sphere model: one row per obstacle (the soft-min over
 /// every sphere) and one row for self-collision (the soft-min over the non-adjacent pairs), each
-/// >= the margin. The dense check uses the exact minima.
+/// >= the margin. The dense check evaluates the same soft-min rows, skipping the instants where
+/// a bound proves them satisfied ([`PointConstraint::provably_satisfied`]).
 pub struct CollisionAvoidance {
     pub obstacles: Vec<robot::BoxObstacle>,
     pub margin_m: f64,
@@ -310,6 +330,13 @@ pub struct CollisionAvoidance {
 }
 
 impl CollisionAvoidance {
+    /// How far beyond the margin (m) a pair must provably be for the dense check to bound it
+    /// instead of computing it: at k = 300 /m each such pair weighs below exp(-30) against the
+    /// nearest, so the bound of a clear instant stays within 1e-10 m of the row itself.
+    const CULL_M: f64 = 0.1;
+    /// Clearance of a row's bound over the margin (m) that proves the row satisfied.
+    const PROOF_MARGIN_M: f64 = 1e-9;
+
     pub fn new(obstacles: Vec<robot::BoxObstacle>, margin_m: f64, kinematics: Kinematics) -> Self {
         Self {
             obstacles,
@@ -359,6 +386,32 @@ impl PointConstraint for CollisionAvoidance {
     }
     fn evaluate_values(&self, q: &[f64; DOF], _qd: &[f64; DOF], _sg: f64, out: &mut PointRows) {
         self.soft_min_rows(q, out, false);
+    }
+    /// Pairs farther than [`CollisionAvoidance::CULL_M`] beyond the margin are bounded, not
+    /// computed; a row counts as satisfied when its bound clears the margin by
+    /// [`CollisionAvoidance::PROOF_MARGIN_M`], far more than the rounding of either side.
+    fn provably_satisfied(&self, q: &[f64; DOF], _qd: &[f64; DOF], _sg: f64) -> bool {
+        let threshold = self.margin_m + Self::CULL_M;
+        let required = self.margin_m + Self::PROOF_MARGIN_M;
+        let k = self.sharpness_per_m;
+        self.kinematics
+            .with_near_distances(q, &self.obstacles, threshold, |near| {
+                let obstacles_clear = (0..self.obstacles.len()).all(|o| {
+                    let of_o = near
+                        .obstacle
+                        .iter()
+                        .filter(move |d| d.other == o)
+                        .map(|d| d.value_m);
+                    soft_min_lower_bound(of_o, near.obstacle_far[o], threshold, k) >= required
+                });
+                obstacles_clear
+                    && soft_min_lower_bound(
+                        near.own.iter().map(|d| d.value_m),
+                        near.own_far,
+                        threshold,
+                        k,
+                    ) >= required
+            })
     }
     /// 2 mm of clearance lost between samples.
     fn check_tolerance(&self) -> f64 {

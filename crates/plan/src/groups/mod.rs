@@ -111,6 +111,12 @@ pub trait PointConstraint: Send + Sync {
         self.evaluate(q, qd, sg_mps, out);
     }
     fn check_tolerance(&self) -> f64;
+    /// True only when every row at this state provably lies within its bounds, by a bound
+    /// cheaper than the rows: the dense check then takes the instant's violation as 0, the
+    /// value the rows give there, without evaluating them. Default: never.
+    fn provably_satisfied(&self, _q: &[f64; DOF], _qd: &[f64; DOF], _sg_mps: f64) -> bool {
+        false
+    }
     /// DOFs (indices into Theta) whose position or rate row `row` depends on.
     fn row_dofs(&self, _row: usize) -> Vec<usize> {
         (0..DOF).collect()
@@ -204,10 +210,7 @@ impl<C: PointConstraint> SampledGroup<C> {
             for k in 0..=steps {
                 let t = a + (b - a) * k as f64 / steps as f64;
                 let (q, qd) = trajectory.state(t);
-                rows.clear();
-                self.constraint
-                    .evaluate_values(&q, &qd, timing.sg_mps, &mut rows);
-                let v = bound_violation(&rows.values, &lo, &hi);
+                let v = self.checked_violation(&q, &qd, timing.sg_mps, &mut rows, &lo, &hi);
                 if v > self.constraint.check_tolerance() {
                     if run.is_none_or(|(w, _)| v > w) {
                         run = Some((v, k));
@@ -231,9 +234,25 @@ impl<C: PointConstraint> SampledGroup<C> {
         self.constraint.bounds(&mut lo, &mut hi);
         let mut rows = PointRows::new(r);
         let (q, qd) = trajectory.state(t_s);
-        self.constraint
-            .evaluate_values(&q, &qd, trajectory.timing().sg_mps, &mut rows);
-        bound_violation(&rows.values, &lo, &hi)
+        self.checked_violation(&q, &qd, trajectory.timing().sg_mps, &mut rows, &lo, &hi)
+    }
+
+    /// The rows' violation at one state of the dense check (`rows` is scratch).
+    fn checked_violation(
+        &self,
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        sg_mps: f64,
+        rows: &mut PointRows,
+        lower: &[f64],
+        upper: &[f64],
+    ) -> f64 {
+        if self.constraint.provably_satisfied(q, qd, sg_mps) {
+            return 0.0;
+        }
+        rows.clear();
+        self.constraint.evaluate_values(q, qd, sg_mps, rows);
+        bound_violation(&rows.values, lower, upper)
     }
 
     fn interval_span(&self, interval: Interval, t: &Timing) -> (f64, f64) {
@@ -334,10 +353,8 @@ impl<C: PointConstraint> ConstraintGroup for SampledGroup<C> {
             for k in 0..=steps {
                 let t = a + (b - a) * k as f64 / steps as f64;
                 let (q, qd) = trajectory.state(t);
-                rows.clear();
-                self.constraint
-                    .evaluate_values(&q, &qd, timing.sg_mps, &mut rows);
-                worst = worst.max(bound_violation(&rows.values, &lo, &hi));
+                worst =
+                    worst.max(self.checked_violation(&q, &qd, timing.sg_mps, &mut rows, &lo, &hi));
             }
         }
         worst
