@@ -317,9 +317,9 @@ fn soft_min_lower_bound(
 }
 
 /// Self and external collisions on the sphere model: one row per obstacle (the soft-min over
-/// every sphere) and one row for self-collision (the soft-min over the non-adjacent pairs), each
-/// >= the margin. The dense check evaluates the same soft-min rows, skipping the instants where
-/// a bound proves them satisfied ([`PointConstraint::provably_satisfied`]).
+/// every sphere) and one row for self-collision (the soft-min over the non-adjacent pairs),
+/// each at least the margin. The dense check evaluates the same soft-min rows, skipping the
+/// instants where a bound proves them satisfied ([`PointConstraint::provably_satisfied`]).
 pub struct CollisionAvoidance {
     pub obstacles: Vec<robot::BoxObstacle>,
     pub margin_m: f64,
