@@ -30,7 +30,11 @@ static IPOPT_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
 /// 800-900-row programs (stage 5, the no-sequencing baseline) take about half the time. The
 /// smaller programs keep the matching: without it, stage 1 of case 3 (492 rows) failed from
 /// all four of its seeds where it converges with the matching in 105 iterations (plan crate
-/// README, "Planning time").
+/// README, "Planning time"). The same programs are ordered by approximate minimum degree
+/// (`mumps_pivot_order` 0) rather than by MUMPS's automatic choice: the flat parametrisation's
+/// programs (110 variables, 1000-1400 rows) then plan the six cases in a median 11.1 instead
+/// of 14.9 CPU-s, while with the paper's 492-row stage 1 the ordering sent case 1 to a T of
+/// 44.19 s instead of 37.22 (session 25).
 const ROWS_WITHOUT_MATCHING: usize = 700;
 
 /// Ipopt reads an options file (by default `ipopt.opt` in the working directory) after the
@@ -406,8 +410,12 @@ fn run_once(
             return Err(format!("ipopt rejected option {name}"));
         }
     }
-    if large && ipopt.set_option("mumps_permuting_scaling", 0).is_none() {
-        return Err("ipopt rejected option mumps_permuting_scaling".into());
+    if large {
+        for name in ["mumps_permuting_scaling", "mumps_pivot_order"] {
+            if ipopt.set_option(name, 0).is_none() {
+                return Err(format!("ipopt rejected option {name}"));
+            }
+        }
     }
     ipopt.set_intermediate_callback(Some(|p: &mut Adapter, data| {
         let iteration = p.iteration_offset + data.iter_count.max(0) as usize;
