@@ -44,7 +44,7 @@ pub struct PlanBenchArgs {
     parametrisation: Option<String>,
     /// Scope of the arm's collision rows in stage 5 (default: the scenario's
     /// refinement.stage5_arm_collisions).
-    #[arg(long, value_parser = ["all_intervals", "grasp_window", "grasp_window_fallback"])]
+    #[arg(long, value_parser = ArmCollisionScope::NAMES)]
     stage5_arm_collisions: Option<String>,
     /// Polynomial degrees of the paper's parametrisation, nine comma-separated as for `plan
     /// --degrees` (default: the scenario's; validated with it).
@@ -182,11 +182,7 @@ fn bench_case(args: &PlanBenchArgs, case: u32, backend: Option<&str>) -> Result<
         };
     }
     if let Some(scope) = &args.stage5_arm_collisions {
-        scenario.refinement.stage5_arm_collisions = match scope.as_str() {
-            "grasp_window" => ArmCollisionScope::GraspWindow,
-            "grasp_window_fallback" => ArmCollisionScope::GraspWindowFallback,
-            _ => ArmCollisionScope::AllIntervals,
-        };
+        scenario.refinement.stage5_arm_collisions = ArmCollisionScope::from_name(scope);
     }
     if let Some(d) = &args.degrees {
         scenario.parametrisation.degrees = Some(degree_layout("--degrees", d)?);

@@ -41,7 +41,7 @@ pub struct ScenarioArgs {
     pub no_stomp: bool,
     /// Scope of the arm's collision rows in stage 5 (overrides the scenario's
     /// refinement.stage5_arm_collisions).
-    #[arg(long, value_parser = ["all_intervals", "grasp_window", "grasp_window_fallback"])]
+    #[arg(long, value_parser = ArmCollisionScope::NAMES)]
     pub stage5_arm_collisions: Option<String>,
     /// Trajectory parametrisation (overrides the scenario's parametrisation.kind): the paper's
     /// polynomials or the differentially flat base with B-spline arm.
@@ -211,11 +211,7 @@ impl ScenarioArgs {
             scenario.refinement.stomp = false;
         }
         if let Some(scope) = &self.stage5_arm_collisions {
-            scenario.refinement.stage5_arm_collisions = match scope.as_str() {
-                "grasp_window" => ArmCollisionScope::GraspWindow,
-                "grasp_window_fallback" => ArmCollisionScope::GraspWindowFallback,
-                _ => ArmCollisionScope::AllIntervals,
-            };
+            scenario.refinement.stage5_arm_collisions = ArmCollisionScope::from_name(scope);
         }
         if let Some(p) = &self.parametrisation {
             scenario.parametrisation.kind = if p == "flat" {

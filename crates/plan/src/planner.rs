@@ -1139,12 +1139,37 @@ impl PlanningProblem {
         let refinement = &self.scenario.refinement;
         // Without STOMP nothing would clear the free segments, so the window needs it.
         let window = refinement.stomp;
-        match refinement.stage5_arm_collisions {
-            ArmCollisionScope::GraspWindow if window => {
-                let attempt = match self.grasp_window_stage(method, &stages, &x, started) {
+        match self.scenario.stage5_arm_collisions() {
+            ArmCollisionScope::GraspWindowFirst if window => {
+                let attempt = match self.grasp_window_stage(method, &stages, &x, started, 0) {
                     Ok(planned) => return Ok(planned),
                     Err(attempt) => attempt,
                 };
+                let mut outcome = self.all_intervals_stage(method, stages.clone(), &x, started);
+                // Rounds need a converged window stage (a T) to start from.
+                if outcome.succeeded || attempt.duration_s.is_none() {
+                    outcome.grasp_window = Some(*attempt);
+                    return Ok(outcome);
+                }
+                // The window's stage 5 and STOMP again (the same solve, to the bit), then its
+                // rounds.
+                match self.grasp_window_stage(method, &stages, &x, started, MAX_STOMP_ROUNDS) {
+                    Ok(mut planned) => {
+                        planned.all_intervals_stage = outcome.stages.last().cloned();
+                        Ok(planned)
+                    }
+                    Err(attempt) => {
+                        outcome.grasp_window = Some(*attempt);
+                        Ok(outcome)
+                    }
+                }
+            }
+            ArmCollisionScope::GraspWindow if window => {
+                let attempt =
+                    match self.grasp_window_stage(method, &stages, &x, started, MAX_STOMP_ROUNDS) {
+                        Ok(planned) => return Ok(planned),
+                        Err(attempt) => attempt,
+                    };
                 let mut outcome = self.all_intervals_stage(method, stages, &x, started);
                 outcome.grasp_window = Some(*attempt);
                 Ok(outcome)
@@ -1154,7 +1179,7 @@ impl PlanningProblem {
                 if outcome.succeeded {
                     return Ok(outcome);
                 }
-                match self.grasp_window_stage(method, &stages, &x, started) {
+                match self.grasp_window_stage(method, &stages, &x, started, MAX_STOMP_ROUNDS) {
                     Ok(mut planned) => {
                         planned.all_intervals_stage = outcome.stages.last().cloned();
                         Ok(planned)
@@ -1195,15 +1220,16 @@ impl PlanningProblem {
     }
 
     /// Stage 5 with the arm's collision rows on the grasp window from stage 4's result `x4`,
-    /// STOMP on the free segments, and up to [`MAX_STOMP_ROUNDS`] rounds that move the
-    /// instants where STOMP left the arm colliding into the arm rows. `Ok` is a plan that
-    /// passed the check; `Err` says why the window gave none.
+    /// STOMP on the free segments, and up to `max_rounds` rounds that move the instants where
+    /// STOMP left the arm colliding into the arm rows. `Ok` is a plan that passed the check;
+    /// `Err` says why the window gave none.
     fn grasp_window_stage(
         &self,
         method: &str,
         stages: &[StageRecord],
         x4: &[f64],
         started: Instant,
+        max_rounds: usize,
     ) -> Result<PlanOutcome, Box<GraspWindowAttempt>> {
         let (mut record, mut x5, mut arm_extra) =
             self.solve_collision_stage(ArmCollisionScope::GraspWindow, x4, &[], None);
@@ -1232,8 +1258,12 @@ impl PlanningProblem {
             // Where STOMP left the arm colliding on the free segments, the arm rows take
             // over: those instants become collision samples and stage 5 is solved again
             // from its own result (SLSQP first, as in the sample refinement).
-            let instants = self.free_segment_collision_instants(&polynomial);
-            if round < MAX_STOMP_ROUNDS && !instants.is_empty() {
+            let instants = if round < max_rounds {
+                self.free_segment_collision_instants(&polynomial)
+            } else {
+                Vec::new()
+            };
+            if !instants.is_empty() {
                 round += 1;
                 arm_extra.extend(instants);
                 let (next_record, next_x, used) = self.solve_collision_stage(
@@ -1293,9 +1323,9 @@ impl PlanningProblem {
         let stage = Stage::Collision;
         let name = match scope {
             ArmCollisionScope::AllIntervals => "Collision".to_string(),
-            ArmCollisionScope::GraspWindow | ArmCollisionScope::GraspWindowFallback => {
-                "Collision(grasp_window)".to_string()
-            }
+            ArmCollisionScope::GraspWindow
+            | ArmCollisionScope::GraspWindowFallback
+            | ArmCollisionScope::GraspWindowFirst => "Collision(grasp_window)".to_string(),
         };
         let rate = self.scenario.discretisation.check_rate_hz;
         let (mut arm_extra, mut base_extra) = (arm_extra.to_vec(), Vec::new());
@@ -1442,7 +1472,9 @@ impl PlanningProblem {
                 )),
                 None,
             ),
-            ArmCollisionScope::GraspWindow | ArmCollisionScope::GraspWindowFallback => {
+            ArmCollisionScope::GraspWindow
+            | ArmCollisionScope::GraspWindowFallback
+            | ArmCollisionScope::GraspWindowFirst => {
                 // The window: the last fraction f of [0, T1] and the first f of [T2, T], at
                 // the collision rows' density.
                 let f = self.scenario.refinement.grasp_window_fraction;
@@ -1708,7 +1740,7 @@ impl PlanningProblem {
             succeeded,
             retried_stages: Vec::new(),
             stomp: None,
-            stage5_arm_collisions: self.scenario.refinement.stage5_arm_collisions,
+            stage5_arm_collisions: self.scenario.stage5_arm_collisions(),
             grasp_window: None,
             all_intervals_stage: None,
         }

@@ -446,6 +446,30 @@ pub enum ArmCollisionScope {
     /// The same two stage-5 attempts in the other order: `all_intervals` first, and the grasp
     /// window only when that gives no plan (crate README, "Planning time").
     GraspWindowFallback,
+    /// The grasp window first, without the rounds that move STOMP's remaining collisions
+    /// into the arm rows; when STOMP leaves the window's plan colliding, `all_intervals`; when
+    /// that gives no plan either, the window again with its rounds.
+    GraspWindowFirst,
+}
+
+impl ArmCollisionScope {
+    /// The names the CLI and the scenario files use.
+    pub const NAMES: [&'static str; 4] = [
+        "all_intervals",
+        "grasp_window",
+        "grasp_window_fallback",
+        "grasp_window_first",
+    ];
+
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "all_intervals" => Some(Self::AllIntervals),
+            "grasp_window" => Some(Self::GraspWindow),
+            "grasp_window_fallback" => Some(Self::GraspWindowFallback),
+            "grasp_window_first" => Some(Self::GraspWindowFirst),
+            _ => None,
+        }
+    }
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -453,7 +477,8 @@ pub enum ArmCollisionScope {
 pub struct RefinementSpec {
     /// Run STOMP on the arm's motion over [0, T1] and [T2, T] after the five stages.
     pub stomp: bool,
-    pub stage5_arm_collisions: ArmCollisionScope,
+    /// Absent: the backend's default, [`Scenario::stage5_arm_collisions`].
+    pub stage5_arm_collisions: Option<ArmCollisionScope>,
     /// With `grasp_window`: the fraction of [0, T1] before T1 and of [T2, T] after T2 where the
     /// arm's collision rows still hold (the gripper is close to the part and the table there).
     pub grasp_window_fraction: f64,
@@ -508,10 +533,7 @@ impl Default for RefinementSpec {
     fn default() -> Self {
         Self {
             stomp: true,
-            // Measured on the six cases of both parametrisations (crate README, "Planning
-            // time"): the window tried first rarely gave the plan and a failed attempt cost
-            // 10-60 CPU-s, so it runs only when all intervals give no plan.
-            stage5_arm_collisions: ArmCollisionScope::GraspWindowFallback,
+            stage5_arm_collisions: None,
             grasp_window_fraction: 0.1,
             stomp_nodes_per_s: 5.0,
             stomp_nodes_range: [12, 60],
@@ -651,6 +673,24 @@ impl Scenario {
             (Some(backend), _) => backend,
             (None, ParametrisationKind::Paper) => SolverBackend::DenseIpm,
             (None, ParametrisationKind::Flat) => SolverBackend::Ipopt,
+        }
+    }
+
+    /// Where stage 5 carries the arm's collision rows: `refinement.stage5_arm_collisions`,
+    /// else the grasp window first with the dense method and all intervals first with Ipopt
+    /// or SLSQP. With the dense method the window gave the plan on all six paper cases (five
+    /// of them the plan all intervals first gave, after an all-intervals attempt that failed
+    /// in 0.6-1.0 s; case 2 after all intervals), the median planning time 2.7 instead of
+    /// 3.3 CPU-s; with Ipopt on the flat cases all intervals planned every case and the
+    /// window first took longer (median 13.5 against 11.0 CPU-s), and with Ipopt on the
+    /// paper's polynomials the window first rarely gave the plan and a failed attempt cost
+    /// 10-60 CPU-s (crate README, "Planning time": "Stage-5 attempt order", 2026-12-16, and
+    /// session 25).
+    pub fn stage5_arm_collisions(&self) -> ArmCollisionScope {
+        match (self.refinement.stage5_arm_collisions, self.solver_backend()) {
+            (Some(scope), _) => scope,
+            (None, SolverBackend::DenseIpm) => ArmCollisionScope::GraspWindowFirst,
+            (None, _) => ArmCollisionScope::GraspWindowFallback,
         }
     }
 

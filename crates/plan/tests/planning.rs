@@ -440,17 +440,19 @@ fn case1_plan_passes_the_independent_check() {
         "{:?}",
         outcome.check.map(|c| c.failed_groups().join(","))
     );
-    // The default stage-5 order tries every collision row first; they plan case 1, so the
-    // grasp window never ran (with the window first it ran and fell back).
+    // With the default dense method stage 5 tries the grasp window first, and it plans case 1
+    // (no failed window attempt kept, no all-intervals stage run).
+    assert_eq!(p.scenario.refinement.stage5_arm_collisions, None);
     assert_eq!(
-        p.scenario.refinement.stage5_arm_collisions,
-        ArmCollisionScope::GraspWindowFallback
+        p.scenario.stage5_arm_collisions(),
+        ArmCollisionScope::GraspWindowFirst
     );
     assert_eq!(
         outcome.stage5_arm_collisions,
-        ArmCollisionScope::AllIntervals
+        ArmCollisionScope::GraspWindow
     );
-    assert!(outcome.grasp_window.is_none() && outcome.all_intervals_stage.is_none());
+    assert!(outcome.grasp_window.is_none());
+    assert!(outcome.all_intervals_stage.is_none());
     // The emitted trajectory is the spliced one (STOMP on the free segments): it is what
     // passes the check, and it keeps the polynomial's states at 0, T1, T2 and T and on the
     // whole grasp segment.
