@@ -89,6 +89,10 @@ pub fn part_clearance_check(
     let timing = trajectory.timing();
     let end = timing.t1_s - lead.length_s(timing.sg_mps).0;
     let points = gripper_points_g(POINT_SPACING_M);
+    // Every point lies within `reach` of the TCP and the box's signed distance changes by at
+    // most the distance moved, so where the TCP is farther than that from the part no point
+    // is inside it and the instant cannot change `deepest` (margin far above the rounding).
+    let reach = points.iter().map(|p| p.norm()).fold(0.0, f64::max) + 1e-9;
     let mut deepest = 0.0f64;
     if end > 0.0 {
         let steps = (end * rate_hz).ceil().max(1.0) as usize;
@@ -99,6 +103,9 @@ pub fn part_clearance_check(
                 break;
             }
             let tcp = kinematics.tcp_pose(&q);
+            if part.signed_distance(&tcp.translation.vector) > reach {
+                continue;
+            }
             for p in &points {
                 let d = part.signed_distance(&(tcp * Point3::from(*p)).coords);
                 deepest = deepest.max(-d);
