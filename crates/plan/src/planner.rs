@@ -1141,7 +1141,7 @@ impl PlanningProblem {
         let window = refinement.stomp;
         match self.scenario.stage5_arm_collisions() {
             ArmCollisionScope::GraspWindowFirst if window => {
-                let attempt = match self.grasp_window_stage(method, &stages, &x, started, true) {
+                let attempt = match self.grasp_window_stage(method, &stages, &x, started, 0) {
                     Ok(planned) => return Ok(planned),
                     Err(attempt) => attempt,
                 };
@@ -1151,9 +1151,9 @@ impl PlanningProblem {
                     outcome.grasp_window = Some(*attempt);
                     return Ok(outcome);
                 }
-                // The window's stage 5 again (the same solve, to the bit), with STOMP's whole
-                // schedule and the rounds.
-                match self.grasp_window_stage(method, &stages, &x, started, false) {
+                // The window's stage 5 and STOMP again (the same solve, to the bit), then its
+                // rounds.
+                match self.grasp_window_stage(method, &stages, &x, started, MAX_STOMP_ROUNDS) {
                     Ok(mut planned) => {
                         planned.all_intervals_stage = outcome.stages.last().cloned();
                         Ok(planned)
@@ -1165,10 +1165,11 @@ impl PlanningProblem {
                 }
             }
             ArmCollisionScope::GraspWindow if window => {
-                let attempt = match self.grasp_window_stage(method, &stages, &x, started, false) {
-                    Ok(planned) => return Ok(planned),
-                    Err(attempt) => attempt,
-                };
+                let attempt =
+                    match self.grasp_window_stage(method, &stages, &x, started, MAX_STOMP_ROUNDS) {
+                        Ok(planned) => return Ok(planned),
+                        Err(attempt) => attempt,
+                    };
                 let mut outcome = self.all_intervals_stage(method, stages, &x, started);
                 outcome.grasp_window = Some(*attempt);
                 Ok(outcome)
@@ -1178,7 +1179,7 @@ impl PlanningProblem {
                 if outcome.succeeded {
                     return Ok(outcome);
                 }
-                match self.grasp_window_stage(method, &stages, &x, started, false) {
+                match self.grasp_window_stage(method, &stages, &x, started, MAX_STOMP_ROUNDS) {
                     Ok(mut planned) => {
                         planned.all_intervals_stage = outcome.stages.last().cloned();
                         Ok(planned)
@@ -1219,9 +1220,8 @@ impl PlanningProblem {
     }
 
     /// Stage 5 with the arm's collision rows on the grasp window from stage 4's result `x4`,
-    /// STOMP on the free segments, and up to [`MAX_STOMP_ROUNDS`] rounds that move the
-    /// instants where STOMP left the arm colliding into the arm rows. A `probe` runs no round
-    /// and only the first attempt of STOMP's schedule. `Ok` is a plan that passed the check;
+    /// STOMP on the free segments, and up to `max_rounds` rounds that move the instants where
+    /// STOMP left the arm colliding into the arm rows. `Ok` is a plan that passed the check;
     /// `Err` says why the window gave none.
     fn grasp_window_stage(
         &self,
@@ -1229,13 +1229,8 @@ impl PlanningProblem {
         stages: &[StageRecord],
         x4: &[f64],
         started: Instant,
-        probe: bool,
+        max_rounds: usize,
     ) -> Result<PlanOutcome, Box<GraspWindowAttempt>> {
-        let (max_rounds, stomp_attempts) = if probe {
-            (0, 1)
-        } else {
-            (MAX_STOMP_ROUNDS, usize::MAX)
-        };
         let (mut record, mut x5, mut arm_extra) =
             self.solve_collision_stage(ArmCollisionScope::GraspWindow, x4, &[], None);
         let mut round = 0;
@@ -1250,7 +1245,7 @@ impl PlanningProblem {
                 }));
             }
             let polynomial = PolynomialTrajectory::from_decision(&self.layout, &x5);
-            let refined = self.refine_after_stages_with(&polynomial, stomp_attempts);
+            let refined = self.refine_after_stages(&polynomial);
             let stomp = refined.run.clone();
             let mut with_window = stages.to_vec();
             with_window.push(record.clone());
@@ -1529,16 +1524,6 @@ impl PlanningProblem {
     /// ([`StompAttempt::schedule`]). A spliced trajectory that never passes is replaced by the
     /// polynomial alone, and the STOMP record says so.
     pub fn refine_after_stages(&self, polynomial: &PolynomialTrajectory) -> Refined {
-        self.refine_after_stages_with(polynomial, usize::MAX)
-    }
-
-    /// [`PlanningProblem::refine_after_stages`] with at most `max_attempts` STOMP attempts of
-    /// the schedule.
-    fn refine_after_stages_with(
-        &self,
-        polynomial: &PolynomialTrajectory,
-        max_attempts: usize,
-    ) -> Refined {
         let plain = SplicedTrajectory::plain(polynomial.clone());
         let spec = &self.scenario.refinement;
         if !spec.stomp {
@@ -1554,7 +1539,6 @@ impl PlanningProblem {
             notes.push("the polynomial's arm collides at T".to_string());
         }
         let schedule = StompAttempt::schedule(collides_at_end);
-        let schedule = &schedule[..schedule.len().min(max_attempts)];
         let mut last_segments = Vec::new();
         for (index, attempt) in schedule.iter().enumerate() {
             let mut spec = base_spec.clone();

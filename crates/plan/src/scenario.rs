@@ -446,10 +446,9 @@ pub enum ArmCollisionScope {
     /// The same two stage-5 attempts in the other order: `all_intervals` first, and the grasp
     /// window only when that gives no plan (crate README, "Planning time").
     GraspWindowFallback,
-    /// The grasp window first as a probe: without the rounds that move STOMP's remaining
-    /// collisions into the arm rows, and with the first attempt of STOMP's schedule only; when
-    /// STOMP leaves the window's plan colliding, `all_intervals`; when that gives no plan
-    /// either, the window again with STOMP's whole schedule and its rounds.
+    /// The grasp window first, without the rounds that move STOMP's remaining collisions
+    /// into the arm rows; when STOMP leaves the window's plan colliding, `all_intervals`; when
+    /// that gives no plan either, the window again with its rounds.
     GraspWindowFirst,
 }
 
