@@ -1153,16 +1153,7 @@ impl PlanningProblem {
                 }
                 // The window's stage 5 and STOMP again (the same solve, to the bit), then its
                 // rounds.
-                match self.grasp_window_stage(method, &stages, &x, started, MAX_STOMP_ROUNDS) {
-                    Ok(mut planned) => {
-                        planned.all_intervals_stage = outcome.stages.last().cloned();
-                        Ok(planned)
-                    }
-                    Err(attempt) => {
-                        outcome.grasp_window = Some(*attempt);
-                        Ok(outcome)
-                    }
-                }
+                Ok(self.window_after_all_intervals(method, &stages, &x, started, outcome))
             }
             ArmCollisionScope::GraspWindow if window => {
                 let attempt =
@@ -1179,19 +1170,32 @@ impl PlanningProblem {
                 if outcome.succeeded {
                     return Ok(outcome);
                 }
-                match self.grasp_window_stage(method, &stages, &x, started, MAX_STOMP_ROUNDS) {
-                    Ok(mut planned) => {
-                        planned.all_intervals_stage = outcome.stages.last().cloned();
-                        Ok(planned)
-                    }
-                    Err(attempt) => {
-                        let mut outcome = outcome;
-                        outcome.grasp_window = Some(*attempt);
-                        Ok(outcome)
-                    }
-                }
+                Ok(self.window_after_all_intervals(method, &stages, &x, started, outcome))
             }
             _ => Ok(self.all_intervals_stage(method, stages, &x, started)),
+        }
+    }
+
+    /// The grasp window with its rounds after `all_intervals` (an all-intervals outcome without
+    /// a plan): the window's plan, which keeps that stage 5 as `all_intervals_stage`, or
+    /// `all_intervals` with the failed window attempt.
+    fn window_after_all_intervals(
+        &self,
+        method: &str,
+        stages: &[StageRecord],
+        x4: &[f64],
+        started: Instant,
+        mut all_intervals: PlanOutcome,
+    ) -> PlanOutcome {
+        match self.grasp_window_stage(method, stages, x4, started, MAX_STOMP_ROUNDS) {
+            Ok(mut planned) => {
+                planned.all_intervals_stage = all_intervals.stages.last().cloned();
+                planned
+            }
+            Err(attempt) => {
+                all_intervals.grasp_window = Some(*attempt);
+                all_intervals
+            }
         }
     }
 

@@ -307,6 +307,31 @@ fn distance_values_and_gradients_on_demand_match_the_per_pair_formula() {
     }
 }
 
+/// `kept` is `all` with some distances left out, in `all`'s order and with the same bits; every
+/// one left out is at or above `threshold`.
+fn assert_kept_in_order<'a>(
+    all: impl IntoIterator<Item = &'a robot::DistanceValue>,
+    kept: impl IntoIterator<Item = &'a robot::NearDistance>,
+    threshold: f64,
+    order: &str,
+) {
+    let mut kept = kept.into_iter().peekable();
+    for d in all {
+        match kept.peek() {
+            Some(v) if (v.sphere, v.other, v.partner) == (d.sphere, d.other, d.partner) => {
+                assert_eq!(v.value_m, d.value_m);
+                kept.next();
+            }
+            _ => assert!(
+                d.value_m >= threshold - 1e-12,
+                "{} left out below {threshold}",
+                d.value_m
+            ),
+        }
+    }
+    assert!(kept.next().is_none(), "the kept distances are in {order}");
+}
+
 /// Every distance below the threshold comes out of `near_distances` with the bits of
 /// `distance_values`, in the same order per obstacle and for the self pairs; every one left
 /// out is at or above the threshold; none is left out without a threshold.
@@ -338,54 +363,14 @@ fn near_distances_are_the_small_distances_to_the_bit() {
             rng.gen_range(-0.05..0.3)
         };
         spheres.near_distances(&model, &q, &obstacles, threshold, &mut data, &mut near);
-        let key = |sphere, other, partner| (sphere, other, partner);
         for k in 0..n {
             let all: Vec<_> = buffers.obstacle.iter().skip(k).step_by(n).collect();
             let kept_k: Vec<_> = near.obstacle.iter().filter(|d| d.other == k).collect();
             assert_eq!(kept_k.len() + near.obstacle_far[k], all.len());
-            let mut it = kept_k.iter().peekable();
-            for d in &all {
-                match it.peek() {
-                    Some(v)
-                        if key(v.sphere, v.other, v.partner)
-                            == key(d.sphere, d.other, d.partner) =>
-                    {
-                        assert_eq!(v.value_m, d.value_m);
-                        it.next();
-                    }
-                    _ => assert!(
-                        d.value_m >= threshold - 1e-12,
-                        "{} left out below {threshold}",
-                        d.value_m
-                    ),
-                }
-            }
-            assert!(
-                it.next().is_none(),
-                "the kept distances are in sphere order"
-            );
+            assert_kept_in_order(all, kept_k, threshold, "sphere order");
         }
         assert_eq!(near.own.len() + near.own_far, buffers.own.len());
-        let mut it = near.own.iter().peekable();
-        for d in &buffers.own {
-            match it.peek() {
-                Some(v)
-                    if key(v.sphere, v.other, v.partner) == key(d.sphere, d.other, d.partner) =>
-                {
-                    assert_eq!(v.value_m, d.value_m);
-                    it.next();
-                }
-                _ => assert!(
-                    d.value_m >= threshold - 1e-12,
-                    "{} left out below {threshold}",
-                    d.value_m
-                ),
-            }
-        }
-        assert!(
-            it.next().is_none(),
-            "the kept self pairs are in the rows' order"
-        );
+        assert_kept_in_order(&buffers.own, &near.own, threshold, "the rows' order");
         if trial == 0 {
             assert_eq!(near.own_far + near.obstacle_far.iter().sum::<usize>(), 0);
         }
